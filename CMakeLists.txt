@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.20)
+project(AgeWalk VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(AGEWALK_BUILD_TESTS "Build the tests" ON)
+option(AGEWALK_BUILD_BENCH "Build the benchmarks" ON)
+
+# Our own code builds with warnings on and none tolerated in review; third-party headers are SYSTEM.
+add_library(agewalk_warnings INTERFACE)
+target_compile_options(agewalk_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion)
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+include(cmake/Embed.cmake)
+
+add_subdirectory(engine)
+add_subdirectory(analysis)
+add_subdirectory(viz)
+add_subdirectory(qt_ui)
+add_subdirectory(cli)
+
+if(AGEWALK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+if(AGEWALK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

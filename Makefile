@@ -1,0 +1,40 @@
+# AgeWalk: the two commands of the README.
+#   make demo   install what is missing, build (Release), run the sample comparison
+#   make test   install what is missing, build, run every test
+BUILD_DIR ?= build
+BUILD_TYPE ?= Release
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+CLI := $(BUILD_DIR)/bin/agewalk-cli
+
+.PHONY: all deps configure build demo test bench format clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+configure: deps
+	@if [ ! -f $(BUILD_DIR)/build.ninja ]; then \
+	  cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE); \
+	fi
+
+build: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# The main job: two 1.75 m subjects at 1.2 m/s, one with the identity profile and one with hip flexion
+# scaled by 0.8; the velocity control loop turns the smaller hip excursion into a higher cadence.
+demo: build
+	$(CLI) metrics --subject label=identity,height=1.75,speed=1.2,gait=identity \
+	  --subject label=hip-x0.8,height=1.75,speed=1.2,gait=sample_sessions/reduced-hip.gait.json
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	$(BUILD_DIR)/bin/agewalk-bench
+
+format:
+	clang-format -i $$(git ls-files '*.h' '*.cpp')
+
+clean:
+	rm -rf $(BUILD_DIR)

@@ -1,0 +1,4 @@
+# analysis: trials, gait events, metrics, normalisation, exports. Depends on engine only; never renders.
+add_library(agewalk_analysis STATIC
+  spatiotemporal.cpp)
+target_link_libraries(agewalk_analysis PUBLIC agewalk_engine PRIVATE agewalk_warnings)

@@ -1,0 +1,83 @@
+#include "analysis/spatiotemporal.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace agewalk {
+
+SpatioTemporal measure_spatiotemporal(Walker& w, double speed, int strides, double rate_hz, int warmup) {
+  const double dt = 1.0 / rate_hz;
+  struct Strike { double t; glm::dvec3 heel; };
+  std::vector<Strike> right_hs;
+  std::array<std::vector<double>, 2> hs_times, to_times;
+  // Slip: while the heel (or the ball of the foot) is on the ground it must not move.
+  const Site points[2][2] = {{Site::RHeel, Site::RBall}, {Site::LHeel, Site::LBall}};
+  std::array<std::array<bool, 2>, 2> down{};
+  std::array<std::array<glm::dvec3, 2>, 2> down_at{};
+  double slip = 0;
+
+  int right_strikes = 0;
+  const double max_time = 600.0;
+  w.step(0.0, speed);
+  while (right_strikes < warmup + strides + 1 && w.pose().time < max_time) {
+    w.step(dt, speed);
+    const Pose& p = w.pose();
+    for (int s = 0; s < 2; ++s) {
+      for (int k = 0; k < 2; ++k) {
+        const glm::dvec3 x = p.site(points[s][k]);
+        const bool on = p.stance[s] && x.y < 0.002;
+        if (on && !down[s][k]) down_at[s][k] = x;
+        if (on) slip = std::max(slip, std::hypot(x.x - down_at[s][k].x, x.z - down_at[s][k].z));
+        down[s][k] = on;
+      }
+      const unsigned hs = s == 0 ? kRightHeelStrike : kLeftHeelStrike;
+      const unsigned to = s == 0 ? kRightToeOff : kLeftToeOff;
+      if (p.events & hs) {
+        if (s == 0) {
+          ++right_strikes;
+          if (right_strikes > warmup) right_hs.push_back({p.time, p.site(Site::RHeel)});
+        }
+        if (right_strikes > warmup) hs_times[s].push_back(p.time);
+      }
+      if ((p.events & to) && right_strikes > warmup) to_times[s].push_back(p.time);
+    }
+  }
+
+  SpatioTemporal m;
+  m.foot_slip_m = slip;
+  if (right_hs.size() < 2) return m;
+  const std::size_t n = right_hs.size() - 1;
+  m.strides = static_cast<int>(n);
+  const double time = right_hs.back().t - right_hs.front().t;
+  const glm::dvec3 d = right_hs.back().heel - right_hs.front().heel;
+  const double dist = std::sqrt(d.x * d.x + d.z * d.z);
+  m.stride_time_s = time / static_cast<double>(n);
+  m.stride_length_m = dist / static_cast<double>(n);
+  m.step_length_m = 0.5 * m.stride_length_m;
+  m.speed_mps = dist / time;
+  m.cadence_spm = 120.0 / m.stride_time_s;
+
+  // Stance: from each heel strike to the next toe off of the same foot.
+  double stance_sum = 0;
+  int stance_n = 0;
+  for (int s = 0; s < 2; ++s) {
+    for (double hs : hs_times[s]) {
+      auto it = std::upper_bound(to_times[s].begin(), to_times[s].end(), hs);
+      if (it == to_times[s].end()) continue;
+      stance_sum += *it - hs;
+      ++stance_n;
+    }
+  }
+  if (stance_n > 0) {
+    const double stance_time = stance_sum / stance_n;
+    m.stance_pct = 100.0 * stance_time / m.stride_time_s;
+    // Two double-support periods per cycle, each stance - half a cycle long.
+    m.double_support_pct = 2.0 * (m.stance_pct - 50.0);
+  }
+  return m;
+}
+
+}  // namespace agewalk

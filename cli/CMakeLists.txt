@@ -1,0 +1,4 @@
+# cli: agewalk-cli, the headless front end (no Qt).
+find_package(CLI11 REQUIRED)
+add_executable(agewalk-cli main.cpp)
+target_link_libraries(agewalk-cli PRIVATE agewalk_analysis CLI11::CLI11 agewalk_warnings)

@@ -1,0 +1,25 @@
+// The one error type of every loader: a sentence naming the file, the key and the allowed range.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace agewalk {
+
+class LoadError : public std::runtime_error {
+ public:
+  LoadError(const std::string& file, const std::string& key, const std::string& what)
+      : std::runtime_error(compose(file, key, what)), file_(file), key_(key) {}
+  const std::string& file() const { return file_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  static std::string compose(const std::string& file, const std::string& key, const std::string& what) {
+    std::string s = file.empty() ? std::string("<input>") : file;
+    if (!key.empty()) s += ": key '" + key + "'";
+    return s + ": " + what;
+  }
+  std::string file_, key_;
+};
+
+}  // namespace agewalk

@@ -1,0 +1,191 @@
+#include "engine/json_reader.h"
+
+#include "engine/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace agewalk {
+
+using nlohmann::json;
+
+std::string format_number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+namespace {
+
+const char* type_name(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float: return "a number";
+    default: return "an unknown value";
+  }
+}
+
+// The last "key": before byte offset pos, to name where a syntax error sits.
+std::string last_key_before(std::string_view text, std::size_t pos) {
+  if (pos > text.size()) pos = text.size();
+  for (std::size_t i = pos; i-- > 0;) {
+    if (text[i] != ':') continue;
+    std::size_t j = i;
+    while (j > 0 && (text[j - 1] == ' ' || text[j - 1] == '\t' || text[j - 1] == '\n' || text[j - 1] == '\r')) --j;
+    if (j == 0 || text[j - 1] != '"') continue;
+    std::size_t end = j - 1;
+    std::size_t start = text.rfind('"', end - 1);
+    if (start == std::string_view::npos || end <= start) continue;
+    return std::string(text.substr(start + 1, end - start - 1));
+  }
+  return {};
+}
+
+}  // namespace
+
+json parse_json(std::string_view text, const std::string& file) {
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    throw LoadError(file, "", "the file is empty; expected a JSON object");
+  try {
+    return json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    std::size_t pos = e.byte > 0 ? e.byte - 1 : 0;
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i < pos && i < text.size(); ++i) {
+      if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
+    }
+    std::string where = "line " + std::to_string(line) + ", column " + std::to_string(col);
+    std::string what = "is not valid JSON at " + where +
+                       " (numbers must be finite decimal numbers: NaN and Infinity are not JSON)";
+    std::string key = last_key_before(text, pos);
+    throw LoadError(file, key, what);
+  } catch (const json::out_of_range& e) {
+    // A number too large for a double: name the key it belongs to.
+    const std::string msg = e.what();
+    const auto q1 = msg.find('\''), q2 = msg.rfind('\'');
+    std::string token = q1 != std::string::npos && q2 > q1 ? msg.substr(q1 + 1, q2 - q1 - 1) : std::string();
+    const std::size_t at = token.empty() ? std::string_view::npos : text.find(token);
+    throw LoadError(file, at == std::string_view::npos ? std::string() : last_key_before(text, at),
+                    "holds the number " + token + ", which is out of range for a finite number");
+  }
+}
+
+std::string read_text_file(const std::string& path, std::size_t max_bytes) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw LoadError(path, "", "cannot open the file: it does not exist");
+  if (S_ISDIR(st.st_mode)) throw LoadError(path, "", "is a directory, not a file");
+  if (static_cast<std::size_t>(st.st_size) > max_bytes)
+    throw LoadError(path, "", "is too large (" + std::to_string(st.st_size / (1024 * 1024)) +
+                                  " MB); the limit is " + std::to_string(max_bytes / (1024 * 1024)) + " MB");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LoadError(path, "", "cannot open the file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  if (text.find('\0') != std::string::npos) throw LoadError(path, "", "is a binary file, not a JSON text file");
+  return text;
+}
+
+JsonReader::JsonReader(const nlohmann::json& j, std::string file, std::string path)
+    : j_(&j), file_(std::move(file)), path_(std::move(path)) {}
+
+std::string JsonReader::child(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+void JsonReader::fail(const std::string& what) const { throw LoadError(file_, path_, what); }
+
+void JsonReader::expect_object() const {
+  if (!j_->is_object()) fail(std::string("must be an object, got ") + type_name(*j_));
+}
+
+void JsonReader::expect_array(std::size_t min_size, std::size_t max_size) const {
+  if (!j_->is_array()) fail(std::string("must be an array, got ") + type_name(*j_));
+  if (j_->size() < min_size || j_->size() > max_size)
+    fail("must hold " + std::to_string(min_size) + " to " + std::to_string(max_size) + " entries, got " +
+         std::to_string(j_->size()));
+}
+
+bool JsonReader::has(std::string_view key) const {
+  expect_object();
+  return j_->contains(key);
+}
+
+JsonReader JsonReader::at(std::string_view key) const {
+  expect_object();
+  auto it = j_->find(key);
+  if (it == j_->end()) throw LoadError(file_, child(key), "is missing (required)");
+  return JsonReader(*it, file_, child(key));
+}
+
+JsonReader JsonReader::at(std::size_t i) const {
+  return JsonReader((*j_)[i], file_, path_ + "[" + std::to_string(i) + "]");
+}
+
+std::size_t JsonReader::size() const { return j_->size(); }
+
+void JsonReader::allow_only(std::initializer_list<std::string_view> keys) const {
+  expect_object();
+  for (auto it = j_->begin(); it != j_->end(); ++it) {
+    bool ok = false;
+    for (auto k : keys) ok = ok || (it.key() == k);
+    if (!ok) {
+      std::string allowed;
+      for (auto k : keys) allowed += (allowed.empty() ? "" : ", ") + std::string(k);
+      throw LoadError(file_, child(it.key()), "is not a known key; allowed here: " + allowed);
+    }
+  }
+}
+
+double JsonReader::number(double lo, double hi, bool lo_open) const {
+  if (!j_->is_number()) fail(std::string("must be a number, got ") + type_name(*j_));
+  double v = j_->get<double>();
+  std::string range = (lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) + "]";
+  if (!std::isfinite(v)) fail("must be a finite number in " + range);
+  if (v < lo || v > hi || (lo_open && v <= lo))
+    fail("must be in " + range + ", got " + format_number(v));
+  return v;
+}
+
+double JsonReader::number(std::string_view key, double lo, double hi, bool lo_open) const {
+  return at(key).number(lo, hi, lo_open);
+}
+
+double JsonReader::number_or(std::string_view key, double fallback, double lo, double hi) const {
+  return has(key) ? at(key).number(lo, hi) : fallback;
+}
+
+int JsonReader::integer(std::string_view key, int lo, int hi) const {
+  JsonReader r = at(key);
+  if (!r.j_->is_number_integer() && !r.j_->is_number_unsigned())
+    r.fail(std::string("must be an integer, got ") + type_name(*r.j_));
+  double v = r.j_->get<double>();
+  if (v < lo || v > hi)
+    r.fail("must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+           format_number(v));
+  return static_cast<int>(v);
+}
+
+std::string JsonReader::string() const {
+  if (!j_->is_string()) fail(std::string("must be a string, got ") + type_name(*j_));
+  return j_->get<std::string>();
+}
+
+std::string JsonReader::string(std::string_view key) const { return at(key).string(); }
+
+std::string JsonReader::string_or(std::string_view key, const std::string& fallback) const {
+  return has(key) ? at(key).string() : fallback;
+}
+
+}  // namespace agewalk

@@ -1,0 +1,633 @@
+#include "engine/walker.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace agewalk {
+
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kRvFloor = 1e-3;           // below this the walker stands still
+constexpr double kLandBlendStart = 0.75;    // swing fraction where the foot starts to seek the ground
+constexpr double kLiftBlendEnd = 0.40;      // swing fraction where the toe-off correction has faded out
+constexpr double kReach = 0.9995;           // stance legs stretch to this fraction of their length at most
+constexpr double kSoftStart = 0.985;        // swing legs start to stretch softly at this fraction
+constexpr double kRootCap = 0.999;          // the root stays low enough for a heel-planted leg to reach
+
+glm::dquat rot(double deg, const glm::dvec3& axis) { return glm::angleAxis(deg * kDeg, axis); }
+glm::dquat rot_x(double deg) { return rot(deg, {1, 0, 0}); }
+glm::dquat rot_y(double deg) { return rot(deg, {0, 1, 0}); }
+glm::dquat rot_z(double deg) { return rot(deg, {0, 0, 1}); }
+
+// Polynomial smooth minimum: equals min(a, b) when they differ by more than k, and is C1 everywhere.
+double smooth_min(double a, double b, double k) {
+  const double h = std::max(k - std::fabs(a - b), 0.0) / k;
+  return std::min(a, b) - h * h * k * 0.25;
+}
+
+double angle_deg(const glm::dquat& q) { return 2.0 * std::acos(std::min(1.0, std::fabs(q.w))) / kDeg; }
+
+double smoothstep(double e0, double e1, double x) {
+  const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+// The shortest rotation taking unit vector a onto unit vector b.
+glm::dquat rotation_between(const glm::dvec3& a, const glm::dvec3& b) {
+  const double d = glm::dot(a, b);
+  if (d > 1.0 - 1e-15) return {1, 0, 0, 0};
+  if (d < -1.0 + 1e-12) {
+    glm::dvec3 axis = glm::cross({1, 0, 0}, a);
+    if (glm::dot(axis, axis) < 1e-12) axis = glm::cross({0, 1, 0}, a);
+    return glm::angleAxis(kPi, glm::normalize(axis));
+  }
+  const glm::dvec3 c = glm::cross(a, b);
+  return glm::normalize(glm::dquat(1.0 + d, c.x, c.y, c.z));
+}
+
+constexpr int kHip[2] = {static_cast<int>(Joint::RHip), static_cast<int>(Joint::LHip)};
+constexpr int kKnee[2] = {static_cast<int>(Joint::RKnee), static_cast<int>(Joint::LKnee)};
+constexpr int kAnkle[2] = {static_cast<int>(Joint::RAnkle), static_cast<int>(Joint::LAnkle)};
+constexpr int kMid[2] = {static_cast<int>(Joint::RMidtarsal), static_cast<int>(Joint::LMidtarsal)};
+constexpr int kHeel[2] = {static_cast<int>(Site::RHeel), static_cast<int>(Site::LHeel)};
+constexpr int kToe[2] = {static_cast<int>(Site::RToe), static_cast<int>(Site::LToe)};
+constexpr int kBall[2] = {static_cast<int>(Site::RBall), static_cast<int>(Site::LBall)};
+
+}  // namespace
+
+void FootprintTrail::push(const Footprint& f) {
+  ring_[head_] = f;
+  head_ = (head_ + 1) % kCapacity;
+  count_ = std::min(count_ + 1, kCapacity);
+  ++total_;
+}
+
+Footprint* FootprintTrail::last(Side s) {
+  for (std::size_t i = count_; i-- > 0;) {
+    Footprint& f = ring_[(head_ + kCapacity - count_ + i) % kCapacity];
+    if (f.side == s) return &f;
+  }
+  return nullptr;
+}
+
+Walker::Walker(const Body& body, const Pattern& pattern, const Profile& profile, WalkerOptions options)
+    : body_(body), pattern_(pattern), profile_(profile), options_(options), rng_(options.seed) {
+  for (auto& q : pose_.local_rotation) q = glm::dquat(1, 0, 0, 0);
+  for (auto& q : pose_.world_rotation) q = glm::dquat(1, 0, 0, 0);
+}
+
+void Walker::set_profile(const Profile& p) {
+  profile_ = p;
+  gait_valid_ = false;
+}
+
+double Walker::excursion(const CompiledTrajectory& hip, const CompiledTrajectory& knee, const Personification* p,
+                         double rds) const {
+  const double l1 = body_.dims().thigh, l2 = body_.dims().shank;
+  auto x = [&](double t) {
+    double h = hip(t), k = knee(t);
+    if (p) {
+      h = p->apply(Dof::HipFlexion, h);
+      k = p->apply(Dof::KneeFlexion, k);
+    }
+    return l1 * std::sin(h * kDeg) + l2 * std::sin((h - k) * kDeg);
+  };
+  return x(0.0) - x(rds);
+}
+
+// Forward travel of the body over one stance in the sagittal plane, with the stance foot rolling on its
+// heel until the pattern lifts the heel, then on the ball of the foot (as the walker's foot lock does).
+double Walker::stance_travel(double gain, double mean) const {
+  const BodyDimensions& d = body_.dims();
+  const double rds = gait_.stance_fraction;
+  struct Angles { double hip, knee, ankle; };
+  auto at = [&](double t) {
+    Angles a;
+    a.hip = mean + gain * (pers_.apply(Dof::HipFlexion, traj_[index(Dof::HipFlexion)](t)) - mean);
+    a.knee = pers_.apply(Dof::KneeFlexion, traj_[index(Dof::KneeFlexion)](t));
+    a.ankle = pers_.apply(Dof::AnkleFlexion, traj_[index(Dof::AnkleFlexion)](t));
+    return a;
+  };
+  auto pitch = [&](double t) { const Angles a = at(t); return a.hip - a.knee + a.ankle; };
+  // Hip position relative to the planted point (heel or ball) along the walking direction.
+  auto hip_x = [&](double t, bool ball) {
+    const Angles a = at(t);
+    const double leg = -(d.thigh * std::sin(a.hip * kDeg) + d.shank * std::sin((a.hip - a.knee) * kDeg));
+    const double p = (ball ? std::min(a.hip - a.knee + a.ankle, 0.0) : std::max(a.hip - a.knee + a.ankle, 0.0)) * kDeg;
+    const double ox = ball ? 0.5 * d.foot_length : -0.25 * d.foot_length, oy = -d.ankle_height;
+    return leg - (std::cos(p) * ox - std::sin(p) * oy);
+  };
+  if (pitch(0.0) < 0) return hip_x(rds, true) - hip_x(0.0, true);
+  double lo = 0.0, hi = -1.0;
+  for (int i = 1; i <= 16; ++i) {
+    const double t = rds * i / 16.0;
+    if (pitch(t) < 0) { hi = t; break; }
+    lo = t;
+  }
+  if (hi < 0) return hip_x(rds, false) - hip_x(0.0, false);
+  for (int i = 0; i < 24; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (pitch(mid) < 0 ? hi : lo) = mid;
+  }
+  return (hip_x(hi, false) - hip_x(0.0, false)) + (hip_x(rds, true) - hip_x(hi, true));
+}
+
+GaitSolution Walker::solve(double speed) const {
+  const GlobalLaws& laws = pattern_.laws();
+  const double ht = body_.leg_length();
+  const double v = std::max(speed, 0.0);
+  GaitSolution g;
+  g.rv = std::clamp(v / ht, kRvFloor, laws.rv_max);
+  Personification p;
+  profile_.at(g.rv, p);
+  auto rds_of = [&](double rv) { return laws.relative_support(laws.cycle_duration(rv)); };
+  CompiledTrajectory knee;
+  pattern_.compile(Dof::KneeFlexion, g.rv, rds_of(g.rv), knee);
+  auto ratio = [&](double x) {
+    const double rds = rds_of(x);
+    CompiledTrajectory hip;
+    pattern_.compile(Dof::HipFlexion, x, rds, hip);
+    const double e = excursion(hip, knee, nullptr, rds);
+    const double ep = excursion(hip, knee, &p, rds);
+    return e > 1e-9 ? ep / e : 1.0;
+  };
+  // Solve RV_t * r(RV_t) = RV, i.e. L'(RV_t) f(RV_t) = V. The identity profile gives r = 1 at once.
+  auto residual = [&](double x) { return x * ratio(x) - g.rv; };
+  double x = g.rv;
+  double fx = residual(x);
+  if (std::fabs(fx) > 1e-12 * g.rv) {
+    double lo = kRvFloor * 0.1, hi = laws.rv_max;
+    double flo = residual(lo), fhi = residual(hi);
+    if (fhi < 0) {
+      x = hi;
+      g.saturated = true;
+    } else if (flo > 0) {
+      x = lo;
+    } else {
+      // Illinois regula falsi: bracketed and superlinear.
+      int side = 0;
+      for (int it = 0; it < 100; ++it) {
+        x = (lo * fhi - hi * flo) / (fhi - flo);
+        fx = residual(x);
+        if (std::fabs(fx) < 1e-13 * g.rv || hi - lo < 1e-14) break;
+        if (fx * fhi > 0) {
+          hi = x;
+          fhi = fx;
+          if (side == -1) flo *= 0.5;
+          side = -1;
+        } else {
+          lo = x;
+          flo = fx;
+          if (side == 1) fhi *= 0.5;
+          side = 1;
+        }
+      }
+    }
+  }
+  g.rv_theory = x;
+  g.excursion_ratio = ratio(x);
+  g.stride_length = laws.relative_stride(x) * ht * g.excursion_ratio;
+  g.frequency = v > 0 ? v / g.stride_length : 0.0;
+  const double dc = g.frequency > 0 ? 1.0 / g.frequency : laws.cycle_duration(g.rv);
+  g.stance_fraction = std::clamp(laws.relative_support(dc) + p.stance_offset, 0.505, 0.95);
+  return g;
+}
+
+void Walker::update_gait(double speed) {
+  gait_ = solve(speed);
+  gait_speed_ = speed;
+  gait_valid_ = true;
+  profile_.at(gait_.rv, pers_);
+  for (std::size_t d = 0; d < kDofCount; ++d) {
+    const Dof dof = static_cast<Dof>(d);
+    const double rv = dof == Dof::HipFlexion ? gait_.rv_theory : gait_.rv;
+    pattern_.compile(dof, rv, gait_.stance_fraction, traj_[d]);
+  }
+  // Step-length correction: the hip gain that makes the sagittal stance travel one stance of stride.
+  hip_mean_ = 0;
+  for (int i = 0; i < 32; ++i) hip_mean_ += pers_.apply(Dof::HipFlexion, traj_[index(Dof::HipFlexion)](i / 32.0));
+  hip_mean_ /= 32.0;
+  const double want = gait_.stance_fraction * gait_.stride_length;
+  double g0 = 1.0, g1 = 1.1;
+  double r0 = stance_travel(g0, hip_mean_) - want, r1 = stance_travel(g1, hip_mean_) - want;
+  for (int it = 0; it < 8 && std::fabs(r1) > 1e-7 && r1 != r0; ++it) {
+    const double g2 = std::clamp(g1 - r1 * (g1 - g0) / (r1 - r0), 0.3, 3.0);
+    g0 = g1;
+    r0 = r1;
+    g1 = g2;
+    r1 = stance_travel(g1, hip_mean_) - want;
+  }
+  gait_.hip_gain = speed > 0 ? g1 : 1.0;
+  root_base_ = landing_height();
+  vertical_at_strike_ = pers_.apply(Dof::BodyVertical, traj_[index(Dof::BodyVertical)](0.0));
+
+  Pose& P = pose_;
+  P.hip_gain = gait_.hip_gain;
+  P.speed = std::max(speed, 0.0);
+  P.rv = gait_.rv;
+  P.rv_theory = gait_.rv_theory;
+  P.cycle_frequency = gait_.frequency;
+  P.stance_fraction = gait_.stance_fraction;
+  P.stride_length = gait_.stride_length;
+  P.speed_saturated = gait_.saturated;
+}
+
+void Walker::evaluate_dofs() {
+  Pose& P = pose_;
+  for (int s = 0; s < 2; ++s) {
+    const double t = s == 0 ? P.phase : wrap01(P.phase + 0.5);
+    for (std::size_t d = 0; d < kDofCount; ++d) {
+      const Dof dof = static_cast<Dof>(d);
+      if (s == 1 && !is_sided(dof)) {
+        P.dof[1][d] = P.dof[0][d];
+        continue;
+      }
+      P.dof[s][d] = pers_.apply(dof, traj_[d](t));
+    }
+  }
+}
+
+double pitch_of(const glm::dquat& q) {
+  const glm::dvec3 fwd = q * glm::dvec3(1, 0, 0);
+  return std::asin(std::clamp(fwd.y, -1.0, 1.0)) / kDeg;
+}
+
+// The pose the pattern alone gives, with the root at height 0: local rotations from the DOFs, then
+// forward kinematics down the joint tree.
+void Walker::pattern_kinematics() {
+  Pose& P = pose_;
+  const auto& R = P.dof[0];
+  const auto& L = P.dof[1];
+  auto v = [](const std::array<double, kDofCount>& a, Dof d) { return a[index(d)]; };
+
+  // The 1990 pattern's signs: lateral + is to the left (our -Z); the pelvic torsion and thorax torsion are
+  // negative when the right side is forward, and the list is negative when the right side is up.
+  P.root_position = {options_.start_x + x_advance_ + v(R, Dof::BodyForward), 0.0,
+                     options_.start_z - v(R, Dof::BodyLateral)};
+  P.root_rotation = rot_y(-v(R, Dof::PelvisRotation)) * rot_x(v(R, Dof::PelvisObliquity)) *
+                    rot_z(-v(R, Dof::PelvisTilt));
+  auto& lr = P.local_rotation;
+  lr[index(Joint::HumanoidRoot)] = P.root_rotation;
+  lr[index(Joint::Sacroiliac)] = glm::dquat(1, 0, 0, 0);
+  const std::array<const std::array<double, kDofCount>*, 2> side = {&R, &L};
+  const Joint shoulders[2] = {Joint::RShoulder, Joint::LShoulder}, elbows[2] = {Joint::RElbow, Joint::LElbow};
+  const Joint wrists[2] = {Joint::RWrist, Joint::LWrist};
+  for (int s = 0; s < 2; ++s) {
+    const auto& a = *side[s];
+    lr[kHip[s]] = rot_z(hip_mean_ + gait_.hip_gain * (v(a, Dof::HipFlexion) - hip_mean_));
+    lr[kKnee[s]] = rot_z(-v(a, Dof::KneeFlexion));
+    lr[kAnkle[s]] = rot_z(v(a, Dof::AnkleFlexion));
+    lr[kMid[s]] = glm::dquat(1, 0, 0, 0);
+    lr[index(shoulders[s])] = rot_z(v(a, Dof::ShoulderFlexion));
+    lr[index(elbows[s])] = rot_z(v(a, Dof::ElbowFlexion));
+    lr[index(wrists[s])] = glm::dquat(1, 0, 0, 0);
+  }
+  lr[index(Joint::Vl5)] = rot_y(-v(R, Dof::TrunkRotation)) * rot_z(-v(R, Dof::TrunkFlexion));
+  // The head is kept level and facing the walking direction (the 1990 model has no head trajectory).
+  lr[index(Joint::Skullbase)] = glm::inverse(P.root_rotation * lr[index(Joint::Vl5)]);
+
+  P.world_rotation[0] = P.root_rotation;
+  P.joint_position[0] = P.root_position;
+  for (std::size_t j = 1; j < kJointCount; ++j) {
+    const auto pi = static_cast<std::size_t>(kJointParent[j]);
+    P.world_rotation[j] = P.world_rotation[pi] * P.local_rotation[j];
+    P.joint_position[j] = P.joint_position[pi] + P.world_rotation[pi] * body_.offset(static_cast<Joint>(j));
+  }
+  for (int s = 0; s < 2; ++s) {
+    pattern_foot_[s] = P.world_rotation[kAnkle[s]];
+    pattern_hip_[s] = lr[kHip[s]];
+    pattern_ankle_rot_[s] = lr[kAnkle[s]];
+  }
+}
+
+// Stance: where the ankle must be this frame for the planted point to stay put. The foot pitch follows
+// the pattern, but the heel never goes below the ground nor the toes while the heel is planted; when
+// the pattern lifts the heel, the pivot passes from the heel to the ball of the foot.
+void Walker::stance_foot(int s) {
+  FootLock& L = lock_[s];
+  const glm::dvec3& heel = body_.site_offset(static_cast<Site>(kHeel[s]));
+  const glm::dvec3& ball = body_.site_offset(static_cast<Site>(kBall[s]));
+  const double pattern_pitch = pitch_of(pattern_foot_[s]);
+  if (!L.ball && pattern_pitch < 0) {
+    const glm::dquat flat = L.landing * rot_z(-L.landing_pitch);
+    L.pivot = L.pivot - flat * heel + flat * ball;
+    L.pivot.y = 0;
+    L.ball = true;
+  }
+  const double pitch = L.ball ? std::min(pattern_pitch, 0.0) : std::max(pattern_pitch, 0.0);
+  L.foot = L.landing * rot_z(pitch - L.landing_pitch);
+  L.ankle = L.pivot - L.foot * (L.ball ? ball : heel);
+}
+
+// Out of reach, the heel rises further: the foot rolls on its ball until the leg reaches the ankle.
+void Walker::reach(int s) {
+  FootLock& L = lock_[s];
+  const glm::dvec3 hip = pose_.joint_position[kHip[s]];
+  const double lmax = kReach * (body_.dims().thigh + body_.dims().shank);
+  auto too_far = [&](const glm::dvec3& a) { return glm::dot(a - hip, a - hip) > lmax * lmax; };
+  if (!too_far(L.ankle)) return;
+  const glm::dvec3& heel = body_.site_offset(static_cast<Site>(kHeel[s]));
+  const glm::dvec3& ball = body_.site_offset(static_cast<Site>(kBall[s]));
+  if (!L.ball) {
+    const glm::dvec3 b = L.pivot - L.foot * heel + L.foot * ball;
+    if (b.y > 1e-3) {  // toes still up: nothing to roll on, the leg is stretched as far as it goes
+      L.ankle = hip + (L.ankle - hip) * (lmax / glm::length(L.ankle - hip));
+      return;
+    }
+    L.pivot = {b.x, 0.0, b.z};
+    L.ball = true;
+  }
+  const double pitch = pitch_of(L.foot);
+  auto ankle_at = [&](double p) { return L.pivot - (L.landing * rot_z(p - L.landing_pitch)) * ball; };
+  double reachable = pitch - 80.0, unreachable = pitch;
+  if (too_far(ankle_at(reachable))) {
+    L.ankle = hip + (L.ankle - hip) * (lmax / glm::length(L.ankle - hip));
+    return;
+  }
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (reachable + unreachable);
+    (too_far(ankle_at(mid)) ? unreachable : reachable) = mid;
+  }
+  L.foot = L.landing * rot_z(reachable - L.landing_pitch);
+  L.ankle = ankle_at(reachable);
+}
+
+// Re-runs one leg's chain (hip, knee, ankle, midtarsal) after its local rotations changed.
+void Walker::leg_chain(int s) {
+  Pose& P = pose_;
+  for (int j : {kHip[s], kKnee[s], kAnkle[s], kMid[s]}) {
+    const auto ju = static_cast<std::size_t>(j);
+    const auto pi = static_cast<std::size_t>(kJointParent[ju]);
+    P.world_rotation[ju] = P.world_rotation[pi] * P.local_rotation[ju];
+    P.joint_position[ju] = P.joint_position[pi] + P.world_rotation[pi] * body_.offset(static_cast<Joint>(j));
+  }
+}
+
+// Swing: the pattern's joint angles carrying the toe-off correction, which fades out early in swing; late
+// in swing the leg reaches for the ground so that the foot's lowest point meets it at heel strike, and it
+// never goes below it. Corrections are blended in joint space, so no angle ever jumps.
+void Walker::swing_leg(int s, double tau) {
+  Pose& P = pose_;
+  FootLock& L = lock_[s];
+  const glm::dquat identity(1, 0, 0, 0);
+  const double fade = 1.0 - smoothstep(0.0, kLiftBlendEnd, tau);
+  const double seek = smoothstep(kLandBlendStart, 1.0, tau);
+  const double pattern_knee = P.dof[s][index(Dof::KneeFlexion)];
+  P.local_rotation[kHip[s]] = glm::slerp(identity, L.lift_hip, fade) * pattern_hip_[s];
+  P.local_rotation[kKnee[s]] = rot_z(-(pattern_knee + fade * L.lift_knee));
+  P.local_rotation[kAnkle[s]] = glm::slerp(identity, L.lift_ankle, fade) * pattern_ankle_rot_[s];
+  leg_chain(s);
+  P.hip_correction_deg[s] = angle_deg(P.local_rotation[kHip[s]] * glm::inverse(pattern_hip_[s]));
+  P.knee_correction_deg[s] = fade * L.lift_knee;
+  const glm::dvec3 ankle = P.joint_position[kAnkle[s]];
+  const glm::dquat foot = P.world_rotation[kAnkle[s]];
+  const double lowest = std::min((foot * body_.site_offset(static_cast<Site>(kHeel[s]))).y,
+                                 (foot * body_.site_offset(static_cast<Site>(kBall[s]))).y) + ankle.y;
+  // Late in swing, bring the lowest point to the ground; at any time, lift it out of the ground.
+  const double w = lowest < 0 ? 1.0 : seek;
+  if (w <= 0.0) return;
+  const glm::dquat hip0 = P.local_rotation[kHip[s]], knee0 = P.local_rotation[kKnee[s]];
+  const glm::dquat ankle0 = P.local_rotation[kAnkle[s]];
+  const double knee_deg0 = pattern_knee + fade * L.lift_knee;
+  solve_leg(s, ankle - glm::dvec3(0, lowest, 0), foot, 1.0 - seek);
+  P.local_rotation[kHip[s]] = glm::slerp(hip0, P.local_rotation[kHip[s]], w);
+  P.local_rotation[kKnee[s]] = glm::slerp(knee0, P.local_rotation[kKnee[s]], w);
+  P.local_rotation[kAnkle[s]] = glm::slerp(ankle0, P.local_rotation[kAnkle[s]], w);
+  P.hip_correction_deg[s] = angle_deg(P.local_rotation[kHip[s]] * glm::inverse(pattern_hip_[s]));
+  P.knee_correction_deg[s] = (1 - w) * (knee_deg0 - pattern_knee) + w * P.knee_correction_deg[s];
+  leg_chain(s);
+}
+
+// Heel strike: the foot is planted where its swing brought it, on the point that touches first.
+void Walker::land(int s) {
+  swing_leg(s, 1.0);
+  FootLock& L = lock_[s];
+  const glm::dvec3 ankle = pose_.joint_position[kAnkle[s]];
+  L.landing = pose_.world_rotation[kAnkle[s]];
+  L.landing_pitch = pitch_of(L.landing);
+  L.ball = L.landing_pitch < 0;
+  L.pivot = ankle + L.landing * body_.site_offset(static_cast<Site>(L.ball ? kBall[s] : kHeel[s]));
+  L.pivot.y = 0;
+}
+
+// Two-bone hip/knee correction aiming the ankle at `ankle`, then the ankle turned so that the foot has
+// orientation `foot` in the world. Soft: close to full extension the reach is compressed smoothly towards
+// the leg length, so the knee never snaps straight (the singularity of two-bone IK); stance targets are
+// kept within reach by the foot roll instead, and solved exactly.
+void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, double softness) {
+  Pose& P = pose_;
+  const double l1 = body_.dims().thigh, l2 = body_.dims().shank;
+  const glm::dvec3 hip = P.joint_position[kHip[s]];
+  const glm::dvec3 d = ankle - hip;
+  const double full = l1 + l2;
+  double dist = glm::length(d);
+  const double start = kSoftStart * full, band = kReach * full - start;
+  if (softness > 0 && dist > start) dist -= softness * (dist - (start + band * (1.0 - std::exp(-(dist - start) / band))));
+  dist = std::clamp(dist, std::fabs(l1 - l2) + 1e-6, full);
+  const double cos_inner = std::clamp((l1 * l1 + l2 * l2 - dist * dist) / (2 * l1 * l2), -1.0, 1.0);
+  const double knee_deg = (kPi - std::acos(cos_inner)) / kDeg;
+
+  const glm::dquat thigh = P.world_rotation[kHip[s]];
+  const glm::dquat shank = thigh * rot_z(-knee_deg);
+  const glm::dvec3 a1 = hip + thigh * glm::dvec3(0, -l1, 0) + shank * glm::dvec3(0, -l2, 0);
+  const glm::dquat q = rotation_between(glm::normalize(a1 - hip), glm::normalize(d));
+  const glm::dquat pelvis = P.world_rotation[index(Joint::Sacroiliac)];
+  const glm::dquat new_thigh = q * thigh, new_shank = q * shank;
+  const glm::dquat hip_local = glm::inverse(pelvis) * new_thigh;
+  P.hip_correction_deg[s] = angle_deg(hip_local * glm::inverse(pattern_hip_[s]));
+  P.knee_correction_deg[s] = knee_deg - P.dof[s][index(Dof::KneeFlexion)];
+  P.local_rotation[kHip[s]] = hip_local;
+  P.local_rotation[kKnee[s]] = rot_z(-knee_deg);
+  P.local_rotation[kAnkle[s]] = glm::inverse(new_shank) * foot;
+  leg_chain(s);
+}
+
+// Root height at heel strike: the height at which the leading leg, with the pattern's angles, meets the
+// ground with the lowest point of its foot (2D, sagittal).
+double Walker::landing_height() const {
+  const BodyDimensions& d = body_.dims();
+  const double h = hip_mean_ + gait_.hip_gain * (pers_.apply(Dof::HipFlexion, traj_[index(Dof::HipFlexion)](0.0)) - hip_mean_);
+  const double k = pers_.apply(Dof::KneeFlexion, traj_[index(Dof::KneeFlexion)](0.0));
+  const double a = pers_.apply(Dof::AnkleFlexion, traj_[index(Dof::AnkleFlexion)](0.0));
+  const double p = (h - k + a) * kDeg;
+  const double leg = d.thigh * std::cos(h * kDeg) + d.shank * std::cos((h - k) * kDeg);
+  const double heel = -0.25 * d.foot_length * std::sin(p) - d.ankle_height * std::cos(p);
+  const double ball = 0.5 * d.foot_length * std::sin(p) - d.ankle_height * std::cos(p);
+  return leg - std::min(heel, ball);
+}
+
+void Walker::compute_sites() {
+  Pose& P = pose_;
+  for (std::size_t i = 0; i < kSiteCount; ++i) {
+    const auto parent = index(body_.site_parent(static_cast<Site>(i)));
+    P.site_position[i] = P.joint_position[parent] + P.world_rotation[parent] * body_.site_offset(static_cast<Site>(i));
+  }
+}
+
+// The root height: the landing height, moved up and down by the pattern's (personified) vertical
+// translation, which is periodic over each step and so equal at every heel strike.
+double Walker::root_height() const {
+  return root_base_ + pose_.dof[0][index(Dof::BodyVertical)] - vertical_at_strike_;
+}
+
+// Plants both feet where the pattern puts them, for the first frame.
+void Walker::plant_feet() {
+  Pose& P = pose_;
+  pattern_kinematics();
+  const double y = root_height();
+  for (int s = 0; s < 2; ++s) {
+    FootLock& L = lock_[s];
+    L = FootLock{};
+    L.landing = pattern_foot_[s];
+    L.landing_pitch = pitch_of(L.landing);
+    L.ball = L.landing_pitch < 0;
+    L.pivot = P.joint_position[kAnkle[s]] + L.landing * body_.site_offset(static_cast<Site>(L.ball ? kBall[s] : kHeel[s]));
+    L.pivot.y = 0;
+    (void)y;
+  }
+}
+
+void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::array<bool, 2>& lifted) {
+  Pose& P = pose_;
+  pattern_kinematics();
+  // The pattern's height, but never higher than the stance legs can reach with the foot pose the pattern
+  // gives them, nor than the landing leg can reach the ground from; a smooth minimum keeps it C1.
+  double y = root_height();
+  const double cap_len = kRootCap * (body_.dims().thigh + body_.dims().shank);
+  const double rds = P.stance_fraction;
+  for (int s = 0; s < 2; ++s) {
+    glm::dvec3 a;
+    double weight = 1.0;
+    if (P.stance[s] && !struck[s]) {
+      stance_foot(s);
+      a = lock_[s].ankle;
+    } else {
+      // Late in swing the leg must reach the ground with its lowest point by heel strike.
+      const double phase = s == 0 ? P.phase : wrap01(P.phase + 0.5);
+      weight = struck[s] ? 1.0 : smoothstep(kLandBlendStart, 1.0, (phase - rds) / (1.0 - rds));
+      if (weight <= 0) continue;
+      const glm::dquat& f = pattern_foot_[s];
+      a = P.joint_position[kAnkle[s]];
+      a.y = -std::min((f * body_.site_offset(static_cast<Site>(kHeel[s]))).y,
+                      (f * body_.site_offset(static_cast<Site>(kBall[s]))).y);
+    }
+    const glm::dvec3 hip = P.joint_position[kHip[s]];
+    const double dxz2 = (a.x - hip.x) * (a.x - hip.x) + (a.z - hip.z) * (a.z - hip.z);
+    const double ymax = a.y + std::sqrt(std::max(cap_len * cap_len - dxz2, 0.0)) - hip.y;
+    y += weight * (smooth_min(y, ymax, 0.01) - y);
+  }
+  P.root_position.y = y;
+  for (auto& p : P.joint_position) p.y += y;
+
+  for (int s = 0; s < 2; ++s) {
+    FootLock& L = lock_[s];
+    if (struck[s]) land(s);
+    if (P.stance[s] || lifted[s]) {
+      stance_foot(s);
+      reach(s);
+      solve_leg(s, L.ankle, L.foot, 0.0);
+    }
+    if (lifted[s]) {
+      L.lift_hip = P.local_rotation[kHip[s]] * glm::inverse(pattern_hip_[s]);
+      L.lift_ankle = P.local_rotation[kAnkle[s]] * glm::inverse(pattern_ankle_rot_[s]);
+      L.lift_knee = P.knee_correction_deg[s];
+    }
+    if (!P.stance[s]) {
+      const double phase = s == 0 ? P.phase : wrap01(P.phase + 0.5);
+      swing_leg(s, (phase - rds) / (1.0 - rds));
+    }
+  }
+  compute_sites();
+}
+
+void Walker::compute_com() {
+  Pose& P = pose_;
+  const SegmentMass& m = body_.mass();
+  auto along = [](const glm::dvec3& a, const glm::dvec3& b, double f) { return a + f * (b - a); };
+  glm::dvec3 c(0.0);
+  for (int s = 0; s < 2; ++s) {
+    const auto J = [&](Joint r, Joint l) { return P.joint(s == 0 ? r : l); };
+    c += m.thigh * along(J(Joint::RHip, Joint::LHip), J(Joint::RKnee, Joint::LKnee), m.thigh_com);
+    c += m.shank * along(J(Joint::RKnee, Joint::LKnee), J(Joint::RAnkle, Joint::LAnkle), m.shank_com);
+    c += m.foot * along(J(Joint::RAnkle, Joint::LAnkle), J(Joint::RMidtarsal, Joint::LMidtarsal), m.foot_com);
+    c += m.upper_arm * along(J(Joint::RShoulder, Joint::LShoulder), J(Joint::RElbow, Joint::LElbow), m.upper_arm_com);
+    c += m.forearm * along(J(Joint::RElbow, Joint::LElbow), J(Joint::RWrist, Joint::LWrist), m.forearm_com);
+    c += m.hand * along(J(Joint::RWrist, Joint::LWrist), P.site(s == 0 ? Site::RHand : Site::LHand), m.hand_com);
+  }
+  c += m.head_neck * along(P.joint(Joint::Skullbase), P.site(Site::HeadTop), 0.25);
+  const glm::dvec3 mid_shoulder = 0.5 * (P.joint(Joint::RShoulder) + P.joint(Joint::LShoulder));
+  c += m.trunk * along(P.joint(Joint::HumanoidRoot), mid_shoulder, m.trunk_com);
+  P.com = c;  // the fractions sum to 1
+}
+
+void Walker::step(double dt, double speed) {
+  Pose& P = pose_;
+  P.events = 0;
+  if (!started_ || !gait_valid_ || speed != gait_speed_) update_gait(speed);
+  const double rds = gait_.stance_fraction;
+  const std::array<bool, 2> none = {false, false};
+  if (!started_) {
+    started_ = true;
+    P.phase = 0.0;
+    P.stance = {true, wrap01(0.5) < rds};
+    evaluate_dofs();
+    plant_feet();
+    forward_kinematics(none, none);
+    // The left foot has been down for half a cycle, so its print comes first.
+    for (int s : {1, 0}) {
+      Footprint f;
+      f.side = static_cast<Side>(s);
+      f.ankle = P.joint_position[kAnkle[s]];
+      f.heel = {P.site_position[kHeel[s]].x, 0.0, P.site_position[kHeel[s]].z};
+      f.toe = {P.site_position[kToe[s]].x, 0.0, P.site_position[kToe[s]].z};
+      f.heel_strike_time = s == 1 && gait_.frequency > 0 ? -0.5 / gait_.frequency : 0.0;
+      prints_.push(f);
+    }
+    compute_com();
+    if (dt <= 0) return;
+  }
+
+  double phase = P.phase + gait_.frequency / stride_factor_ * dt;
+  const bool wrapped = phase >= 1.0;
+  phase = wrap01(phase);
+  P.time += dt;
+  x_advance_ += std::max(speed, 0.0) * dt;
+  P.phase = phase;
+  if (pers_.stride_time_cv <= 0) {
+    stride_factor_ = 1.0;
+  } else if (wrapped) {
+    // Arrhythmic stepping: each stride draws its own duration (seeded, so runs are reproducible).
+    stride_factor_ = std::clamp(1.0 + pers_.stride_time_cv * normal_(rng_), 0.6, 1.4);
+  }
+
+  const std::array<bool, 2> was = P.stance;
+  const std::array<bool, 2> now = {phase < rds, wrap01(phase + 0.5) < rds};
+  const std::array<bool, 2> struck = {now[0] && !was[0], now[1] && !was[1]};
+  const std::array<bool, 2> lifted = {!now[0] && was[0], !now[1] && was[1]};
+  P.stance = now;
+  evaluate_dofs();
+  forward_kinematics(struck, lifted);
+  for (int s = 0; s < 2; ++s) {
+    const Side side = static_cast<Side>(s);
+    if (struck[s]) {
+      P.events |= s == 0 ? kRightHeelStrike : kLeftHeelStrike;
+      Footprint fp;
+      fp.side = side;
+      fp.ankle = P.joint_position[kAnkle[s]];
+      fp.heel = {P.site_position[kHeel[s]].x, 0.0, P.site_position[kHeel[s]].z};
+      fp.toe = {P.site_position[kToe[s]].x, 0.0, P.site_position[kToe[s]].z};
+      fp.heel_strike_time = P.time;
+      prints_.push(fp);
+    } else if (lifted[s]) {
+      P.events |= s == 0 ? kRightToeOff : kLeftToeOff;
+      if (Footprint* fp = prints_.last(side)) fp->toe_off_time = P.time;
+    }
+  }
+  compute_com();
+}
+
+}  // namespace agewalk

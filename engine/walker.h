@@ -1,0 +1,190 @@
+// The walker: steps a clock at a requested speed and produces, per frame and without allocating, the
+// full pose of one subject walking with a pattern personified by a profile.
+//
+// How the parts fit (MODEL.md section 3):
+// - Every DOF except hip flexion follows the normalised requested speed RV = V / Ht.
+// - Hip flexion follows the theoretical velocity RV_t of the velocity control loop: the personified
+//   stride L'(RV_t) = RLc(RV_t) Ht E'(RV_t) / E(RV_t), where E and E' are the generic and personified
+//   foot excursions of the stance leg (forward kinematics from heel strike to toe off), and RV_t solves
+//   L'(RV_t) f(RV_t) = V. The personified cycle frequency f' = V / L'(RV_t) drives the phase.
+// - The root advances at V (plus the pattern's forward oscillation); its height is the support height of
+//   the stance leg(s).
+// - Step-length correction (after Boulic 2003): the hip excursion about its mean is scaled by a gain so
+//   that the stance foot, rolling from heel to ball, carries the body exactly one stance's worth of the
+//   personified stride (RDs' L') in the sagittal kinematics. What the 3D pose still leaves is taken by a
+//   two-bone hip/knee correction that keeps the planted heel or ball on its footprint, faded in before
+//   heel strike and out after toe off so that angles never jump.
+#pragma once
+
+#include "engine/body.h"
+#include "engine/dof.h"
+#include "engine/pattern.h"
+#include "engine/profile.h"
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <cstdint>
+#include <random>
+
+namespace agewalk {
+
+enum GaitEvent : unsigned {
+  kRightHeelStrike = 1u << 0,
+  kRightToeOff = 1u << 1,
+  kLeftHeelStrike = 1u << 2,
+  kLeftToeOff = 1u << 3,
+};
+
+struct Pose {
+  double time = 0;             // s since the walker started
+  double phase = 0;            // right leg's cycle phase in [0, 1), 0 = right heel strike
+  double speed = 0;            // requested speed, m/s
+  double rv = 0;               // normalised requested speed V / Ht
+  double rv_theory = 0;        // theoretical velocity of the control loop (drives hip flexion)
+  double cycle_frequency = 0;  // personified cycle frequency f', cycles/s (before stride variability)
+  double stance_fraction = 0;  // personified relative support RDs'
+  double stride_length = 0;    // personified stride V / f', m
+  bool speed_saturated = false;  // the requested speed needs RV_t above the pattern's range
+  double hip_gain = 1;           // step-length correction applied to the hip excursion
+
+  std::array<std::array<double, kDofCount>, 2> dof{};  // [Side][Dof], personified pattern values
+  std::array<double, 2> hip_correction_deg{};          // thigh direction change from the foot lock
+  std::array<double, 2> knee_correction_deg{};         // knee angle change from the foot lock
+
+  glm::dvec3 root_position{0.0};
+  glm::dquat root_rotation{1, 0, 0, 0};
+  std::array<glm::dquat, kJointCount> local_rotation{};  // relative to the parent, rest pose = identity
+  std::array<glm::dquat, kJointCount> world_rotation{};
+  std::array<glm::dvec3, kJointCount> joint_position{};  // world, m
+  std::array<glm::dvec3, kSiteCount> site_position{};    // world, m
+  std::array<bool, 2> stance{};                          // [Side]
+  unsigned events = 0;                                   // GaitEvent bits raised in this frame
+  glm::dvec3 com{0.0};                                   // whole-body centre of mass, world, m
+
+  const glm::dvec3& joint(Joint j) const { return joint_position[index(j)]; }
+  const glm::dvec3& site(Site s) const { return site_position[index(s)]; }
+};
+
+struct Footprint {
+  Side side = Side::Right;
+  glm::dvec3 ankle{0.0};         // locked ankle position (horizontal), m
+  glm::dvec3 heel{0.0}, toe{0.0};  // on the ground at heel strike
+  double heel_strike_time = 0;
+  double toe_off_time = -1;      // < 0 while the foot is planted
+};
+
+// The last footprints, oldest first; fixed capacity so that stepping never allocates.
+class FootprintTrail {
+ public:
+  static constexpr std::size_t kCapacity = 64;
+  std::size_t size() const { return count_; }
+  const Footprint& operator[](std::size_t i) const { return ring_[(head_ + kCapacity - count_ + i) % kCapacity]; }
+  std::size_t total() const { return total_; }  // prints made since start
+  void push(const Footprint& f);
+  Footprint* last(Side s);
+
+ private:
+  std::array<Footprint, kCapacity> ring_{};
+  std::size_t head_ = 0, count_ = 0, total_ = 0;
+};
+
+// The control loop's answer for one requested speed.
+struct GaitSolution {
+  double rv = 0, rv_theory = 0;
+  double frequency = 0;        // f' (cycles/s)
+  double stride_length = 0;    // L' = V / f' (m)
+  double stance_fraction = 0;  // RDs'
+  double excursion_ratio = 1;  // E' / E at RV_t
+  double hip_gain = 1;         // step-length correction of the hip excursion (see Walker)
+  bool saturated = false;
+};
+
+struct WalkerOptions {
+  std::uint32_t seed = 1;      // for the stride-time variability (arrhythmia)
+  double start_x = 0, start_z = 0;
+};
+
+class Walker {
+ public:
+  Walker(const Body& body, const Pattern& pattern, const Profile& profile, WalkerOptions options = {});
+
+  // Advances the clock by dt (s) at the requested speed (m/s; 0 stands still).
+  void step(double dt, double speed);
+  const Pose& pose() const { return pose_; }
+  const FootprintTrail& footprints() const { return prints_; }
+  const Body& body() const { return body_; }
+  const Pattern& pattern() const { return pattern_; }
+  const Profile& profile() const { return profile_; }
+  // Replaces the profile; takes effect at the next step (the gait is re-solved).
+  void set_profile(const Profile& p);
+
+  // The velocity control loop for a speed, without stepping.
+  GaitSolution solve(double speed) const;
+
+ private:
+  // The stance foot: it lands on its heel (or forefoot), rolls flat, then pivots on the ball of the foot.
+  // The planted point never moves; the foot keeps the yaw it landed with.
+  struct FootLock {
+    bool ball = false;               // pivot: ball of the foot (else heel)
+    glm::dvec3 pivot{0.0};           // planted point, on the ground
+    glm::dquat landing{1, 0, 0, 0};  // foot orientation at heel strike
+    double landing_pitch = 0;        // its pitch, deg (toe up +)
+    glm::dquat foot{1, 0, 0, 0};     // this frame's stance foot orientation
+    glm::dvec3 ankle{0.0};           // this frame's stance ankle position
+    // Joint corrections at toe off, faded out early in swing (local hip and ankle rotations, knee deg).
+    glm::dquat lift_hip{1, 0, 0, 0}, lift_ankle{1, 0, 0, 0};
+    double lift_knee = 0;
+  };
+
+  void update_gait(double speed);
+  void evaluate_dofs();
+  void pattern_kinematics();
+  void forward_kinematics(const std::array<bool, 2>& struck, const std::array<bool, 2>& lifted);
+  void plant_feet();
+  void stance_foot(int side);
+  void reach(int side);
+  void swing_leg(int side, double tau);
+  void land(int side);
+  void solve_leg(int side, const glm::dvec3& ankle, const glm::dquat& foot, double softness);
+  void leg_chain(int side);
+  double landing_height() const;
+  double root_height() const;
+  void compute_sites();
+  void compute_com();
+  double stance_travel(double gain, double mean) const;
+  double excursion(const CompiledTrajectory& hip, const CompiledTrajectory& knee, const Personification* p,
+                   double rds) const;
+
+  Body body_;
+  Pattern pattern_;
+  Profile profile_;
+  WalkerOptions options_;
+
+  // Compiled gait for the current speed.
+  bool gait_valid_ = false;
+  double gait_speed_ = -1;
+  GaitSolution gait_;
+  Personification pers_;
+  std::array<CompiledTrajectory, kDofCount> traj_{};
+  double hip_mean_ = 0;  // mean personified hip flexion over the cycle, deg
+
+  bool started_ = false;
+  double x_advance_ = 0;
+  double stride_factor_ = 1;
+  std::mt19937 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+
+  std::array<FootLock, 2> lock_{};
+  double root_base_ = 0;                       // root height at heel strike, m
+  double vertical_at_strike_ = 0;              // personified vertical translation at heel strike, m
+  std::array<glm::dquat, 2> pattern_foot_{};   // foot orientation the pattern gives, this frame
+  std::array<glm::dquat, 2> pattern_hip_{};    // local hip rotation the pattern gives, this frame
+  std::array<glm::dquat, 2> pattern_ankle_rot_{};
+
+  Pose pose_;
+  FootprintTrail prints_;
+};
+
+}  // namespace agewalk

@@ -1,0 +1,28 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+# One test executable per layer; each test case runs as its own ctest test.
+function(agewalk_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main agewalk_warnings)
+  target_compile_definitions(${name} PRIVATE
+    AGEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    AGEWALK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    AGEWALK_CLI="$<TARGET_FILE:agewalk-cli>")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
+endfunction()
+
+agewalk_test(engine_tests
+  SOURCES engine/test_body.cpp engine/test_laws.cpp engine/test_pattern.cpp engine/test_profile.cpp
+          engine/test_walker.cpp
+  LIBS agewalk_engine)
+
+agewalk_test(analysis_tests
+  SOURCES analysis/test_spatiotemporal.cpp
+  LIBS agewalk_analysis)
+
+agewalk_test(cli_tests
+  SOURCES cli/test_cli.cpp
+  LIBS agewalk_engine)
+add_dependencies(cli_tests agewalk-cli)

@@ -1,0 +1,22 @@
+#include "analysis/spatiotemporal.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace agewalk;
+
+TEST(SpatioTemporal, MeasuresTheClassicLawsFromFootprintsAndEvents) {
+  const double h = 1.75, v = 1.2, ht = 0.530 * h, rv = v / ht;
+  Walker w(Body::from_height(h), Pattern::builtin("classic"), Profile::identity());
+  const SpatioTemporal m = measure_spatiotemporal(w, v, 10);
+  EXPECT_EQ(m.strides, 10);
+  EXPECT_NEAR(m.speed_mps, v, 0.01 * v);
+  EXPECT_NEAR(m.cadence_spm, 120 * 0.743 * std::sqrt(rv), 0.5);
+  EXPECT_NEAR(m.stride_length_m, 1.346 * std::sqrt(rv) * ht, 0.01);
+  EXPECT_NEAR(m.step_length_m, m.stride_length_m / 2, 1e-12);
+  const double dc = 1.346 / std::sqrt(rv);
+  EXPECT_NEAR(m.stance_pct, 100 * (0.752 * dc - 0.143) / dc, 1.0);
+  EXPECT_NEAR(m.double_support_pct, 2 * (m.stance_pct - 50), 1e-9);
+  EXPECT_LT(m.foot_slip_m, 0.01);
+}

@@ -1,0 +1,86 @@
+// End-to-end: the agewalk-cli binary as a user runs it.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(AGEWALK_CLI) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string kSrc = AGEWALK_SOURCE_DIR;
+
+}  // namespace
+
+TEST(Cli, MetricsJsonReportsBothSubjects) {
+  const CliRun r = run("metrics --format json --subject label=a,height=1.75,speed=1.2 --subject label=b,height=1.75,speed=1.2,gait=" +
+                    kSrc + "/sample_sessions/reduced-hip.gait.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["subjects"].size(), 2u);
+  const auto& a = j["subjects"][0];
+  const auto& b = j["subjects"][1];
+  EXPECT_NEAR(a["speed_mps"].get<double>(), 1.2, 0.012);
+  EXPECT_NEAR(b["speed_mps"].get<double>(), 1.2, 0.012);
+  EXPECT_GT(b["cadence_spm"].get<double>(), a["cadence_spm"].get<double>());
+  EXPECT_LT(b["stride_length_m"].get<double>(), a["stride_length_m"].get<double>());
+}
+
+TEST(Cli, TableNamesEveryColumn) {
+  const CliRun r = run("metrics --subject label=solo,speed=1.0");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* w : {"cadence", "stride", "stance", "solo", "steps/min"}) EXPECT_NE(r.out.find(w), std::string::npos) << w;
+}
+
+TEST(Cli, BadSubjectKeyIsRefusedWithExitCode2) {
+  const CliRun r = run("metrics --subject label=a,heigth=1.7");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("heigth"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("allowed"), std::string::npos) << r.out;
+}
+
+TEST(Cli, OutOfRangeSpeedNamesTheRange) {
+  const CliRun r = run("metrics --subject speed=9");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("speed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[0.05, 3]"), std::string::npos) << r.out;
+}
+
+TEST(Cli, CheckValidatesGaitFiles) {
+  const CliRun good = run("check " + kSrc + "/sample_sessions/reduced-hip.gait.json");
+  EXPECT_EQ(good.code, 0) << good.out;
+  EXPECT_NE(good.out.find("valid gait file"), std::string::npos);
+  const CliRun missing = run("check /nonexistent/file.gait.json");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.out.find("/nonexistent/file.gait.json"), std::string::npos);
+}
+
+TEST(Cli, BadGaitFileStopsTheRunWithTheLoaderMessage) {
+  const std::string path = ::testing::TempDir() + "/bad-cli.gait.json";
+  FILE* f = fopen(path.c_str(), "w");
+  fputs(R"({"format":"agewalk-gait/1","name":"x","keys":[{"rv":1,"dofs":{"hip_flexion":{"scale":-1}}}]})", f);
+  fclose(f);
+  const CliRun r = run("metrics --subject gait=" + path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("keys[0].dofs.hip_flexion.scale"), std::string::npos) << r.out;
+  std::remove(path.c_str());
+}
