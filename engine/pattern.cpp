@@ -1,6 +1,7 @@
 #include "engine/pattern.h"
 
 #include "engine/builtin_data.h"
+#include "engine/fast_math.h"
 #include "engine/error.h"
 #include "engine/json_reader.h"
 
@@ -51,7 +52,7 @@ double CompiledTrajectory::operator()(double t) const {
         const WaveSegment& s = segments[i];
         if (t >= s.from && (t < s.to || i + 1 == segment_count)) {
           const double arg = kTwoPi * (s.k * (t - s.t_ref) + s.p + s.q * rds);
-          const double f = s.cosine ? std::cos(arg) : std::sin(arg);
+          const double f = s.cosine ? cos_fast(arg) : sin_fast(arg);
           return c + amplitude * (s.a + s.b * f);
         }
       }

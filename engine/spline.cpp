@@ -46,6 +46,10 @@ bool PeriodicPchip::build(const double* t, const double* v, std::size_t n) {
       m_[i] = (w1 + w2) / (w1 / d[p] + w2 / d[i]);
     }
   }
+  for (std::size_t i = 0; i < n_; ++i) {
+    const std::size_t j = (i + 1) % n_;
+    c_[i] = {v_[i], m_[i], (3 * d[i] - 2 * m_[i] - m_[j]) / h[i], (m_[i] + m_[j] - 2 * d[i]) / (h[i] * h[i])};
+  }
   return true;
 }
 
@@ -60,16 +64,11 @@ std::size_t PeriodicPchip::segment(double t) const {
 
 double PeriodicPchip::operator()(double t) const {
   t = wrap01(t);
-  std::size_t k = segment(t);
-  std::size_t j = (k + 1) % n_;
-  double t0 = t_[k];
-  double h = (j == 0 ? t_[0] + 1.0 : t_[j]) - t0;
-  double x = t - t0;
+  const std::size_t k = segment(t);
+  double x = t - t_[k];
   if (x < 0) x += 1.0;
-  double s = x / h;
-  double s2 = s * s, s3 = s2 * s;
-  double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-  return h00 * v_[k] + h10 * h * m_[k] + h01 * v_[j] + h11 * h * m_[j];
+  const auto& c = c_[k];
+  return c[0] + x * (c[1] + x * (c[2] + x * c[3]));
 }
 
 double PeriodicPchip::derivative(double t) const {

@@ -25,6 +25,8 @@ class PeriodicPchip {
   std::size_t segment(double t) const;
   std::size_t n_ = 0;
   std::array<double, kMaxKnots> t_{}, v_{}, m_{};
+  // Per segment: v = c0 + x (c1 + x (c2 + x c3)), x = t - t_k.
+  std::array<std::array<double, 4>, kMaxKnots> c_{};
 };
 
 // Wraps t into [0, 1).

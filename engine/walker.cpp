@@ -1,5 +1,7 @@
 #include "engine/walker.h"
 
+#include "engine/fast_math.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -18,10 +20,21 @@ constexpr double kReach = 0.9995;           // stance legs stretch to this fract
 constexpr double kSoftStart = 0.985;        // swing legs start to stretch softly at this fraction
 constexpr double kRootCap = 0.999;          // the root stays low enough for a heel-planted leg to reach
 
-glm::dquat rot(double deg, const glm::dvec3& axis) { return glm::angleAxis(deg * kDeg, axis); }
-glm::dquat rot_x(double deg) { return rot(deg, {1, 0, 0}); }
-glm::dquat rot_y(double deg) { return rot(deg, {0, 1, 0}); }
-glm::dquat rot_z(double deg) { return rot(deg, {0, 0, 1}); }
+glm::dquat rot_x(double deg) {
+  double s, c;
+  sincos_fast(0.5 * deg * kDeg, s, c);
+  return {c, s, 0, 0};
+}
+glm::dquat rot_y(double deg) {
+  double s, c;
+  sincos_fast(0.5 * deg * kDeg, s, c);
+  return {c, 0, s, 0};
+}
+glm::dquat rot_z(double deg) {
+  double s, c;
+  sincos_fast(0.5 * deg * kDeg, s, c);
+  return {c, 0, 0, s};
+}
 
 // Polynomial smooth minimum: equals min(a, b) when they differ by more than k, and is C1 everywhere.
 double smooth_min(double a, double b, double k) {
@@ -236,6 +249,15 @@ void Walker::update_gait(double speed) {
   P.speed_saturated = gait_.saturated;
 }
 
+Walker::LegCorrection Walker::leg_correction(Side side) const {
+  const int s = static_cast<int>(side);
+  LegCorrection c;
+  c.hip_deg = angle_deg(pose_.local_rotation[kHip[s]] * glm::inverse(pattern_hip_[s]));
+  const glm::dquat k = pose_.local_rotation[kKnee[s]];
+  c.knee_deg = 2.0 * std::atan2(-k.z, k.w) / kDeg - pose_.dof[s][index(Dof::KneeFlexion)];
+  return c;
+}
+
 void Walker::evaluate_dofs() {
   Pose& P = pose_;
   for (int s = 0; s < 2; ++s) {
@@ -300,6 +322,7 @@ void Walker::pattern_kinematics() {
   for (int s = 0; s < 2; ++s) {
     pattern_foot_[s] = P.world_rotation[kAnkle[s]];
     pattern_hip_[s] = lr[kHip[s]];
+    pattern_knee_[s] = lr[kKnee[s]];
     pattern_ankle_rot_[s] = lr[kAnkle[s]];
   }
 }
@@ -309,6 +332,8 @@ void Walker::pattern_kinematics() {
 // the pattern lifts the heel, the pivot passes from the heel to the ball of the foot.
 void Walker::stance_foot(int s) {
   FootLock& L = lock_[s];
+  if (L.solved) return;
+  L.solved = true;
   const glm::dvec3& heel = body_.site_offset(static_cast<Site>(kHeel[s]));
   const glm::dvec3& ball = body_.site_offset(static_cast<Site>(kBall[s]));
   const double pattern_pitch = pitch_of(pattern_foot_[s]);
@@ -376,13 +401,12 @@ void Walker::swing_leg(int s, double tau) {
   const glm::dquat identity(1, 0, 0, 0);
   const double fade = 1.0 - smoothstep(0.0, kLiftBlendEnd, tau);
   const double seek = smoothstep(kLandBlendStart, 1.0, tau);
-  const double pattern_knee = P.dof[s][index(Dof::KneeFlexion)];
-  P.local_rotation[kHip[s]] = glm::slerp(identity, L.lift_hip, fade) * pattern_hip_[s];
-  P.local_rotation[kKnee[s]] = rot_z(-(pattern_knee + fade * L.lift_knee));
-  P.local_rotation[kAnkle[s]] = glm::slerp(identity, L.lift_ankle, fade) * pattern_ankle_rot_[s];
-  leg_chain(s);
-  P.hip_correction_deg[s] = angle_deg(P.local_rotation[kHip[s]] * glm::inverse(pattern_hip_[s]));
-  P.knee_correction_deg[s] = fade * L.lift_knee;
+  if (fade > 0) {
+    P.local_rotation[kHip[s]] = nlerp(identity, L.lift_hip, fade) * pattern_hip_[s];
+    P.local_rotation[kKnee[s]] = nlerp(identity, L.lift_knee, fade) * pattern_knee_[s];
+    P.local_rotation[kAnkle[s]] = nlerp(identity, L.lift_ankle, fade) * pattern_ankle_rot_[s];
+    leg_chain(s);
+  }
   const glm::dvec3 ankle = P.joint_position[kAnkle[s]];
   const glm::dquat foot = P.world_rotation[kAnkle[s]];
   const double lowest = std::min((foot * body_.site_offset(static_cast<Site>(kHeel[s]))).y,
@@ -392,14 +416,13 @@ void Walker::swing_leg(int s, double tau) {
   if (w <= 0.0) return;
   const glm::dquat hip0 = P.local_rotation[kHip[s]], knee0 = P.local_rotation[kKnee[s]];
   const glm::dquat ankle0 = P.local_rotation[kAnkle[s]];
-  const double knee_deg0 = pattern_knee + fade * L.lift_knee;
   solve_leg(s, ankle - glm::dvec3(0, lowest, 0), foot, 1.0 - seek);
-  P.local_rotation[kHip[s]] = glm::slerp(hip0, P.local_rotation[kHip[s]], w);
-  P.local_rotation[kKnee[s]] = glm::slerp(knee0, P.local_rotation[kKnee[s]], w);
-  P.local_rotation[kAnkle[s]] = glm::slerp(ankle0, P.local_rotation[kAnkle[s]], w);
-  P.hip_correction_deg[s] = angle_deg(P.local_rotation[kHip[s]] * glm::inverse(pattern_hip_[s]));
-  P.knee_correction_deg[s] = (1 - w) * (knee_deg0 - pattern_knee) + w * P.knee_correction_deg[s];
-  leg_chain(s);
+  if (w < 1.0) {
+    P.local_rotation[kHip[s]] = nlerp(hip0, P.local_rotation[kHip[s]], w);
+    P.local_rotation[kKnee[s]] = nlerp(knee0, P.local_rotation[kKnee[s]], w);
+    P.local_rotation[kAnkle[s]] = nlerp(ankle0, P.local_rotation[kAnkle[s]], w);
+    leg_chain(s);
+  }
 }
 
 // Heel strike: the foot is planted where its swing brought it, on the point that touches first.
@@ -412,6 +435,7 @@ void Walker::land(int s) {
   L.ball = L.landing_pitch < 0;
   L.pivot = ankle + L.landing * body_.site_offset(static_cast<Site>(L.ball ? kBall[s] : kHeel[s]));
   L.pivot.y = 0;
+  L.solved = false;
 }
 
 // Two-bone hip/knee correction aiming the ankle at `ankle`, then the ankle turned so that the foot has
@@ -429,19 +453,17 @@ void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, d
   if (softness > 0 && dist > start) dist -= softness * (dist - (start + band * (1.0 - std::exp(-(dist - start) / band))));
   dist = std::clamp(dist, std::fabs(l1 - l2) + 1e-6, full);
   const double cos_inner = std::clamp((l1 * l1 + l2 * l2 - dist * dist) / (2 * l1 * l2), -1.0, 1.0);
-  const double knee_deg = (kPi - std::acos(cos_inner)) / kDeg;
+  // Knee flexion = pi - inner angle; its half-angle rotation follows from cos(inner) without trig.
+  const glm::dquat knee(std::sqrt(0.5 * (1.0 - cos_inner)), 0, 0, -std::sqrt(0.5 * (1.0 + cos_inner)));
 
   const glm::dquat thigh = P.world_rotation[kHip[s]];
-  const glm::dquat shank = thigh * rot_z(-knee_deg);
+  const glm::dquat shank = thigh * knee;
   const glm::dvec3 a1 = hip + thigh * glm::dvec3(0, -l1, 0) + shank * glm::dvec3(0, -l2, 0);
   const glm::dquat q = rotation_between(glm::normalize(a1 - hip), glm::normalize(d));
   const glm::dquat pelvis = P.world_rotation[index(Joint::Sacroiliac)];
   const glm::dquat new_thigh = q * thigh, new_shank = q * shank;
-  const glm::dquat hip_local = glm::inverse(pelvis) * new_thigh;
-  P.hip_correction_deg[s] = angle_deg(hip_local * glm::inverse(pattern_hip_[s]));
-  P.knee_correction_deg[s] = knee_deg - P.dof[s][index(Dof::KneeFlexion)];
-  P.local_rotation[kHip[s]] = hip_local;
-  P.local_rotation[kKnee[s]] = rot_z(-knee_deg);
+  P.local_rotation[kHip[s]] = glm::inverse(pelvis) * new_thigh;
+  P.local_rotation[kKnee[s]] = knee;
   P.local_rotation[kAnkle[s]] = glm::inverse(new_shank) * foot;
   leg_chain(s);
 }
@@ -494,6 +516,7 @@ void Walker::plant_feet() {
 void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::array<bool, 2>& lifted) {
   Pose& P = pose_;
   pattern_kinematics();
+  lock_[0].solved = lock_[1].solved = false;
   // The pattern's height, but never higher than the stance legs can reach with the foot pose the pattern
   // gives them, nor than the landing leg can reach the ground from; a smooth minimum keeps it C1.
   double y = root_height();
@@ -533,8 +556,8 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
     }
     if (lifted[s]) {
       L.lift_hip = P.local_rotation[kHip[s]] * glm::inverse(pattern_hip_[s]);
+      L.lift_knee = P.local_rotation[kKnee[s]] * glm::inverse(pattern_knee_[s]);
       L.lift_ankle = P.local_rotation[kAnkle[s]] * glm::inverse(pattern_ankle_rot_[s]);
-      L.lift_knee = P.knee_correction_deg[s];
     }
     if (!P.stance[s]) {
       const double phase = s == 0 ? P.phase : wrap01(P.phase + 0.5);

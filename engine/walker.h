@@ -50,8 +50,6 @@ struct Pose {
   double hip_gain = 1;           // step-length correction applied to the hip excursion
 
   std::array<std::array<double, kDofCount>, 2> dof{};  // [Side][Dof], personified pattern values
-  std::array<double, 2> hip_correction_deg{};          // thigh direction change from the foot lock
-  std::array<double, 2> knee_correction_deg{};         // knee angle change from the foot lock
 
   glm::dvec3 root_position{0.0};
   glm::dquat root_rotation{1, 0, 0, 0};
@@ -123,6 +121,11 @@ class Walker {
   // The velocity control loop for a speed, without stepping.
   GaitSolution solve(double speed) const;
 
+  // How far the foot lock moved a leg away from the pattern this frame (diagnostics, computed on demand):
+  // the rotation of the thigh and the change of knee flexion, degrees.
+  struct LegCorrection { double hip_deg = 0, knee_deg = 0; };
+  LegCorrection leg_correction(Side side) const;
+
  private:
   // The stance foot: it lands on its heel (or forefoot), rolls flat, then pivots on the ball of the foot.
   // The planted point never moves; the foot keeps the yaw it landed with.
@@ -134,8 +137,8 @@ class Walker {
     glm::dquat foot{1, 0, 0, 0};     // this frame's stance foot orientation
     glm::dvec3 ankle{0.0};           // this frame's stance ankle position
     // Joint corrections at toe off, faded out early in swing (local hip and ankle rotations, knee deg).
-    glm::dquat lift_hip{1, 0, 0, 0}, lift_ankle{1, 0, 0, 0};
-    double lift_knee = 0;
+    glm::dquat lift_hip{1, 0, 0, 0}, lift_knee{1, 0, 0, 0}, lift_ankle{1, 0, 0, 0};
+    bool solved = false;             // stance_foot ran this frame
   };
 
   void update_gait(double speed);
@@ -181,6 +184,7 @@ class Walker {
   double vertical_at_strike_ = 0;              // personified vertical translation at heel strike, m
   std::array<glm::dquat, 2> pattern_foot_{};   // foot orientation the pattern gives, this frame
   std::array<glm::dquat, 2> pattern_hip_{};    // local hip rotation the pattern gives, this frame
+  std::array<glm::dquat, 2> pattern_knee_{};
   std::array<glm::dquat, 2> pattern_ankle_rot_{};
 
   Pose pose_;
