@@ -156,7 +156,7 @@ TEST(Walker, StanceFootDoesNotSlide) {
       EXPECT_LT(m.max_slip, 0.01) << "speed " << v << " hip scale " << s;
       worst = std::max(worst, m.max_slip);
     }
-  std::printf("largest horizontal ankle travel during a stance: %.3g m\n", worst);
+  std::printf("largest horizontal travel of a planted heel or ball: %.3g m\n", worst);
   RecordProperty("max_foot_slip_m", std::to_string(worst));
 }
 
