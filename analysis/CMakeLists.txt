@@ -1,4 +1,6 @@
 # analysis: trials, gait events, metrics, normalisation, exports. Depends on engine only; never renders.
 add_library(agewalk_analysis STATIC
+  normative_fit.cpp
+  reference_data.cpp
   spatiotemporal.cpp)
 target_link_libraries(agewalk_analysis PUBLIC agewalk_engine PRIVATE agewalk_warnings)

@@ -13,8 +13,8 @@ SpatioTemporal measure_spatiotemporal(Walker& w, double speed, int strides, doub
   struct Strike { double t; glm::dvec3 heel; };
   std::vector<Strike> right_hs;
   std::array<std::vector<double>, 2> hs_times, to_times;
-  // Slip: while the heel (or the ball of the foot) is on the ground it must not move.
-  const Site points[2][2] = {{Site::RHeel, Site::RBall}, {Site::LHeel, Site::LBall}};
+  // Slip: while the heel (or the toe tip) is on the ground it must not move.
+  const Site points[2][2] = {{Site::RHeel, Site::RToe}, {Site::LHeel, Site::LToe}};
   std::array<std::array<bool, 2>, 2> down{};
   std::array<std::array<glm::dvec3, 2>, 2> down_at{};
   double slip = 0;

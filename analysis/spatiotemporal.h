@@ -15,7 +15,7 @@ struct SpatioTemporal {
   double stride_time_s = 0;
   double stance_pct = 0;          // of the cycle, mean of both sides
   double double_support_pct = 0;  // both double-support periods together
-  double foot_slip_m = 0;         // largest horizontal travel of a planted heel or ball of the foot
+  double foot_slip_m = 0;         // largest horizontal travel of a planted heel or toe tip
 };
 
 // Walks the walker for warmup + strides right-foot strides at a constant speed, sampling at rate_hz,

@@ -1,5 +1,7 @@
 // agewalk-cli: the headless front end. Subcommands: metrics, check.
+#include "analysis/normative_fit.h"
 #include "analysis/spatiotemporal.h"
+#include "engine/atomic_file.h"
 #include "engine/error.h"
 #include "engine/json_reader.h"
 #include "engine/pattern.h"
@@ -147,6 +149,17 @@ int run_check(const std::string& file) {
   return 0;
 }
 
+int run_fit_normative(const std::string& winter, const std::string& fukuchi, const std::string& output) {
+  const NormativeFitReport r = fit_normative_pattern(winter, fukuchi);
+  std::printf("Winter's stride: RV %.3f, stance %.1f %%\n", r.winter_rv, 100 * r.winter_stance);
+  std::printf("stride law refitted to %d young-adult trials: RLc = %.4f RV^%.4f (RMS %.1f %%)\n", r.stride_law.n,
+              r.stride_law.coef, r.stride_law.exponent, 100 * r.stride_law.rms_relative);
+  std::printf("support law: Ds = 0.752 Dc %+.4f (through Winter's stance)\n", r.support_intercept);
+  write_file_atomic(output, r.pattern_json);
+  std::printf("wrote %s\n", output.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -154,7 +167,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   std::vector<std::string> subjects;
-  std::string pattern = "classic";
+  std::string pattern = "normative";
   int strides = 10;
   std::string format = "table";
   CLI::App* metrics = app.add_subcommand("metrics", "Walk subjects and print their spatio-temporal measures");
@@ -172,6 +185,15 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "Validate a gait file or pattern file and say what is wrong");
   check->add_option("FILE", check_file, "The file to validate")->required();
 
+  std::string winter = "../shared/data/winter-anthropometry-and-table-a1/WinterTableA1.txt";
+  std::string fukuchi = "../shared/data/fukuchi2018-young-older-speeds/h2a_allspeeds_43subs.csv";
+  std::string fit_output = "data/patterns/normative.pattern.json";
+  CLI::App* fit = app.add_subcommand("fit-normative",
+                                     "Recompute the normative pattern from Winter's stride and the Fukuchi table");
+  fit->add_option("--winter", winter, "Winter's Table A.1 marker file")->capture_default_str();
+  fit->add_option("--fukuchi", fukuchi, "Fukuchi et al. 2018 all-speeds table")->capture_default_str();
+  fit->add_option("--output", fit_output, "Pattern file to write")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -181,6 +203,7 @@ int main(int argc, char** argv) {
   try {
     if (*metrics) return run_metrics(subjects, pattern, strides, format);
     if (*check) return run_check(check_file);
+    if (*fit) return run_fit_normative(winter, fukuchi, fit_output);
   } catch (const LoadError& e) {
     std::fprintf(stderr, "agewalk-cli: %s\n", e.what());
     return kBadInput;

@@ -1,7 +1,8 @@
 # engine: the walking model. C++17, GLM and nlohmann-json only: no VTK, Qt or OpenCV.
 file(GLOB AGEWALK_BUILTIN_DATA CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/data/patterns/*.json
-  ${PROJECT_SOURCE_DIR}/data/profiles/*.json)
+  ${PROJECT_SOURCE_DIR}/data/profiles/*.json
+  ${PROJECT_SOURCE_DIR}/data/speed_laws/*.json)
 agewalk_embed(${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp NAMESPACE agewalk::builtin FILES ${AGEWALK_BUILTIN_DATA})
 
 add_library(agewalk_engine STATIC
@@ -10,6 +11,7 @@ add_library(agewalk_engine STATIC
   json_reader.cpp
   pattern.cpp
   profile.cpp
+  speed_law.cpp
   spline.cpp
   walker.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp)

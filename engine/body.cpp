@@ -48,7 +48,7 @@ Body Body::from_height(double H, double leg_length) {
     // The ankle sits a quarter of the foot length in front of the heel.
     b.site_parent_[index(heel)] = ankle;
     b.site_offset_[index(heel)] = {-0.25 * d.foot_length, -d.ankle_height, 0};
-    // The ball of the foot (metatarsal heads), on the sole under the midtarsal joint: the forefoot pivot.
+    // The ball of the foot (metatarsal heads), on the sole under the midtarsal joint.
     b.site_parent_[index(ball)] = ankle;
     b.site_offset_[index(ball)] = {0.5 * d.foot_length, -d.ankle_height, 0};
     b.site_parent_[index(toe)] = mid;

@@ -9,7 +9,7 @@ namespace agewalk {
 
 class PeriodicPchip {
  public:
-  static constexpr std::size_t kMaxKnots = 12;
+  static constexpr std::size_t kMaxKnots = 16;
 
   // Control points (t, v) with any t (wrapped into [0, 1)); at least 2 distinct t.
   // Returns false (and leaves the spline unusable) if fewer than 2 distinct knots remain.

@@ -68,7 +68,6 @@ constexpr int kAnkle[2] = {static_cast<int>(Joint::RAnkle), static_cast<int>(Joi
 constexpr int kMid[2] = {static_cast<int>(Joint::RMidtarsal), static_cast<int>(Joint::LMidtarsal)};
 constexpr int kHeel[2] = {static_cast<int>(Site::RHeel), static_cast<int>(Site::LHeel)};
 constexpr int kToe[2] = {static_cast<int>(Site::RToe), static_cast<int>(Site::LToe)};
-constexpr int kBall[2] = {static_cast<int>(Site::RBall), static_cast<int>(Site::LBall)};
 
 }  // namespace
 
@@ -113,7 +112,7 @@ double Walker::excursion(const CompiledTrajectory& hip, const CompiledTrajectory
 }
 
 // Forward travel of the body over one stance in the sagittal plane, with the stance foot rolling on its
-// heel until the pattern lifts the heel, then on the ball of the foot (as the walker's foot lock does).
+// heel until the pattern lifts the heel, then on the tip of the toes (as the walker's foot lock does).
 double Walker::stance_travel(double gain, double mean) const {
   const BodyDimensions& d = body_.dims();
   const double rds = gait_.stance_fraction;
@@ -131,7 +130,7 @@ double Walker::stance_travel(double gain, double mean) const {
     const Angles a = at(t);
     const double leg = -(d.thigh * std::sin(a.hip * kDeg) + d.shank * std::sin((a.hip - a.knee) * kDeg));
     const double p = (ball ? std::min(a.hip - a.knee + a.ankle, 0.0) : std::max(a.hip - a.knee + a.ankle, 0.0)) * kDeg;
-    const double ox = ball ? 0.5 * d.foot_length : -0.25 * d.foot_length, oy = -d.ankle_height;
+    const double ox = ball ? 0.75 * d.foot_length : -0.25 * d.foot_length, oy = -d.ankle_height;
     return leg - (std::cos(p) * ox - std::sin(p) * oy);
   };
   if (pitch(0.0) < 0) return hip_x(rds, true) - hip_x(0.0, true);
@@ -228,7 +227,7 @@ void Walker::update_gait(double speed) {
   double g0 = 1.0, g1 = 1.1;
   double r0 = stance_travel(g0, hip_mean_) - want, r1 = stance_travel(g1, hip_mean_) - want;
   for (int it = 0; it < 8 && std::fabs(r1) > 1e-7 && r1 != r0; ++it) {
-    const double g2 = std::clamp(g1 - r1 * (g1 - g0) / (r1 - r0), 0.3, 3.0);
+    const double g2 = std::clamp(g1 - r1 * (g1 - g0) / (r1 - r0), 0.1, 3.0);
     g0 = g1;
     r0 = r1;
     g1 = g2;
@@ -329,13 +328,13 @@ void Walker::pattern_kinematics() {
 
 // Stance: where the ankle must be this frame for the planted point to stay put. The foot pitch follows
 // the pattern, but the heel never goes below the ground nor the toes while the heel is planted; when
-// the pattern lifts the heel, the pivot passes from the heel to the ball of the foot.
+// the pattern lifts the heel, the pivot passes from the heel to the toe tip.
 void Walker::stance_foot(int s) {
   FootLock& L = lock_[s];
   if (L.solved) return;
   L.solved = true;
   const glm::dvec3& heel = body_.site_offset(static_cast<Site>(kHeel[s]));
-  const glm::dvec3& ball = body_.site_offset(static_cast<Site>(kBall[s]));
+  const glm::dvec3 ball = forefoot();
   const double pattern_pitch = pitch_of(pattern_foot_[s]);
   if (!L.ball && pattern_pitch < 0) {
     const glm::dquat flat = L.landing * rot_z(-L.landing_pitch);
@@ -348,7 +347,7 @@ void Walker::stance_foot(int s) {
   L.ankle = L.pivot - L.foot * (L.ball ? ball : heel);
 }
 
-// Out of reach, the heel rises further: the foot rolls on its ball until the leg reaches the ankle.
+// Out of reach, the heel rises further: the foot rolls on its toes until the leg reaches the ankle.
 void Walker::reach(int s) {
   FootLock& L = lock_[s];
   const glm::dvec3 hip = pose_.joint_position[kHip[s]];
@@ -356,7 +355,7 @@ void Walker::reach(int s) {
   auto too_far = [&](const glm::dvec3& a) { return glm::dot(a - hip, a - hip) > lmax * lmax; };
   if (!too_far(L.ankle)) return;
   const glm::dvec3& heel = body_.site_offset(static_cast<Site>(kHeel[s]));
-  const glm::dvec3& ball = body_.site_offset(static_cast<Site>(kBall[s]));
+  const glm::dvec3 ball = forefoot();
   if (!L.ball) {
     const glm::dvec3 b = L.pivot - L.foot * heel + L.foot * ball;
     if (b.y > 1e-3) {  // toes still up: nothing to roll on, the leg is stretched as far as it goes
@@ -410,13 +409,16 @@ void Walker::swing_leg(int s, double tau) {
   const glm::dvec3 ankle = P.joint_position[kAnkle[s]];
   const glm::dquat foot = P.world_rotation[kAnkle[s]];
   const double lowest = std::min((foot * body_.site_offset(static_cast<Site>(kHeel[s]))).y,
-                                 (foot * body_.site_offset(static_cast<Site>(kBall[s]))).y) + ankle.y;
-  // Late in swing, bring the lowest point to the ground; at any time, lift it out of the ground.
-  const double w = lowest < 0 ? 1.0 : seek;
+                                 (foot * forefoot()).y) + ankle.y;
+  // Late in swing, bring the lowest point to the ground; at any time, keep it out of the ground (the
+  // correction starts 2 mm above it, so that it comes in smoothly).
+  const double clear = smoothstep(0.002, 0.0, lowest);
+  const double w = std::max(seek, clear);
   if (w <= 0.0) return;
+  const double lift = -seek * lowest + (1.0 - seek) * std::max(0.0, -lowest);
   const glm::dquat hip0 = P.local_rotation[kHip[s]], knee0 = P.local_rotation[kKnee[s]];
   const glm::dquat ankle0 = P.local_rotation[kAnkle[s]];
-  solve_leg(s, ankle - glm::dvec3(0, lowest, 0), foot, 1.0 - seek);
+  solve_leg(s, ankle + glm::dvec3(0, lift, 0), foot, 1.0 - seek);
   if (w < 1.0) {
     P.local_rotation[kHip[s]] = nlerp(hip0, P.local_rotation[kHip[s]], w);
     P.local_rotation[kKnee[s]] = nlerp(knee0, P.local_rotation[kKnee[s]], w);
@@ -433,7 +435,7 @@ void Walker::land(int s) {
   L.landing = pose_.world_rotation[kAnkle[s]];
   L.landing_pitch = pitch_of(L.landing);
   L.ball = L.landing_pitch < 0;
-  L.pivot = ankle + L.landing * body_.site_offset(static_cast<Site>(L.ball ? kBall[s] : kHeel[s]));
+  L.pivot = ankle + L.landing * (L.ball ? forefoot() : body_.site_offset(static_cast<Site>(kHeel[s])));
   L.pivot.y = 0;
   L.solved = false;
 }
@@ -478,7 +480,7 @@ double Walker::landing_height() const {
   const double p = (h - k + a) * kDeg;
   const double leg = d.thigh * std::cos(h * kDeg) + d.shank * std::cos((h - k) * kDeg);
   const double heel = -0.25 * d.foot_length * std::sin(p) - d.ankle_height * std::cos(p);
-  const double ball = 0.5 * d.foot_length * std::sin(p) - d.ankle_height * std::cos(p);
+  const double ball = 0.75 * d.foot_length * std::sin(p) - d.ankle_height * std::cos(p);
   return leg - std::min(heel, ball);
 }
 
@@ -507,7 +509,7 @@ void Walker::plant_feet() {
     L.landing = pattern_foot_[s];
     L.landing_pitch = pitch_of(L.landing);
     L.ball = L.landing_pitch < 0;
-    L.pivot = P.joint_position[kAnkle[s]] + L.landing * body_.site_offset(static_cast<Site>(L.ball ? kBall[s] : kHeel[s]));
+    L.pivot = P.joint_position[kAnkle[s]] + L.landing * (L.ball ? forefoot() : body_.site_offset(static_cast<Site>(kHeel[s])));
     L.pivot.y = 0;
     (void)y;
   }
@@ -536,7 +538,7 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       const glm::dquat& f = pattern_foot_[s];
       a = P.joint_position[kAnkle[s]];
       a.y = -std::min((f * body_.site_offset(static_cast<Site>(kHeel[s]))).y,
-                      (f * body_.site_offset(static_cast<Site>(kBall[s]))).y);
+                      (f * forefoot()).y);
     }
     const glm::dvec3 hip = P.joint_position[kHip[s]];
     const double dxz2 = (a.x - hip.x) * (a.x - hip.x) + (a.z - hip.z) * (a.z - hip.z);

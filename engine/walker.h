@@ -127,10 +127,10 @@ class Walker {
   LegCorrection leg_correction(Side side) const;
 
  private:
-  // The stance foot: it lands on its heel (or forefoot), rolls flat, then pivots on the ball of the foot.
+  // The stance foot: it lands on its heel (or forefoot), rolls flat, then pivots on the tip of its toes.
   // The planted point never moves; the foot keeps the yaw it landed with.
   struct FootLock {
-    bool ball = false;               // pivot: ball of the foot (else heel)
+    bool ball = false;               // pivot: the forefoot (toe tip), else the heel
     glm::dvec3 pivot{0.0};           // planted point, on the ground
     glm::dquat landing{1, 0, 0, 0};  // foot orientation at heel strike
     double landing_pitch = 0;        // its pitch, deg (toe up +)
@@ -153,6 +153,10 @@ class Walker {
   void solve_leg(int side, const glm::dvec3& ankle, const glm::dquat& foot, double softness);
   void leg_chain(int side);
   double landing_height() const;
+  // The forefoot contact (toe tip) in the ankle frame: the midtarsal joint is kept straight.
+  glm::dvec3 forefoot() const {
+    return body_.offset(Joint::RMidtarsal) + body_.site_offset(Site::RToe);
+  }
   double root_height() const;
   void compute_sites();
   void compute_com();

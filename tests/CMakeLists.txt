@@ -15,11 +15,11 @@ endfunction()
 
 agewalk_test(engine_tests
   SOURCES engine/test_body.cpp engine/test_laws.cpp engine/test_pattern.cpp engine/test_profile.cpp
-          engine/test_walker.cpp
+          engine/test_speed_law.cpp engine/test_walker.cpp
   LIBS agewalk_engine)
 
 agewalk_test(analysis_tests
-  SOURCES analysis/test_spatiotemporal.cpp
+  SOURCES analysis/test_reference.cpp analysis/test_spatiotemporal.cpp
   LIBS agewalk_analysis)
 
 agewalk_test(cli_tests

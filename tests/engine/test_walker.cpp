@@ -42,15 +42,15 @@ Profile hip_scaled(double s) {
   return p;
 }
 
-// Slip of the planted part of a foot: while the heel is on the ground it must not move, nor the ball of
-// the foot while that is on the ground. Tracks, per side, where each went down.
+// Slip of the planted part of a foot: while the heel is on the ground it must not move, nor the tip of
+// the toes while that is on the ground. Tracks, per side, where each went down.
 struct SlipMeter {
   static constexpr double kDown = 0.002;  // a point within 2 mm of the ground is on it
   std::array<std::array<bool, 2>, 2> down{};
   std::array<std::array<glm::dvec3, 2>, 2> at{};
   double max_slip = 0;
   void update(const Pose& p) {
-    const Site pts[2][2] = {{Site::RHeel, Site::RBall}, {Site::LHeel, Site::LBall}};
+    const Site pts[2][2] = {{Site::RHeel, Site::RToe}, {Site::LHeel, Site::LToe}};
     for (int s = 0; s < 2; ++s)
       for (int k = 0; k < 2; ++k) {
         const glm::dvec3 x = p.site(pts[s][k]);
@@ -243,7 +243,7 @@ TEST(Walker, FeetStayOnOrAboveTheGround) {
     double lowest = 1;
     for (int i = 0; i < 500; ++i) {
       w.step(0.01, v);
-      for (Site a : {Site::RHeel, Site::RBall, Site::LHeel, Site::LBall}) lowest = std::min(lowest, w.pose().site(a).y);
+      for (Site a : {Site::RHeel, Site::RToe, Site::LHeel, Site::LToe}) lowest = std::min(lowest, w.pose().site(a).y);
     }
     EXPECT_GT(lowest, -1e-6) << v;
   }
