@@ -12,6 +12,8 @@ add_library(agewalk_engine STATIC
   pattern.cpp
   profile.cpp
   speed_law.cpp
+  subject.cpp
+  age_model.cpp
   spline.cpp
   walker.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp)

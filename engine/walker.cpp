@@ -18,7 +18,7 @@ constexpr double kLandBlendStart = 0.75;    // swing fraction where the foot sta
 constexpr double kLiftBlendEnd = 0.40;      // swing fraction where the toe-off correction has faded out
 constexpr double kReach = 0.9995;           // stance legs stretch to this fraction of their length at most
 constexpr double kSoftStart = 0.985;        // swing legs start to stretch softly at this fraction
-constexpr double kRootCap = 0.999;          // the root stays low enough for a heel-planted leg to reach
+constexpr double kLandCapStart = 0.85;      // swing fraction from which the landing leg limits the root
 
 glm::dquat rot_x(double deg) {
   double s, c;
@@ -36,10 +36,10 @@ glm::dquat rot_z(double deg) {
   return {c, 0, 0, s};
 }
 
-// Polynomial smooth minimum: equals min(a, b) when they differ by more than k, and is C1 everywhere.
-double smooth_min(double a, double b, double k) {
-  const double h = std::max(k - std::fabs(a - b), 0.0) / k;
-  return std::min(a, b) - h * h * k * 0.25;
+// A soft upper limit: y itself below cap - k, approaching cap from below above that; C1, never above cap.
+double soft_cap(double y, double cap, double k) {
+  const double knee = cap - k;
+  return y <= knee ? y : knee + k * (1.0 - std::exp(-(y - knee) / k));
 }
 
 double angle_deg(const glm::dquat& q) { return 2.0 * std::acos(std::min(1.0, std::fabs(q.w))) / kDeg; }
@@ -88,6 +88,7 @@ Footprint* FootprintTrail::last(Side s) {
 
 Walker::Walker(const Body& body, const Pattern& pattern, const Profile& profile, WalkerOptions options)
     : body_(body), pattern_(pattern), profile_(profile), options_(options), rng_(options.seed) {
+  pose_.root_position = {options.start_x, 0.0, options.start_z};
   for (auto& q : pose_.local_rotation) q = glm::dquat(1, 0, 0, 0);
   for (auto& q : pose_.world_rotation) q = glm::dquat(1, 0, 0, 0);
 }
@@ -111,41 +112,44 @@ double Walker::excursion(const CompiledTrajectory& hip, const CompiledTrajectory
   return x(0.0) - x(rds);
 }
 
-// Forward travel of the body over one stance in the sagittal plane, with the stance foot rolling on its
-// heel until the pattern lifts the heel, then on the tip of the toes (as the walker's foot lock does).
-double Walker::stance_travel(double gain, double mean) const {
+// Forward travel of the root over one step (right heel strike to left heel strike) when it is carried by
+// the right foot, which rolls on its heel until the pattern lifts the heel, then on the tip of its toes
+// (as the walker's foot lock does); sagittal leg kinematics plus the pelvic rotation's shift of the hip.
+double Walker::step_travel(double gain, double mean) const {
   const BodyDimensions& d = body_.dims();
-  const double rds = gait_.stance_fraction;
-  struct Angles { double hip, knee, ankle; };
+  struct Angles { double hip, knee, ankle, yaw; };
   auto at = [&](double t) {
     Angles a;
     a.hip = mean + gain * (pers_.apply(Dof::HipFlexion, traj_[index(Dof::HipFlexion)](t)) - mean);
     a.knee = pers_.apply(Dof::KneeFlexion, traj_[index(Dof::KneeFlexion)](t));
     a.ankle = pers_.apply(Dof::AnkleFlexion, traj_[index(Dof::AnkleFlexion)](t));
+    a.yaw = -pers_.apply(Dof::PelvisRotation, traj_[index(Dof::PelvisRotation)](t));
     return a;
   };
   auto pitch = [&](double t) { const Angles a = at(t); return a.hip - a.knee + a.ankle; };
-  // Hip position relative to the planted point (heel or ball) along the walking direction.
-  auto hip_x = [&](double t, bool ball) {
+  // Root position relative to the planted point (heel or toe tip) along the walking direction.
+  auto root_x = [&](double t, bool toe) {
     const Angles a = at(t);
-    const double leg = -(d.thigh * std::sin(a.hip * kDeg) + d.shank * std::sin((a.hip - a.knee) * kDeg));
-    const double p = (ball ? std::min(a.hip - a.knee + a.ankle, 0.0) : std::max(a.hip - a.knee + a.ankle, 0.0)) * kDeg;
-    const double ox = ball ? 0.75 * d.foot_length : -0.25 * d.foot_length, oy = -d.ankle_height;
-    return leg - (std::cos(p) * ox - std::sin(p) * oy);
+    const double leg = -(d.thigh * std::sin(a.hip * kDeg) + d.shank * std::sin((a.hip - a.knee) * kDeg)) *
+                       std::cos(a.yaw * kDeg);
+    const double p = (toe ? std::min(a.hip - a.knee + a.ankle, 0.0) : std::max(a.hip - a.knee + a.ankle, 0.0)) * kDeg;
+    const double ox = toe ? 0.75 * d.foot_length : -0.25 * d.foot_length, oy = -d.ankle_height;
+    return leg - (std::cos(p) * ox - std::sin(p) * oy) - 0.5 * d.hip_width * std::sin(a.yaw * kDeg);
   };
-  if (pitch(0.0) < 0) return hip_x(rds, true) - hip_x(0.0, true);
+  const double end = 0.5;
+  if (pitch(0.0) < 0) return root_x(end, true) - root_x(0.0, true);
   double lo = 0.0, hi = -1.0;
   for (int i = 1; i <= 16; ++i) {
-    const double t = rds * i / 16.0;
+    const double t = end * i / 16.0;
     if (pitch(t) < 0) { hi = t; break; }
     lo = t;
   }
-  if (hi < 0) return hip_x(rds, false) - hip_x(0.0, false);
+  if (hi < 0) return root_x(end, false) - root_x(0.0, false);
   for (int i = 0; i < 24; ++i) {
     const double mid = 0.5 * (lo + hi);
     (pitch(mid) < 0 ? hi : lo) = mid;
   }
-  return (hip_x(hi, false) - hip_x(0.0, false)) + (hip_x(rds, true) - hip_x(hi, true));
+  return (root_x(hi, false) - root_x(0.0, false)) + (root_x(end, true) - root_x(hi, true));
 }
 
 GaitSolution Walker::solve(double speed) const {
@@ -219,19 +223,20 @@ void Walker::update_gait(double speed) {
     const double rv = dof == Dof::HipFlexion ? gait_.rv_theory : gait_.rv;
     pattern_.compile(dof, rv, gait_.stance_fraction, traj_[d]);
   }
-  // Step-length correction: the hip gain that makes the sagittal stance travel one stance of stride.
+  // Step-length correction: the hip gain with which the stance foot carries the root one step (half
+  // the personified stride) from heel strike to the other foot's heel strike.
   hip_mean_ = 0;
   for (int i = 0; i < 32; ++i) hip_mean_ += pers_.apply(Dof::HipFlexion, traj_[index(Dof::HipFlexion)](i / 32.0));
   hip_mean_ /= 32.0;
-  const double want = gait_.stance_fraction * gait_.stride_length;
+  const double want = 0.5 * gait_.stride_length * stride_trim_;
   double g0 = 1.0, g1 = 1.1;
-  double r0 = stance_travel(g0, hip_mean_) - want, r1 = stance_travel(g1, hip_mean_) - want;
+  double r0 = step_travel(g0, hip_mean_) - want, r1 = step_travel(g1, hip_mean_) - want;
   for (int it = 0; it < 8 && std::fabs(r1) > 1e-7 && r1 != r0; ++it) {
     const double g2 = std::clamp(g1 - r1 * (g1 - g0) / (r1 - r0), 0.1, 3.0);
     g0 = g1;
     r0 = r1;
     g1 = g2;
-    r1 = stance_travel(g1, hip_mean_) - want;
+    r1 = step_travel(g1, hip_mean_) - want;
   }
   gait_.hip_gain = speed > 0 ? g1 : 1.0;
   root_base_ = landing_height();
@@ -287,8 +292,9 @@ void Walker::pattern_kinematics() {
 
   // The 1990 pattern's signs: lateral + is to the left (our -Z); the pelvic torsion and thorax torsion are
   // negative when the right side is forward, and the list is negative when the right side is up.
-  P.root_position = {options_.start_x + x_advance_ + v(R, Dof::BodyForward), 0.0,
-                     options_.start_z - v(R, Dof::BodyLateral)};
+  // Forward position: set by the stance foot afterwards (forward_kinematics); the pattern's forward
+  // oscillation is what that produces, so it is not added again.
+  P.root_position = {P.root_position.x, 0.0, options_.start_z - v(R, Dof::BodyLateral)};
   P.root_rotation = rot_y(-v(R, Dof::PelvisRotation)) * rot_x(v(R, Dof::PelvisObliquity)) *
                     rot_z(-v(R, Dof::PelvisTilt));
   auto& lr = P.local_rotation;
@@ -453,7 +459,7 @@ void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, d
   double dist = glm::length(d);
   const double start = kSoftStart * full, band = kReach * full - start;
   if (softness > 0 && dist > start) dist -= softness * (dist - (start + band * (1.0 - std::exp(-(dist - start) / band))));
-  dist = std::clamp(dist, std::fabs(l1 - l2) + 1e-6, full);
+  dist = std::clamp(dist, std::fabs(l1 - l2) + 1e-6, kReach * full);
   const double cos_inner = std::clamp((l1 * l1 + l2 * l2 - dist * dist) / (2 * l1 * l2), -1.0, 1.0);
   // Knee flexion = pi - inner angle; its half-angle rotation follows from cos(inner) without trig.
   const glm::dquat knee(std::sqrt(0.5 * (1.0 - cos_inner)), 0, 0, -std::sqrt(0.5 * (1.0 + cos_inner)));
@@ -519,11 +525,36 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
   Pose& P = pose_;
   pattern_kinematics();
   lock_[0].solved = lock_[1].solved = false;
+  // The root is carried by the stance foot: placed so that the planted point is where the pattern's pose
+  // puts it relative to the root; across double support it passes smoothly from the trailing foot to the
+  // leading one. Its speed therefore varies within the cycle as in real gait.
+  {
+    std::array<double, 2> x_from{};
+    std::array<bool, 2> carries{};
+    for (int s = 0; s < 2; ++s) {
+      carries[s] = P.stance[s] && !struck[s];
+      if (!carries[s]) continue;
+      stance_foot(s);
+      x_from[s] = lock_[s].ankle.x - (P.joint_position[kAnkle[s]].x - P.root_position.x);
+    }
+    double x = P.root_position.x + P.speed * last_dt_;
+    if (carries[0] && carries[1]) {
+      const double phase_of[2] = {P.phase, wrap01(P.phase + 0.5)};
+      const int lead = phase_of[0] < phase_of[1] ? 0 : 1;
+      const double w = smoothstep(0.0, 1.0, phase_of[lead] / std::max(P.stance_fraction - 0.5, 1e-6));
+      x = (1.0 - w) * x_from[1 - lead] + w * x_from[lead];
+    } else if (carries[0] || carries[1]) {
+      x = x_from[carries[0] ? 0 : 1];
+    }
+    const double dx = x - P.root_position.x;
+    P.root_position.x = x;
+    for (auto& p : P.joint_position) p.x += dx;
+  }
   // The pattern's height, but never higher than the stance legs can reach with the foot pose the pattern
-  // gives them, nor than the landing leg can reach the ground from; a smooth minimum keeps it C1.
+  // gives them, nor, at the very end of swing, than the landing leg can reach the ground from. A soft
+  // cap keeps the height C1.
   double y = root_height();
-  const double cap_len = kRootCap * (body_.dims().thigh + body_.dims().shank);
-  const double rds = P.stance_fraction;
+  const double cap_len = kReach * (body_.dims().thigh + body_.dims().shank);
   for (int s = 0; s < 2; ++s) {
     glm::dvec3 a;
     double weight = 1.0;
@@ -531,19 +562,18 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       stance_foot(s);
       a = lock_[s].ankle;
     } else {
-      // Late in swing the leg must reach the ground with its lowest point by heel strike.
       const double phase = s == 0 ? P.phase : wrap01(P.phase + 0.5);
-      weight = struck[s] ? 1.0 : smoothstep(kLandBlendStart, 1.0, (phase - rds) / (1.0 - rds));
+      const double rds = P.stance_fraction;
+      weight = struck[s] ? 1.0 : smoothstep(kLandCapStart, 1.0, (phase - rds) / (1.0 - rds));
       if (weight <= 0) continue;
       const glm::dquat& f = pattern_foot_[s];
       a = P.joint_position[kAnkle[s]];
-      a.y = -std::min((f * body_.site_offset(static_cast<Site>(kHeel[s]))).y,
-                      (f * forefoot()).y);
+      a.y = -std::min((f * body_.site_offset(static_cast<Site>(kHeel[s]))).y, (f * forefoot()).y);
     }
     const glm::dvec3 hip = P.joint_position[kHip[s]];
     const double dxz2 = (a.x - hip.x) * (a.x - hip.x) + (a.z - hip.z) * (a.z - hip.z);
     const double ymax = a.y + std::sqrt(std::max(cap_len * cap_len - dxz2, 0.0)) - hip.y;
-    y += weight * (smooth_min(y, ymax, 0.01) - y);
+    y += weight * (soft_cap(y, ymax, 0.003) - y);
   }
   P.root_position.y = y;
   for (auto& p : P.joint_position) p.y += y;
@@ -562,7 +592,7 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       L.lift_ankle = P.local_rotation[kAnkle[s]] * glm::inverse(pattern_ankle_rot_[s]);
     }
     if (!P.stance[s]) {
-      const double phase = s == 0 ? P.phase : wrap01(P.phase + 0.5);
+      const double phase = s == 0 ? P.phase : wrap01(P.phase + 0.5), rds = P.stance_fraction;
       swing_leg(s, (phase - rds) / (1.0 - rds));
     }
   }
@@ -592,6 +622,11 @@ void Walker::compute_com() {
 void Walker::step(double dt, double speed) {
   Pose& P = pose_;
   P.events = 0;
+  // The stride trim approaches its target smoothly (time constant 0.3 s), so the hip gain never jumps.
+  if (started_ && dt > 0 && std::fabs(stride_trim_target_ - stride_trim_) > 1e-7) {
+    stride_trim_ += (stride_trim_target_ - stride_trim_) * (1.0 - std::exp(-dt / 0.3));
+    gait_valid_ = false;
+  }
   if (!started_ || !gait_valid_ || speed != gait_speed_) update_gait(speed);
   const double rds = gait_.stance_fraction;
   const std::array<bool, 2> none = {false, false};
@@ -620,7 +655,7 @@ void Walker::step(double dt, double speed) {
   const bool wrapped = phase >= 1.0;
   phase = wrap01(phase);
   P.time += dt;
-  x_advance_ += std::max(speed, 0.0) * dt;
+  last_dt_ = dt;
   P.phase = phase;
   if (pers_.stride_time_cv <= 0) {
     stride_factor_ = 1.0;
@@ -636,6 +671,20 @@ void Walker::step(double dt, double speed) {
   P.stance = now;
   evaluate_dofs();
   forward_kinematics(struck, lifted);
+  if (struck[0]) {
+    // What the kinematics leave of the stride error (the sagittal model of the step-length correction
+    // ignores, e.g., where the landing foot's reach puts it) is trimmed from stride to stride.
+    const glm::dvec3 pivot = lock_[0].pivot;
+    if (have_right_pivot_ && gait_.stride_length > 0) {
+      const double realised = std::hypot(pivot.x - last_right_pivot_.x, pivot.z - last_right_pivot_.z);
+      if (realised > 0.2 * gait_.stride_length) {
+        stride_trim_target_ =
+            std::clamp(stride_trim_ * std::clamp(gait_.stride_length / realised, 0.97, 1.03), 0.85, 1.15);
+      }
+    }
+    last_right_pivot_ = pivot;
+    have_right_pivot_ = true;
+  }
   for (int s = 0; s < 2; ++s) {
     const Side side = static_cast<Side>(s);
     if (struck[s]) {

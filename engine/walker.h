@@ -160,7 +160,7 @@ class Walker {
   double root_height() const;
   void compute_sites();
   void compute_com();
-  double stance_travel(double gain, double mean) const;
+  double step_travel(double gain, double mean) const;
   double excursion(const CompiledTrajectory& hip, const CompiledTrajectory& knee, const Personification* p,
                    double rds) const;
 
@@ -178,7 +178,11 @@ class Walker {
   double hip_mean_ = 0;  // mean personified hip flexion over the cycle, deg
 
   bool started_ = false;
-  double x_advance_ = 0;
+  double last_dt_ = 0;
+  double stride_trim_ = 1.0;          // feedback on the step-length correction, see step()
+  double stride_trim_target_ = 1.0;
+  glm::dvec3 last_right_pivot_{0.0};
+  bool have_right_pivot_ = false;
   double stride_factor_ = 1;
   std::mt19937 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

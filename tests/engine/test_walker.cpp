@@ -156,7 +156,7 @@ TEST(Walker, StanceFootDoesNotSlide) {
       EXPECT_LT(m.max_slip, 0.01) << "speed " << v << " hip scale " << s;
       worst = std::max(worst, m.max_slip);
     }
-  std::printf("largest horizontal travel of a planted heel or ball: %.3g m\n", worst);
+  std::printf("largest horizontal travel of a planted heel or toe tip: %.3g m\n", worst);
   RecordProperty("max_foot_slip_m", std::to_string(worst));
 }
 
@@ -168,8 +168,8 @@ struct RampResult {
 };
 
 // Walks a speed ramp 0.5 -> 1.6 m/s over 10 s, sampled at `rate`.
-RampResult ramp(double rate) {
-  Walker w(Body::from_height(kHeight), classic(), Profile::identity());
+RampResult ramp(double rate, const Pattern& pattern) {
+  Walker w(Body::from_height(kHeight), pattern, Profile::identity());
   w.step(0.0, 0.5);
   Pose prev = w.pose();
   RampResult r;
@@ -200,22 +200,26 @@ RampResult ramp(double rate) {
 }  // namespace
 
 TEST(Walker, SpeedRampKeepsPhaseMonotoneAndAnglesContinuous) {
-  const RampResult a = ramp(100.0), b = ramp(400.0);
-  EXPECT_TRUE(a.phase_monotone);
-  EXPECT_TRUE(b.phase_monotone);
-  EXPECT_LT(a.max_phase_step, 0.02);
-  // The fastest joint of the pattern (the knee in swing, about 500 deg/s at 1.6 m/s) moves about 5 deg
-  // per 10 ms; nothing may move faster.
-  EXPECT_LT(a.max_dof_step, 6.0);
-  EXPECT_LT(a.max_joint_step, 8.0);
-  // Continuity: sampled four times as often, the largest change between frames shrinks about four times.
-  // A jump would not shrink at all.
-  EXPECT_LT(b.max_dof_step, 0.35 * a.max_dof_step);
-  EXPECT_LT(b.max_joint_step, 0.4 * a.max_joint_step);
-  EXPECT_LT(a.max_slip, 0.01);
-  std::printf("ramp 0.5->1.6 m/s: largest change per frame at 100 Hz %.2f deg (DOFs), %.2f deg (joints); at 400 Hz "
-              "%.2f / %.2f deg; phase step %.4f; slip %.2e m\n",
-              a.max_dof_step, a.max_joint_step, b.max_dof_step, b.max_joint_step, a.max_phase_step, a.max_slip);
+  for (const char* name : {"classic", "normative"}) {
+    const Pattern pattern = Pattern::builtin(name);
+    const RampResult a = ramp(100.0, pattern), b = ramp(400.0, pattern);
+    EXPECT_TRUE(a.phase_monotone) << name;
+    EXPECT_TRUE(b.phase_monotone) << name;
+    EXPECT_LT(a.max_phase_step, 0.02) << name;
+    // The pattern's fastest DOF (the knee in swing, about 500 deg/s at 1.6 m/s) moves about 5 deg per 10 ms.
+    // The joints move faster only at the start of loading response, when the foot lock takes the leading
+    // leg over (about 1000 deg/s for a few milliseconds with the classic pattern at 1.6 m/s).
+    EXPECT_LT(a.max_dof_step, 6.0) << name;
+    EXPECT_LT(a.max_joint_step, 12.0) << name;
+    // Continuity: sampled four times as often, the largest change between frames shrinks about four times.
+    // A jump would not shrink at all.
+    EXPECT_LT(b.max_dof_step, 0.35 * a.max_dof_step) << name;
+    EXPECT_LT(b.max_joint_step, 0.4 * a.max_joint_step) << name;
+    EXPECT_LT(a.max_slip, 0.01) << name;
+    std::printf("%s, ramp 0.5->1.6 m/s: largest change per frame at 100 Hz %.2f deg (DOFs), %.2f deg (joints); "
+                "at 400 Hz %.2f / %.2f deg; phase step %.4f; slip %.2e m\n",
+                name, a.max_dof_step, a.max_joint_step, b.max_dof_step, b.max_joint_step, a.max_phase_step, a.max_slip);
+  }
 }
 
 TEST(Walker, ComStaysBetweenTheFeetAndWithinTheBody) {

@@ -1,0 +1,217 @@
+#include "analysis/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace agewalk {
+
+namespace {
+
+std::vector<int> frames_of(const std::vector<GaitEventRecord>& ev, Side side, bool hs) {
+  std::vector<int> out;
+  for (const auto& e : ev)
+    if (e.side == side && e.heel_strike == hs) out.push_back(e.frame);
+  return out;
+}
+
+int first_after(const std::vector<int>& v, int f) {
+  for (int x : v)
+    if (x > f) return x;
+  return -1;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+double sd(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / static_cast<double>(v.size() - 1));
+}
+
+// The planted point of a foot at a frame: its lower end.
+glm::dvec3 contact(const Trial& tr, int f, Side side) {
+  const auto& s = tr.sites[static_cast<std::size_t>(f)];
+  const glm::dvec3& h = s[index(side == Side::Right ? Site::RHeel : Site::LHeel)];
+  const glm::dvec3& t = s[index(side == Side::Right ? Site::RToe : Site::LToe)];
+  return h.y <= t.y ? h : t;
+}
+
+}  // namespace
+
+CycleCurves normalise(const Trial& tr) {
+  CycleCurves c;
+  const std::vector<int> hs[2] = {frames_of(tr.events, Side::Right, true), frames_of(tr.events, Side::Left, true)};
+  const std::vector<int> to[2] = {frames_of(tr.events, Side::Right, false), frames_of(tr.events, Side::Left, false)};
+  for (int s = 0; s < 2; ++s) {
+    std::vector<double> pct;
+    for (std::size_t k = 0; k + 1 < hs[s].size(); ++k) {
+      const int t = first_after(to[s], hs[s][k]);
+      if (t > 0 && t < hs[s][k + 1])
+        pct.push_back(100.0 * (tr.time[static_cast<std::size_t>(t)] - tr.time[static_cast<std::size_t>(hs[s][k])]) /
+                      (tr.time[static_cast<std::size_t>(hs[s][k + 1])] - tr.time[static_cast<std::size_t>(hs[s][k])]));
+    }
+    c.toe_off_pct[static_cast<std::size_t>(s)] = mean(pct);
+  }
+  for (std::size_t a = 0; a < kAngleCount; ++a) {
+    const int side = angle_side(static_cast<Angle>(a));
+    const std::vector<int>& strikes = hs[side == 1 ? 1 : 0];
+    const auto& y = tr.angle[a];
+    std::vector<std::array<double, 101>> cycles;
+    for (std::size_t k = 0; k + 1 < strikes.size(); ++k) {
+      const auto f0 = static_cast<std::size_t>(strikes[k]), f1 = static_cast<std::size_t>(strikes[k + 1]);
+      const double t0 = tr.time[f0], t1 = tr.time[f1];
+      std::array<double, 101> cyc{};
+      std::size_t f = f0;
+      for (int i = 0; i <= 100; ++i) {
+        const double t = t0 + (t1 - t0) * i / 100.0;
+        while (f + 1 < f1 && tr.time[f + 1] < t) ++f;
+        const double w = (t - tr.time[f]) / (tr.time[f + 1] - tr.time[f]);
+        cyc[static_cast<std::size_t>(i)] = y[f] + w * (y[f + 1] - y[f]);
+      }
+      cycles.push_back(cyc);
+    }
+    c.strides[a] = static_cast<int>(cycles.size());
+    for (int i = 0; i <= 100; ++i) {
+      std::vector<double> v;
+      for (const auto& cyc : cycles) v.push_back(cyc[static_cast<std::size_t>(i)]);
+      c.mean[a][static_cast<std::size_t>(i)] = mean(v);
+      c.sd[a][static_cast<std::size_t>(i)] = sd(v);
+    }
+  }
+  return c;
+}
+
+GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
+  GaitMetrics m;
+  const std::vector<int> hs_r = frames_of(tr.events, Side::Right, true), hs_l = frames_of(tr.events, Side::Left, true);
+  const std::vector<int> to_r = frames_of(tr.events, Side::Right, false), to_l = frames_of(tr.events, Side::Left, false);
+  auto T = [&](int f) { return tr.time[static_cast<std::size_t>(f)]; };
+  std::vector<double> stride_times, stance, ds, steps;
+  for (std::size_t k = 0; k + 1 < hs_r.size(); ++k) {
+    const int a = hs_r[k], b = hs_r[k + 1];
+    const double st = T(b) - T(a);
+    stride_times.push_back(st);
+    const int tr_ = first_after(to_r, a), hl = first_after(hs_l, a), tl = first_after(to_l, a);
+    if (tr_ > 0 && tr_ < b) stance.push_back((T(tr_) - T(a)) / st);
+    if (hl > 0 && hl < b) {
+      const int tl2 = first_after(to_l, hl - 1) == tl ? tl : tl;
+      (void)tl2;
+      const int tr2 = first_after(to_r, hl);
+      if (tl > 0 && tl < hl && tr2 > 0 && tr2 <= b) ds.push_back(((T(tl) - T(a)) + (T(tr2) - T(hl))) / st);
+    }
+  }
+  for (std::size_t k = 0; k + 1 < hs_l.size(); ++k) {
+    const int a = hs_l[k], b = hs_l[k + 1];
+    const int t = first_after(to_l, a);
+    if (t > 0 && t < b) stance.push_back((T(t) - T(a)) / (T(b) - T(a)));
+  }
+  // Steps: successive heel strikes of opposite feet, along the walking direction.
+  std::vector<GaitEventRecord> strikes;
+  for (const auto& e : tr.events)
+    if (e.heel_strike) strikes.push_back(e);
+  for (std::size_t k = 0; k + 1 < strikes.size(); ++k)
+    if (strikes[k].side != strikes[k + 1].side)
+      steps.push_back(contact(tr, strikes[k + 1].frame, strikes[k + 1].side).x - contact(tr, strikes[k].frame, strikes[k].side).x);
+
+  m.strides = static_cast<int>(stride_times.size());
+  if (hs_r.size() >= 2) {
+    const glm::dvec3 p0 = contact(tr, hs_r.front(), Side::Right), p1 = contact(tr, hs_r.back(), Side::Right);
+    const double dist = std::hypot(p1.x - p0.x, p1.z - p0.z);
+    const double time = T(hs_r.back()) - T(hs_r.front());
+    m.speed_mps = dist / time;
+    m.stride_length_m = dist / static_cast<double>(hs_r.size() - 1);
+    m.stride_time_s = mean(stride_times);
+    m.cadence_spm = 120.0 / m.stride_time_s;
+    m.stride_time_cv_pct = 100.0 * sd(stride_times) / m.stride_time_s;
+  }
+  m.step_length_m = mean(steps);
+  m.stance_pct = 100.0 * mean(stance);
+  m.swing_pct = 100.0 - m.stance_pct;
+  m.double_support_pct = 100.0 * mean(ds);
+
+  auto rng = [&](Angle a) {
+    const auto& y = c.mean[index(a)];
+    return *std::max_element(y.begin(), y.end()) - *std::min_element(y.begin(), y.end());
+  };
+  auto both = [&](Angle r, Angle l) { return 0.5 * (rng(r) + rng(l)); };
+  m.rom_hip = both(Angle::HipFlexionR, Angle::HipFlexionL);
+  m.rom_knee = both(Angle::KneeFlexionR, Angle::KneeFlexionL);
+  m.rom_ankle = both(Angle::AnkleFlexionR, Angle::AnkleFlexionL);
+  m.rom_shoulder = both(Angle::ShoulderFlexionR, Angle::ShoulderFlexionL);
+  m.rom_elbow = both(Angle::ElbowFlexionR, Angle::ElbowFlexionL);
+  m.rom_pelvis_tilt = rng(Angle::PelvisTilt);
+  m.rom_pelvis_obliquity = rng(Angle::PelvisObliquity);
+  m.rom_pelvis_rotation = rng(Angle::PelvisRotation);
+  // Peaks of the right side's mean cycle; extension and plantarflexion as positive degrees.
+  const auto& hip = c.mean[index(Angle::HipFlexionR)];
+  const auto& knee = c.mean[index(Angle::KneeFlexionR)];
+  const auto& ankle = c.mean[index(Angle::AnkleFlexionR)];
+  m.hip_flexion_max = *std::max_element(hip.begin(), hip.end());
+  m.hip_extension_max = -*std::min_element(hip.begin(), hip.end());
+  const auto split = static_cast<std::ptrdiff_t>(std::clamp(std::lround(c.toe_off_pct[0]), 1L, 99L));
+  m.knee_flexion_stance_max = *std::max_element(knee.begin(), knee.begin() + split);
+  m.knee_flexion_swing_max = *std::max_element(knee.begin() + split, knee.end());
+  m.ankle_dorsiflexion_max = *std::max_element(ankle.begin(), ankle.end());
+  m.ankle_plantarflexion_max = -*std::min_element(ankle.begin(), ankle.end());
+
+  // Centre of mass: mean over strides of the within-stride excursion.
+  std::vector<double> vert, lat;
+  for (std::size_t k = 0; k + 1 < hs_r.size(); ++k) {
+    double ylo = 1e9, yhi = -1e9, zlo = 1e9, zhi = -1e9;
+    for (int f = hs_r[k]; f <= hs_r[k + 1]; ++f) {
+      const glm::dvec3& p = tr.com[static_cast<std::size_t>(f)];
+      ylo = std::min(ylo, p.y), yhi = std::max(yhi, p.y), zlo = std::min(zlo, p.z), zhi = std::max(zhi, p.z);
+    }
+    vert.push_back(yhi - ylo);
+    lat.push_back(zhi - zlo);
+  }
+  m.com_vertical_excursion_m = mean(vert);
+  m.com_lateral_excursion_m = mean(lat);
+
+  // Slip: a planted heel or toe tip must not move while on the ground.
+  const std::size_t pts[2][2] = {{index(Site::RHeel), index(Site::RToe)}, {index(Site::LHeel), index(Site::LToe)}};
+  for (int s = 0; s < 2; ++s)
+    for (int k = 0; k < 2; ++k) {
+      bool down = false;
+      glm::dvec3 at(0.0);
+      for (std::size_t f = 0; f < tr.frames(); ++f) {
+        const glm::dvec3& x = tr.sites[f][pts[s][k]];
+        const bool on = tr.engine_stance[f][static_cast<std::size_t>(s)] && x.y < 0.002;
+        if (on && !down) at = x;
+        if (on) m.foot_slip_m = std::max(m.foot_slip_m, std::hypot(x.x - at.x, x.z - at.z));
+        down = on;
+      }
+    }
+  return m;
+}
+
+std::vector<MetricDifference> compare(const GaitMetrics& a, const GaitMetrics& b) {
+  std::vector<MetricDifference> rows;
+  auto add = [&](const char* n, const char* u, double x, double y) {
+    rows.push_back({n, u, x, y, y - x, x != 0 ? 100.0 * (y - x) / std::fabs(x) : 0.0});
+  };
+  add("speed", "m/s", a.speed_mps, b.speed_mps);
+  add("cadence", "steps/min", a.cadence_spm, b.cadence_spm);
+  add("step length", "m", a.step_length_m, b.step_length_m);
+  add("stride length", "m", a.stride_length_m, b.stride_length_m);
+  add("stride time", "s", a.stride_time_s, b.stride_time_s);
+  add("stance", "%", a.stance_pct, b.stance_pct);
+  add("double support", "%", a.double_support_pct, b.double_support_pct);
+  add("stride time CV", "%", a.stride_time_cv_pct, b.stride_time_cv_pct);
+  add("hip ROM", "deg", a.rom_hip, b.rom_hip);
+  add("knee ROM", "deg", a.rom_knee, b.rom_knee);
+  add("ankle ROM", "deg", a.rom_ankle, b.rom_ankle);
+  add("pelvis rotation ROM", "deg", a.rom_pelvis_rotation, b.rom_pelvis_rotation);
+  add("shoulder ROM", "deg", a.rom_shoulder, b.rom_shoulder);
+  add("elbow ROM", "deg", a.rom_elbow, b.rom_elbow);
+  add("COM vertical excursion", "m", a.com_vertical_excursion_m, b.com_vertical_excursion_m);
+  return rows;
+}
+
+}  // namespace agewalk

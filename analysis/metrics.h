@@ -1,0 +1,42 @@
+// Gait-lab measures of a trial: spatio-temporal parameters from the detected gait events, ranges and
+// peaks of the angles from the gait-cycle-normalised curves, centre-of-mass excursions, foot slip.
+#pragma once
+
+#include "analysis/trial.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace agewalk {
+
+// Each angle normalised to the gait cycle of its own side (0-100 % in 101 samples), mean and SD over strides.
+struct CycleCurves {
+  std::array<std::array<double, 101>, kAngleCount> mean{}, sd{};
+  std::array<int, kAngleCount> strides{};
+  std::array<double, 2> toe_off_pct{};  // mean toe off per side, % of the cycle
+};
+CycleCurves normalise(const Trial& trial);
+
+struct GaitMetrics {
+  int strides = 0;
+  double speed_mps = 0, cadence_spm = 0, step_length_m = 0, stride_length_m = 0, stride_time_s = 0;
+  double stance_pct = 0, swing_pct = 0, double_support_pct = 0, stride_time_cv_pct = 0;
+  // Ranges (deg): hip, knee, ankle, shoulder, elbow flexion (mean of both sides), pelvis tilt/obliquity/rotation.
+  double rom_hip = 0, rom_knee = 0, rom_ankle = 0, rom_pelvis_tilt = 0, rom_pelvis_obliquity = 0,
+         rom_pelvis_rotation = 0, rom_shoulder = 0, rom_elbow = 0;
+  double hip_flexion_max = 0, hip_extension_max = 0, knee_flexion_stance_max = 0, knee_flexion_swing_max = 0,
+         ankle_dorsiflexion_max = 0, ankle_plantarflexion_max = 0;
+  double com_vertical_excursion_m = 0, com_lateral_excursion_m = 0, foot_slip_m = 0;
+};
+
+GaitMetrics compute_metrics(const Trial& trial, const CycleCurves& curves);
+
+// One row of an A-versus-B comparison.
+struct MetricDifference {
+  std::string name, unit;
+  double a = 0, b = 0, difference = 0, percent = 0;
+};
+std::vector<MetricDifference> compare(const GaitMetrics& a, const GaitMetrics& b);
+
+}  // namespace agewalk

@@ -1,0 +1,121 @@
+#include "analysis/trial.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace agewalk {
+
+namespace {
+constexpr double kDeg = 57.29577951308232;
+
+// Sagittal flexion of a child segment pointing down its -Y axis, in the parent's frame.
+double flexion_down(const glm::dquat& local) {
+  const glm::dvec3 d = local * glm::dvec3(0, -1, 0);
+  return std::atan2(d.x, -d.y) * kDeg;
+}
+// Dorsiflexion: the foot's forward axis in the shank frame.
+double foot_angle(const glm::dquat& local) {
+  const glm::dvec3 f = local * glm::dvec3(1, 0, 0);
+  return std::atan2(f.y, f.x) * kDeg;
+}
+}  // namespace
+
+int angle_side(Angle a) {
+  switch (a) {
+    case Angle::HipFlexionR: case Angle::KneeFlexionR: case Angle::AnkleFlexionR:
+    case Angle::ShoulderFlexionR: case Angle::ElbowFlexionR: return 0;
+    case Angle::HipFlexionL: case Angle::KneeFlexionL: case Angle::AnkleFlexionL:
+    case Angle::ShoulderFlexionL: case Angle::ElbowFlexionL: return 1;
+    default: return -1;
+  }
+}
+
+Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const RecordOptions& o) {
+  Walker w(subject.body, pattern, subject.profile, WalkerOptions{o.seed});
+  Trial tr;
+  tr.label = subject.subject.label;
+  tr.rate = o.rate;
+  const double dt = 1.0 / o.rate;
+  const double v0 = subject.speed_at(0.0);
+  w.step(0.0, v0);
+  // Warm up (not recorded) so the trial starts in steady gait.
+  int strikes = 0;
+  double t = 0;
+  if (o.duration <= 0) {
+    while (strikes < o.warmup_strides && t < 120) {
+      t += dt;
+      w.step(dt, subject.speed_at(0.0));
+      if (w.pose().events & kRightHeelStrike) ++strikes;
+    }
+  }
+  const double t_start = w.pose().time;
+  strikes = 0;
+  const std::size_t max_frames = static_cast<std::size_t>(o.rate * 3600);
+  for (std::size_t f = 0; f < max_frames; ++f) {
+    const double trial_time = w.pose().time - t_start;
+    if (f > 0) w.step(dt, subject.speed_at(trial_time + dt));
+    const Pose& p = w.pose();
+    const int frame = static_cast<int>(tr.time.size());
+    tr.time.push_back(p.time - t_start);
+    tr.phase.push_back(p.phase);
+    tr.speed.push_back(p.speed);
+    auto& a = tr.angle;
+    const auto& lr = p.local_rotation;
+    a[index(Angle::HipFlexionR)].push_back(flexion_down(lr[index(Joint::RHip)]));
+    a[index(Angle::HipFlexionL)].push_back(flexion_down(lr[index(Joint::LHip)]));
+    a[index(Angle::KneeFlexionR)].push_back(-flexion_down(lr[index(Joint::RKnee)]));
+    a[index(Angle::KneeFlexionL)].push_back(-flexion_down(lr[index(Joint::LKnee)]));
+    a[index(Angle::AnkleFlexionR)].push_back(foot_angle(lr[index(Joint::RAnkle)]));
+    a[index(Angle::AnkleFlexionL)].push_back(foot_angle(lr[index(Joint::LAnkle)]));
+    a[index(Angle::PelvisTilt)].push_back(p.dof[0][index(Dof::PelvisTilt)]);
+    a[index(Angle::PelvisObliquity)].push_back(p.dof[0][index(Dof::PelvisObliquity)]);
+    a[index(Angle::PelvisRotation)].push_back(p.dof[0][index(Dof::PelvisRotation)]);
+    a[index(Angle::TrunkRotation)].push_back(p.dof[0][index(Dof::TrunkRotation)]);
+    a[index(Angle::TrunkFlexion)].push_back(p.dof[0][index(Dof::TrunkFlexion)]);
+    a[index(Angle::ShoulderFlexionR)].push_back(p.dof[0][index(Dof::ShoulderFlexion)]);
+    a[index(Angle::ShoulderFlexionL)].push_back(p.dof[1][index(Dof::ShoulderFlexion)]);
+    a[index(Angle::ElbowFlexionR)].push_back(p.dof[0][index(Dof::ElbowFlexion)]);
+    a[index(Angle::ElbowFlexionL)].push_back(p.dof[1][index(Dof::ElbowFlexion)]);
+    tr.com.push_back(p.com);
+    tr.joints.push_back(p.joint_position);
+    tr.sites.push_back(p.site_position);
+    tr.local_rotation.push_back(p.local_rotation);
+    tr.engine_stance.push_back(p.stance);
+    const unsigned ev[4] = {kRightHeelStrike, kRightToeOff, kLeftHeelStrike, kLeftToeOff};
+    for (int k = 0; k < 4; ++k)
+      if (f > 0 && (p.events & ev[k]))
+        tr.engine_events.push_back({k < 2 ? Side::Right : Side::Left, k % 2 == 0, frame, tr.time.back()});
+    if (f > 0 && (p.events & kRightHeelStrike)) ++strikes;
+    if (o.duration > 0 ? tr.time.back() >= o.duration - 1e-9 : strikes > o.strides) break;
+  }
+  tr.events = detect_events(tr);
+  return tr;
+}
+
+std::vector<GaitEventRecord> detect_events(const Trial& tr) {
+  std::vector<GaitEventRecord> out;
+  const std::size_t heel[2] = {index(Site::RHeel), index(Site::LHeel)};
+  const std::size_t toe[2] = {index(Site::RToe), index(Site::LToe)};
+  const double dt = 1.0 / tr.rate;
+  for (int s = 0; s < 2; ++s) {
+    bool planted = false;
+    for (std::size_t f = 0; f + 1 < tr.frames(); ++f) {
+      const glm::dvec3& h = tr.sites[f][heel[s]];
+      const glm::dvec3& t = tr.sites[f][toe[s]];
+      const bool heel_low = h.y < t.y;
+      const glm::dvec3 lo = heel_low ? h : t;
+      const glm::dvec3 next = heel_low ? tr.sites[f + 1][heel[s]] : tr.sites[f + 1][toe[s]];
+      const double v = std::hypot(next.x - lo.x, next.z - lo.z) / dt;
+      const bool now = lo.y < 0.005 && v < 0.2;
+      if (f > 0 && now != planted)
+        out.push_back({static_cast<Side>(s), now, static_cast<int>(f), tr.time[f]});
+      planted = now;
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const GaitEventRecord& a, const GaitEventRecord& b) { return a.frame < b.frame; });
+  return out;
+}
+
+}  // namespace agewalk

@@ -1,0 +1,50 @@
+// A subject: who walks (age, sex, body) and how fast; resolved against a speed law and the age model
+// into a body, a profile and a speed over time.
+#pragma once
+
+#include "engine/body.h"
+#include "engine/profile.h"
+#include "engine/speed_law.h"
+
+#include <string>
+
+namespace agewalk {
+
+struct SpeedSpec {
+  enum class Kind { Value, Preferred, Ramp } kind = Kind::Preferred;
+  double value = 1.2;                           // m/s, for Value
+  double from = 0.6, to = 1.6, duration = 10;   // m/s, m/s, s, for Ramp
+};
+
+struct Subject {
+  std::string label = "subject";
+  double age = 30;
+  Sex sex = Sex::Female;
+  double height = 1.70;    // m
+  double leg_length = 0;   // m, 0 = 0.530 height
+  SpeedSpec speed;
+  std::string gait;        // empty: the age profile; else a built-in profile name or a gait file path
+};
+
+// Allowed ranges (used by every loader and the CLI, and shown in their messages).
+struct SubjectLimits {
+  static constexpr double kAgeMin = 0, kAgeMax = 120;
+  static constexpr double kHeightMin = 0.5, kHeightMax = 2.5;
+  static constexpr double kLegMin = 0.25, kLegMax = 1.4;
+  static constexpr double kSpeedMin = 0.05, kSpeedMax = 3.0;
+};
+
+struct ResolvedSubject {
+  Subject subject;
+  Body body;
+  Profile profile;
+  std::string profile_source;  // "age model (stage 2 (72-86))", a built-in name or a file path
+  double preferred_speed = 0;  // from the speed law, m/s
+  std::string speed_law;
+  double speed_at(double t) const;  // requested speed at time t, m/s
+};
+
+// Throws LoadError (from the gait file) or std::invalid_argument for impossible bodies.
+ResolvedSubject resolve(const Subject& s, const SpeedLaw& law);
+
+}  // namespace agewalk
