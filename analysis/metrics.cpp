@@ -34,12 +34,10 @@ double sd(const std::vector<double>& v) {
   return std::sqrt(s / static_cast<double>(v.size() - 1));
 }
 
-// The planted point of a foot at a frame: its lower end.
+// Where a foot is at a frame, for step and stride lengths: its ankle (the same point whichever part of
+// the foot touches first).
 glm::dvec3 contact(const Trial& tr, int f, Side side) {
-  const auto& s = tr.sites[static_cast<std::size_t>(f)];
-  const glm::dvec3& h = s[index(side == Side::Right ? Site::RHeel : Site::LHeel)];
-  const glm::dvec3& t = s[index(side == Side::Right ? Site::RToe : Site::LToe)];
-  return h.y <= t.y ? h : t;
+  return tr.joints[static_cast<std::size_t>(f)][index(side == Side::Right ? Joint::RAnkle : Joint::LAnkle)];
 }
 
 }  // namespace
@@ -154,8 +152,9 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
   const auto& ankle = c.mean[index(Angle::AnkleFlexionR)];
   m.hip_flexion_max = *std::max_element(hip.begin(), hip.end());
   m.hip_extension_max = -*std::min_element(hip.begin(), hip.end());
-  const auto split = static_cast<std::ptrdiff_t>(std::clamp(std::lround(c.toe_off_pct[0]), 1L, 99L));
-  m.knee_flexion_stance_max = *std::max_element(knee.begin(), knee.begin() + split);
+  // Stance peak: loading response, in the first half of stance; swing peak: after toe off.
+  const auto split = static_cast<std::ptrdiff_t>(std::clamp(std::lround(c.toe_off_pct[0]), 2L, 99L));
+  m.knee_flexion_stance_max = *std::max_element(knee.begin(), knee.begin() + split / 2);
   m.knee_flexion_swing_max = *std::max_element(knee.begin() + split, knee.end());
   m.ankle_dorsiflexion_max = *std::max_element(ankle.begin(), ankle.end());
   m.ankle_plantarflexion_max = -*std::min_element(ankle.begin(), ankle.end());

@@ -660,8 +660,16 @@ void Walker::step(double dt, double speed) {
   if (pers_.stride_time_cv <= 0) {
     stride_factor_ = 1.0;
   } else if (wrapped) {
-    // Arrhythmic stepping: each stride draws its own duration (seeded, so runs are reproducible).
-    stride_factor_ = std::clamp(1.0 + pers_.stride_time_cv * normal_(rng_), 0.6, 1.4);
+    // Arrhythmic stepping: each stride draws its own duration (seeded, so runs are reproducible). Draws
+    // come in antithetic pairs (z, -z), so that every two strides keep the requested mean speed.
+    if (!pending_draw_) {
+      draw_ = std::clamp(normal_(rng_), -3.0, 3.0);
+      pending_draw_ = true;
+    } else {
+      draw_ = -draw_;
+      pending_draw_ = false;
+    }
+    stride_factor_ = 1.0 + pers_.stride_time_cv * draw_;
   }
 
   const std::array<bool, 2> was = P.stance;
@@ -674,7 +682,7 @@ void Walker::step(double dt, double speed) {
   if (struck[0]) {
     // What the kinematics leave of the stride error (the sagittal model of the step-length correction
     // ignores, e.g., where the landing foot's reach puts it) is trimmed from stride to stride.
-    const glm::dvec3 pivot = lock_[0].pivot;
+    const glm::dvec3 pivot = P.joint_position[kAnkle[0]];  // the same point whichever part lands first
     if (have_right_pivot_ && gait_.stride_length > 0) {
       const double realised = std::hypot(pivot.x - last_right_pivot_.x, pivot.z - last_right_pivot_.z);
       if (realised > 0.2 * gait_.stride_length) {

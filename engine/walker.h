@@ -186,6 +186,8 @@ class Walker {
   double stride_factor_ = 1;
   std::mt19937 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
+  double draw_ = 0;
+  bool pending_draw_ = false;
 
   std::array<FootLock, 2> lock_{};
   double root_base_ = 0;                       // root height at heel strike, m
