@@ -2,7 +2,11 @@
 add_library(agewalk_analysis STATIC
   normative_fit.cpp
   reference_data.cpp
+  session.cpp
   spatiotemporal.cpp
+  study.cpp
+  export.cpp
   metrics.cpp
-  trial.cpp)
+  trial.cpp
+  validation.cpp)
 target_link_libraries(agewalk_analysis PUBLIC agewalk_engine PRIVATE agewalk_warnings)

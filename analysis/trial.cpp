@@ -99,8 +99,11 @@ std::vector<GaitEventRecord> detect_events(const Trial& tr) {
   const std::size_t heel[2] = {index(Site::RHeel), index(Site::LHeel)};
   const std::size_t toe[2] = {index(Site::RToe), index(Site::LToe)};
   const double dt = 1.0 / tr.rate;
+  // A change of state counts once it has held for 40 ms, so that a foot slowing through the threshold as
+  // it lands does not flicker; the event is dated to the first frame of the new state.
+  const std::size_t hold = std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(0.04 * tr.rate)));
   for (int s = 0; s < 2; ++s) {
-    bool planted = false;
+    std::vector<char> raw(tr.frames(), 0);
     for (std::size_t f = 0; f + 1 < tr.frames(); ++f) {
       const glm::dvec3& h = tr.sites[f][heel[s]];
       const glm::dvec3& t = tr.sites[f][toe[s]];
@@ -108,10 +111,17 @@ std::vector<GaitEventRecord> detect_events(const Trial& tr) {
       const glm::dvec3 lo = heel_low ? h : t;
       const glm::dvec3 next = heel_low ? tr.sites[f + 1][heel[s]] : tr.sites[f + 1][toe[s]];
       const double v = std::hypot(next.x - lo.x, next.z - lo.z) / dt;
-      const bool now = lo.y < 0.005 && v < 0.2;
-      if (f > 0 && now != planted)
-        out.push_back({static_cast<Side>(s), now, static_cast<int>(f), tr.time[f]});
-      planted = now;
+      raw[f] = lo.y < 0.005 && v < 0.2;
+    }
+    if (tr.frames() > 1) raw[tr.frames() - 1] = raw[tr.frames() - 2];
+    bool planted = raw.empty() ? false : raw[0] != 0;
+    for (std::size_t f = 1; f + hold <= tr.frames(); ++f) {
+      if ((raw[f] != 0) == planted) continue;
+      bool held = true;
+      for (std::size_t k = f; k < f + hold; ++k) held = held && ((raw[k] != 0) != planted);
+      if (!held) continue;
+      planted = !planted;
+      out.push_back({static_cast<Side>(s), planted, static_cast<int>(f), tr.time[f]});
     }
   }
   std::sort(out.begin(), out.end(), [](const GaitEventRecord& a, const GaitEventRecord& b) { return a.frame < b.frame; });

@@ -16,15 +16,15 @@ namespace agewalk {
 // The angles a trial records, per frame, in degrees with clinical signs.
 enum class Angle : int {
   HipFlexionR = 0, HipFlexionL, KneeFlexionR, KneeFlexionL, AnkleFlexionR, AnkleFlexionL,
-  PelvisTilt, PelvisObliquity, PelvisRotation, TrunkRotation, TrunkFlexion,
-  ShoulderFlexionR, ShoulderFlexionL, ElbowFlexionR, ElbowFlexionL,
+  PelvisTilt, PelvisObliquity, PelvisRotation, TrunkRotation,
+  ShoulderFlexionR, ShoulderFlexionL, ElbowFlexionR, ElbowFlexionL, TrunkFlexion,
 };
 inline constexpr std::size_t kAngleCount = 15;
 // Column names, as in the curves CSV.
 inline constexpr std::array<const char*, kAngleCount> kAngleNames = {
     "hip_flexion_r", "hip_flexion_l", "knee_flexion_r", "knee_flexion_l", "ankle_flexion_r", "ankle_flexion_l",
-    "pelvis_tilt", "pelvis_obliquity", "pelvis_rotation", "trunk_rotation", "trunk_flexion",
-    "shoulder_flexion_r", "shoulder_flexion_l", "elbow_flexion_r", "elbow_flexion_l"};
+    "pelvis_tilt", "pelvis_obliquity", "pelvis_rotation", "trunk_rotation",
+    "shoulder_flexion_r", "shoulder_flexion_l", "elbow_flexion_r", "elbow_flexion_l", "trunk_flexion"};
 constexpr std::size_t index(Angle a) { return static_cast<std::size_t>(a); }
 // Side of an angle: 0 right, 1 left, -1 none.
 int angle_side(Angle a);

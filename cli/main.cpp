@@ -1,12 +1,15 @@
-// agewalk-cli: the headless front end. Subcommands: metrics, check.
+// agewalk-cli: the headless front end. metrics, curves, export, check, fit-normative, validate.
+#include "analysis/export.h"
 #include "analysis/normative_fit.h"
-#include "analysis/spatiotemporal.h"
+#include "analysis/session.h"
+#include "analysis/study.h"
+#include "analysis/validation.h"
 #include "engine/atomic_file.h"
 #include "engine/error.h"
 #include "engine/json_reader.h"
 #include "engine/pattern.h"
 #include "engine/profile.h"
-#include "engine/walker.h"
+#include "engine/speed_law.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -14,7 +17,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -25,174 +27,175 @@ namespace {
 
 constexpr int kBadInput = 2;
 
-struct SubjectSpec {
-  std::string label = "subject";
-  double height = 1.70;
-  double leg_length = 0;
-  double speed = 1.2;
-  std::string gait = "identity";
-};
-
-double parse_number(const std::string& spec, const std::string& key, const std::string& text, double lo,
-                    double hi) {
+double parse_number(const std::string& spec, const std::string& key, const std::string& text, double lo, double hi) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
+  const std::string where = "--subject " + spec;
   if (text.empty() || *end != '\0' || !std::isfinite(v))
-    throw LoadError("--subject " + spec, key, "must be a number in [" + format_number(lo) + ", " +
-                                                  format_number(hi) + "], got '" + text + "'");
+    throw LoadError(where, key, "must be a number in [" + format_number(lo) + ", " + format_number(hi) + "], got '" + text + "'");
   if (v < lo || v > hi)
-    throw LoadError("--subject " + spec, key, "must be in [" + format_number(lo) + ", " + format_number(hi) +
-                                                  "], got " + format_number(v));
+    throw LoadError(where, key, "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " + format_number(v));
   return v;
 }
 
-SubjectSpec parse_subject(const std::string& spec, int n) {
-  SubjectSpec s;
+Subject parse_subject(const std::string& spec, int n) {
+  using L = SubjectLimits;
+  Subject s;
   s.label = "subject" + std::to_string(n);
   std::stringstream ss(spec);
   std::string item;
   while (std::getline(ss, item, ',')) {
     const auto eq = item.find('=');
-    if (eq == std::string::npos)
-      throw LoadError("--subject " + spec, item, "must be written key=value");
+    if (eq == std::string::npos) throw LoadError("--subject " + spec, item, "must be written key=value");
     const std::string k = item.substr(0, eq), v = item.substr(eq + 1);
     if (k == "label") s.label = v;
-    else if (k == "height") s.height = parse_number(spec, k, v, 0.5, 2.5);
-    else if (k == "leg_length") s.leg_length = parse_number(spec, k, v, 0.25, 1.4);
-    else if (k == "speed") s.speed = parse_number(spec, k, v, 0.05, 3.0);
+    else if (k == "age") s.age = parse_number(spec, k, v, L::kAgeMin, L::kAgeMax);
+    else if (k == "sex") {
+      if (v != "female" && v != "male") throw LoadError("--subject " + spec, k, "must be female or male, got '" + v + "'");
+      s.sex = v == "male" ? Sex::Male : Sex::Female;
+    } else if (k == "height") s.height = parse_number(spec, k, v, L::kHeightMin, L::kHeightMax);
+    else if (k == "leg_length") s.leg_length = parse_number(spec, k, v, L::kLegMin, L::kLegMax);
+    else if (k == "speed") s.speed = parse_speed_spec(v, "--subject " + spec, k);
     else if (k == "gait") s.gait = v;
     else
-      throw LoadError("--subject " + spec, k, "is not a known subject key; allowed: label, height, leg_length, speed, gait");
+      throw LoadError("--subject " + spec, k,
+                      "is not a known subject key; allowed: label, age, sex, height, leg_length, speed, gait");
   }
   return s;
 }
 
-Profile profile_for(const std::string& gait) {
-  if (gait == "identity") return Profile::identity();
-  return Profile::load(gait);
+struct Common {
+  std::string session_file;
+  std::vector<std::string> subjects;
+  std::string pattern, speed_law;
+  double match_speed = 0;
+  int strides = 10;
+};
+
+void add_common(CLI::App* c, Common& o) {
+  c->add_option("SESSION", o.session_file, "A session file (*.agewalk.json); --subject adds subjects to it");
+  c->add_option("--subject", o.subjects,
+                "A subject as key=value pairs: label=NAME,age=Y,sex=female|male,height=M,leg_length=M,"
+                "speed=M/S|preferred|ramp:FROM:TO:S,gait=FILE|identity|young|stage1|stage2|stage3")
+      ->take_all();
+  c->add_option("--pattern", o.pattern, "Walking pattern: normative (default), classic, or a pattern file");
+  c->add_option("--speed-law", o.speed_law, "Speed law: bohannon-andrews-2011 (default), imms-edholm-1981, or a file");
+  c->add_option("--match-speed", o.match_speed, "Speed-matched mode: walk every subject at this speed (m/s)")
+      ->check(CLI::Range(SubjectLimits::kSpeedMin, SubjectLimits::kSpeedMax));
+  c->add_option("--strides", o.strides, "Strides recorded per subject")->check(CLI::Range(2, 1000))->capture_default_str();
 }
 
-int run_metrics(const std::vector<std::string>& subject_specs, const std::string& pattern_name, int strides,
-                const std::string& format) {
-  const Pattern pattern = Pattern::named_or_file(pattern_name);
-  std::vector<SubjectSpec> subjects;
-  for (std::size_t i = 0; i < subject_specs.size(); ++i) subjects.push_back(parse_subject(subject_specs[i], int(i) + 1));
-  if (subjects.empty()) subjects.push_back(SubjectSpec{});
-
-  struct Row { SubjectSpec s; GaitSolution g; SpatioTemporal m; };
-  std::vector<Row> rows;
-  for (const SubjectSpec& s : subjects) {
-    const Body body = Body::from_height(s.height, s.leg_length);
-    Walker walker(body, pattern, profile_for(s.gait));
-    Row r{s, walker.solve(s.speed), {}};
-    r.m = measure_spatiotemporal(walker, s.speed, strides);
-    rows.push_back(r);
+Session build_session(const Common& o) {
+  Session s;
+  if (!o.session_file.empty()) s = Session::load(o.session_file);
+  else s.title = "agewalk-cli";
+  if (o.session_file.empty() && o.subjects.empty()) {
+    Subject d;
+    d.label = "subject1";
+    s.subjects.push_back(d);
   }
-
-  if (format == "json") {
-    nlohmann::ordered_json j;
-    j["pattern"] = pattern.name();
-    j["subjects"] = nlohmann::ordered_json::array();
-    for (const Row& r : rows) {
-      j["subjects"].push_back({{"label", r.s.label},
-                               {"height_m", r.s.height},
-                               {"gait", r.s.gait},
-                               {"requested_speed_mps", r.s.speed},
-                               {"speed_mps", r.m.speed_mps},
-                               {"cadence_spm", r.m.cadence_spm},
-                               {"stride_length_m", r.m.stride_length_m},
-                               {"step_length_m", r.m.step_length_m},
-                               {"stride_time_s", r.m.stride_time_s},
-                               {"stance_pct", r.m.stance_pct},
-                               {"double_support_pct", r.m.double_support_pct},
-                               {"foot_slip_m", r.m.foot_slip_m},
-                               {"rv", r.g.rv},
-                               {"rv_theory", r.g.rv_theory}});
-    }
-    std::cout << j.dump(2) << "\n";
-    return 0;
-  }
-  if (format == "csv") {
-    std::printf("label,height_m,requested_speed_mps,speed_mps,cadence_spm,stride_length_m,step_length_m,stance_pct,double_support_pct,foot_slip_m\n");
-    for (const Row& r : rows)
-      std::printf("%s,%.3f,%.4f,%.4f,%.3f,%.4f,%.4f,%.3f,%.3f,%.5f\n", r.s.label.c_str(), r.s.height, r.s.speed,
-                  r.m.speed_mps, r.m.cadence_spm, r.m.stride_length_m, r.m.step_length_m, r.m.stance_pct,
-                  r.m.double_support_pct, r.m.foot_slip_m);
-    return 0;
-  }
-  std::printf("pattern: %s; %d strides per subject, measured from footprints and gait events at 100 Hz\n\n",
-              pattern.name().c_str(), strides);
-  std::printf("%-16s %7s %9s %10s %9s %9s %8s %9s %9s\n", "subject", "height", "speed", "cadence", "stride",
-              "step", "stance", "dbl supp", "foot slip");
-  std::printf("%-16s %7s %9s %10s %9s %9s %8s %9s %9s\n", "", "m", "m/s", "steps/min", "m", "m", "%", "%", "mm");
-  for (const Row& r : rows)
-    std::printf("%-16s %7.2f %9.3f %10.1f %9.3f %9.3f %8.1f %9.1f %9.2f\n", r.s.label.c_str(), r.s.height,
-                r.m.speed_mps, r.m.cadence_spm, r.m.stride_length_m, r.m.step_length_m, r.m.stance_pct,
-                r.m.double_support_pct, 1000.0 * r.m.foot_slip_m);
-  return 0;
+  for (std::size_t i = 0; i < o.subjects.size(); ++i)
+    s.subjects.push_back(parse_subject(o.subjects[i], static_cast<int>(s.subjects.size() + 1)));
+  if (s.subjects.size() > 8) throw LoadError("--subject", "", "at most 8 subjects can be compared at once");
+  if (!o.pattern.empty()) s.pattern = o.pattern;
+  if (!o.speed_law.empty()) s.speed_law = o.speed_law;
+  if (o.match_speed > 0) s.match_speed = o.match_speed;
+  return s;
 }
 
-int run_check(const std::string& file) {
+StudyResult run(const Common& o, double rate = 100) {
+  StudyOptions so;
+  so.strides = o.strides;
+  so.rate = rate;
+  return run_study(build_session(o), so);
+}
+
+int check_file(const std::string& file) {
   const std::string text = read_text_file(file);
   const nlohmann::json j = parse_json(text, file);
-  const std::string format = j.is_object() && j.contains("format") && j["format"].is_string()
-                                 ? j["format"].get<std::string>() : std::string();
+  const std::string format =
+      j.is_object() && j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
   if (format.rfind("agewalk-gait/", 0) == 0) {
     const Profile p = Profile::from_json_text(text, file);
     std::printf("%s: valid gait file '%s' with %zu key velocities\n", file.c_str(), p.name().c_str(), p.keys().size());
   } else if (format.rfind("agewalk-pattern/", 0) == 0) {
     const Pattern p = Pattern::from_json_text(text, file);
     std::printf("%s: valid walking pattern '%s'\n", file.c_str(), p.name().c_str());
+  } else if (format.rfind("agewalk-speed-law/", 0) == 0) {
+    const SpeedLaw l = SpeedLaw::from_json_text(text, file);
+    std::printf("%s: valid speed law '%s'\n", file.c_str(), l.name().c_str());
+  } else if (format.rfind("agewalk-session/", 0) == 0) {
+    const Session s = Session::load(file);
+    // Everything the session names must resolve too.
+    (void)Pattern::named_or_file(s.pattern);
+    const SpeedLaw law = SpeedLaw::named_or_file(s.speed_law);
+    for (const Subject& sub : s.subjects) (void)resolve(sub, law);
+    std::printf("%s: valid session '%s' with %zu subjects\n", file.c_str(), s.title.c_str(), s.subjects.size());
   } else {
-    throw LoadError(file, "format", "must name a known file kind: \"agewalk-gait/1\" or \"agewalk-pattern/1\"");
+    throw LoadError(file, "format",
+                    "must name a known file kind: \"agewalk-session/1\", \"agewalk-gait/1\", \"agewalk-pattern/1\" "
+                    "or \"agewalk-speed-law/1\"");
   }
   return 0;
 }
 
-int run_fit_normative(const std::string& winter, const std::string& fukuchi, const std::string& output) {
-  const NormativeFitReport r = fit_normative_pattern(winter, fukuchi);
-  std::printf("Winter's stride: RV %.3f, stance %.1f %%\n", r.winter_rv, 100 * r.winter_stance);
-  std::printf("stride law refitted to %d young-adult trials: RLc = %.4f RV^%.4f (RMS %.1f %%)\n", r.stride_law.n,
-              r.stride_law.coef, r.stride_law.exponent, 100 * r.stride_law.rms_relative);
-  std::printf("support law: Ds = 0.752 Dc %+.4f (through Winter's stance)\n", r.support_intercept);
-  write_file_atomic(output, r.pattern_json);
-  std::printf("wrote %s\n", output.c_str());
-  return 0;
+// "out.bvh" for one subject, "out-LABEL.bvh" for each of several.
+std::string output_for(const std::string& path, const std::string& label, bool several) {
+  if (!several) return path;
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  std::string safe;
+  for (char c : label) safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + "-" + safe;
+  return path.substr(0, dot) + "-" + safe + path.substr(dot);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"agewalk-cli: procedural walking at any age, headless"};
+  CLI::App app{"agewalk-cli: virtual humans walking at any age, headless"};
   app.require_subcommand(1);
 
-  std::vector<std::string> subjects;
-  std::string pattern = "normative";
-  int strides = 10;
+  Common mo;
   std::string format = "table";
-  CLI::App* metrics = app.add_subcommand("metrics", "Walk subjects and print their spatio-temporal measures");
-  metrics->add_option("--subject", subjects,
-                      "A subject as key=value pairs: label=NAME,height=M,leg_length=M,speed=M/S,gait=identity|FILE")
-      ->take_all();
-  metrics->add_option("--pattern", pattern, "Walking pattern: a built-in name or a pattern file")
-      ->capture_default_str();
-  metrics->add_option("--strides", strides, "Strides measured per subject")->check(CLI::Range(2, 1000))
-      ->capture_default_str();
+  CLI::App* metrics = app.add_subcommand("metrics", "Walk the subjects and print what a gait lab would measure");
+  add_common(metrics, mo);
   metrics->add_option("--format", format, "Output format")->check(CLI::IsMember({"table", "json", "csv"}))
       ->capture_default_str();
 
-  std::string check_file;
-  CLI::App* check = app.add_subcommand("check", "Validate a gait file or pattern file and say what is wrong");
-  check->add_option("FILE", check_file, "The file to validate")->required();
+  Common co;
+  std::string curves_format = "csv";
+  CLI::App* curves = app.add_subcommand("curves", "Print the joint angles normalised to the gait cycle (101 rows)");
+  add_common(curves, co);
+  curves->add_option("--format", curves_format, "Output format")->check(CLI::IsMember({"csv", "json"}))
+      ->capture_default_str();
+
+  Common eo;
+  std::string to, output;
+  double fps = 100;
+  CLI::App* exp = app.add_subcommand("export", "Export trials as CSV, JSON, BVH, OpenSim .mot or C3D");
+  add_common(exp, eo);
+  exp->add_option("--to", to, "Export format")->required()->check(CLI::IsMember({"csv", "json", "bvh", "mot", "c3d"}));
+  exp->add_option("--output", output, "Output file (one per subject, named after it, when there are several)")->required();
+  exp->add_option("--fps", fps, "Frames per second of time series")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
+
+  std::string check_path;
+  CLI::App* check = app.add_subcommand("check", "Validate a session, gait, pattern or speed-law file");
+  check->add_option("FILE", check_path, "The file to validate")->required();
 
   std::string winter = "../shared/data/winter-anthropometry-and-table-a1/WinterTableA1.txt";
   std::string fukuchi = "../shared/data/fukuchi2018-young-older-speeds/h2a_allspeeds_43subs.csv";
   std::string fit_output = "data/patterns/normative.pattern.json";
-  CLI::App* fit = app.add_subcommand("fit-normative",
-                                     "Recompute the normative pattern from Winter's stride and the Fukuchi table");
+  CLI::App* fit = app.add_subcommand("fit-normative", "Recompute the normative pattern from Winter's stride and Fukuchi's table");
   fit->add_option("--winter", winter, "Winter's Table A.1 marker file")->capture_default_str();
   fit->add_option("--fukuchi", fukuchi, "Fukuchi et al. 2018 all-speeds table")->capture_default_str();
   fit->add_option("--output", fit_output, "Pattern file to write")->capture_default_str();
+
+  std::string validation_output = "docs/VALIDATION.md";
+  CLI::App* validate = app.add_subcommand("validate", "Compare the model with the calibration data and write the report");
+  validate->add_option("--winter", winter, "Winter's Table A.1 marker file")->capture_default_str();
+  validate->add_option("--fukuchi", fukuchi, "Fukuchi et al. 2018 all-speeds table")->capture_default_str();
+  validate->add_option("--output", validation_output, "Report to write (Markdown)")->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -201,10 +204,43 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kBadInput;
   }
   try {
-    if (*metrics) return run_metrics(subjects, pattern, strides, format);
-    if (*check) return run_check(check_file);
-    if (*fit) return run_fit_normative(winter, fukuchi, fit_output);
+    if (*metrics) {
+      const StudyResult r = run(mo);
+      std::cout << (format == "json" ? metrics_json(r) : format == "csv" ? metrics_csv(r) : metrics_table(r));
+    } else if (*curves) {
+      const StudyResult r = run(co);
+      std::cout << (curves_format == "json" ? curves_json(r) : curves_csv(r));
+    } else if (*exp) {
+      const StudyResult r = run(eo, to == "csv" || to == "json" ? 100.0 : fps);
+      if (to == "json") {
+        write_file_atomic(output, metrics_json(r));
+        std::printf("wrote %s\n", output.c_str());
+      } else {
+        const bool several = r.subjects.size() > 1;
+        for (const SubjectResult& s : r.subjects) {
+          const std::string path = output_for(output, s.subject.subject.label, several);
+          write_file_atomic(path, to == "csv" ? timeseries_csv(s) : to == "bvh" ? bvh(s) : to == "mot" ? mot(s) : c3d(s));
+          std::printf("wrote %s (%zu frames)\n", path.c_str(), s.trial.frames());
+        }
+      }
+    } else if (*check) {
+      return check_file(check_path);
+    } else if (*fit) {
+      const NormativeFitReport rep = fit_normative_pattern(winter, fukuchi);
+      std::printf("Winter's stride: RV %.3f, stance %.1f %%\n", rep.winter_rv, 100 * rep.winter_stance);
+      std::printf("stride law refitted to %d young-adult trials: RLc = %.4f RV^%.4f (RMS %.1f %%)\n", rep.stride_law.n,
+                  rep.stride_law.coef, rep.stride_law.exponent, 100 * rep.stride_law.rms_relative);
+      std::printf("support law: Ds = 0.752 Dc %+.4f (through Winter's stance)\n", rep.support_intercept);
+      write_file_atomic(fit_output, rep.pattern_json);
+      std::printf("wrote %s\n", fit_output.c_str());
+    } else if (*validate) {
+      write_file_atomic(validation_output, validation_report(winter, fukuchi));
+      std::printf("wrote %s\n", validation_output.c_str());
+    }
   } catch (const LoadError& e) {
+    std::fprintf(stderr, "agewalk-cli: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "agewalk-cli: %s\n", e.what());
     return kBadInput;
   } catch (const std::exception& e) {

@@ -1,0 +1,174 @@
+#include "analysis/session.h"
+
+#include "engine/atomic_file.h"
+#include "engine/error.h"
+#include "engine/json_reader.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace agewalk {
+
+namespace {
+
+using L = SubjectLimits;
+
+std::string range(double lo, double hi) { return "[" + format_number(lo) + ", " + format_number(hi) + "]"; }
+
+double parse_speed_number(const std::string& t, const std::string& file, const std::string& key) {
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (t.empty() || *end != '\0' || !std::isfinite(v))
+    throw LoadError(file, key, "must be \"preferred\", a speed in m/s in " + range(L::kSpeedMin, L::kSpeedMax) +
+                                   " or \"ramp:FROM:TO:SECONDS\"; got '" + t + "'");
+  if (v < L::kSpeedMin || v > L::kSpeedMax)
+    throw LoadError(file, key, "must be a walking speed in " + range(L::kSpeedMin, L::kSpeedMax) + " m/s, got " + format_number(v));
+  return v;
+}
+
+}  // namespace
+
+SpeedSpec parse_speed_spec(const std::string& text, const std::string& file, const std::string& key) {
+  SpeedSpec s;
+  if (text == "preferred") {
+    s.kind = SpeedSpec::Kind::Preferred;
+  } else if (text.rfind("ramp:", 0) == 0) {
+    std::stringstream ss(text.substr(5));
+    std::string a, b, c;
+    if (!std::getline(ss, a, ':') || !std::getline(ss, b, ':') || !std::getline(ss, c))
+      throw LoadError(file, key, "a ramp is written ramp:FROM:TO:SECONDS, got '" + text + "'");
+    s.kind = SpeedSpec::Kind::Ramp;
+    s.from = parse_speed_number(a, file, key);
+    s.to = parse_speed_number(b, file, key);
+    char* end = nullptr;
+    s.duration = std::strtod(c.c_str(), &end);
+    if (c.empty() || *end != '\0' || !(s.duration > 0 && s.duration <= 3600))
+      throw LoadError(file, key, "a ramp's duration must be in (0, 3600] s, got '" + c + "'");
+  } else {
+    s.kind = SpeedSpec::Kind::Value;
+    s.value = parse_speed_number(text, file, key);
+  }
+  return s;
+}
+
+Session Session::from_json_text(std::string_view text, const std::string& file) {
+  const nlohmann::json j = parse_json(text, file);
+  const JsonReader r(j, file);
+  r.expect_object();
+  r.allow_only({"format", "title", "pattern", "speed_law", "duration_s", "match_speed_mps", "seed", "subjects",
+                "video", "charts"});
+  const std::string format = r.string("format");
+  if (format != kFormat) r.at("format").fail("must be \"" + std::string(kFormat) + "\", got \"" + format + "\"");
+  Session s;
+  s.title = r.string_or("title", s.title);
+  s.pattern = r.string_or("pattern", s.pattern);
+  s.speed_law = r.string_or("speed_law", s.speed_law);
+  s.duration = r.number_or("duration_s", s.duration, 0.5, 3600);
+  if (r.has("match_speed_mps")) s.match_speed = r.at("match_speed_mps").number(L::kSpeedMin, L::kSpeedMax);
+  if (r.has("seed")) s.seed = static_cast<std::uint32_t>(r.integer("seed", 0, 2147483647));
+  const JsonReader subjects = r.at("subjects");
+  subjects.expect_array(1, 4);
+  for (std::size_t i = 0; i < subjects.size(); ++i) {
+    const JsonReader q = subjects.at(i);
+    q.allow_only({"label", "age", "sex", "height", "leg_length", "speed", "gait"});
+    Subject sub;
+    sub.label = q.string_or("label", "subject " + std::to_string(i + 1));
+    sub.age = q.number("age", L::kAgeMin, L::kAgeMax);
+    const std::string sex = q.string_or("sex", "female");
+    if (sex != "female" && sex != "male") q.at("sex").fail("must be \"female\" or \"male\", got \"" + sex + "\"");
+    sub.sex = sex == "male" ? Sex::Male : Sex::Female;
+    sub.height = q.number_or("height", sub.height, L::kHeightMin, L::kHeightMax);
+    if (q.has("leg_length")) sub.leg_length = q.at("leg_length").number(L::kLegMin, L::kLegMax);
+    if (q.has("speed")) {
+      const JsonReader sp = q.at("speed");
+      if (sp.json().is_number()) {
+        sub.speed.kind = SpeedSpec::Kind::Value;
+        sub.speed.value = sp.number(L::kSpeedMin, L::kSpeedMax);
+      } else if (sp.json().is_string()) {
+        sub.speed = parse_speed_spec(sp.string(), file, sp.path());
+      } else {
+        sp.expect_object();
+        sp.allow_only({"ramp"});
+        const JsonReader ramp = sp.at("ramp");
+        ramp.allow_only({"from", "to", "duration_s"});
+        sub.speed.kind = SpeedSpec::Kind::Ramp;
+        sub.speed.from = ramp.number("from", L::kSpeedMin, L::kSpeedMax);
+        sub.speed.to = ramp.number("to", L::kSpeedMin, L::kSpeedMax);
+        sub.speed.duration = ramp.number("duration_s", 0, 3600, true);
+      }
+    }
+    sub.gait = q.string_or("gait", "");
+    s.subjects.push_back(sub);
+  }
+  if (r.has("video")) {
+    const JsonReader v = r.at("video");
+    v.allow_only({"width", "height", "fps", "layout", "playback_speed", "camera"});
+    s.video.width = v.has("width") ? v.integer("width", 320, 7680) : s.video.width;
+    s.video.height = v.has("height") ? v.integer("height", 240, 4320) : s.video.height;
+    s.video.fps = v.number_or("fps", s.video.fps, 1, 240);
+    s.video.layout = v.string_or("layout", s.video.layout);
+    if (s.video.layout != "side-by-side" && s.video.layout != "stacked" && s.video.layout != "ghost")
+      v.at("layout").fail("must be \"side-by-side\", \"stacked\" or \"ghost\", got \"" + s.video.layout + "\"");
+    s.video.playback_speed = v.number_or("playback_speed", 1.0, 0.05, 4.0);
+    s.video.camera = v.string_or("camera", s.video.camera);
+  }
+  if (r.has("charts")) {
+    const JsonReader c = r.at("charts");
+    c.expect_array(0, 16);
+    s.charts.clear();
+    for (std::size_t i = 0; i < c.size(); ++i) s.charts.push_back(c.at(i).string());
+  }
+  return s;
+}
+
+Session Session::load(const std::string& path) {
+  Session s = from_json_text(read_text_file(path), path);
+  const auto slash = path.find_last_of('/');
+  s.folder = slash == std::string::npos ? "." : path.substr(0, slash);
+  // Gait files are named relative to the session file.
+  for (Subject& sub : s.subjects)
+    if (!sub.gait.empty() && sub.gait[0] != '/' &&
+        (sub.gait.find('/') != std::string::npos || sub.gait.find(".json") != std::string::npos))
+      sub.gait = s.folder + "/" + sub.gait;
+  return s;
+}
+
+std::string Session::to_json_text() const {
+  nlohmann::ordered_json j;
+  j["format"] = kFormat;
+  j["title"] = title;
+  j["pattern"] = pattern;
+  j["speed_law"] = speed_law;
+  j["duration_s"] = duration;
+  if (match_speed) j["match_speed_mps"] = *match_speed;
+  j["seed"] = seed;
+  j["subjects"] = nlohmann::ordered_json::array();
+  for (const Subject& s : subjects) {
+    nlohmann::ordered_json q;
+    q["label"] = s.label;
+    q["age"] = s.age;
+    q["sex"] = std::string(name(s.sex));
+    q["height"] = s.height;
+    if (s.leg_length > 0) q["leg_length"] = s.leg_length;
+    switch (s.speed.kind) {
+      case SpeedSpec::Kind::Preferred: q["speed"] = "preferred"; break;
+      case SpeedSpec::Kind::Value: q["speed"] = s.speed.value; break;
+      case SpeedSpec::Kind::Ramp:
+        q["speed"] = {{"ramp", {{"from", s.speed.from}, {"to", s.speed.to}, {"duration_s", s.speed.duration}}}};
+        break;
+    }
+    if (!s.gait.empty()) q["gait"] = s.gait;
+    j["subjects"].push_back(q);
+  }
+  j["video"] = {{"width", video.width}, {"height", video.height}, {"fps", video.fps}, {"layout", video.layout},
+                {"playback_speed", video.playback_speed}, {"camera", video.camera}};
+  j["charts"] = charts;
+  return j.dump(2) + "\n";
+}
+
+void Session::save(const std::string& path) const { write_file_atomic(path, to_json_text()); }
+
+}  // namespace agewalk

@@ -1,0 +1,43 @@
+// A session (*.agewalk.json): what to compare, and how to show it. Loading validates every key and
+// refuses the whole file on the first error, so a bad file never replaces a good session.
+#pragma once
+
+#include "engine/subject.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace agewalk {
+
+struct VideoSettings {
+  int width = 1920, height = 1080;
+  double fps = 30;
+  std::string layout = "side-by-side";  // side-by-side | stacked | ghost
+  double playback_speed = 1.0;          // 0.5 = slow motion
+  std::string camera = "side";          // side | front | top | three-quarter | follow
+};
+
+struct Session {
+  static constexpr const char* kFormat = "agewalk-session/1";
+  std::string title = "AgeWalk session";
+  std::string pattern = "normative";
+  std::string speed_law = "bohannon-andrews-2011";
+  double duration = 12;                  // s
+  std::optional<double> match_speed;     // m/s: walk every subject at this speed (speed-matched mode)
+  std::uint32_t seed = 1;
+  std::vector<Subject> subjects;
+  VideoSettings video;
+  std::vector<std::string> charts = {"knee", "hip", "gait-diagram", "com"};
+  std::string folder;                    // of the session file, for relative gait-file paths
+
+  static Session from_json_text(std::string_view text, const std::string& file);
+  static Session load(const std::string& path);
+  std::string to_json_text() const;
+  void save(const std::string& path) const;  // atomic
+};
+
+// Parses the value of a subject's "speed": "preferred", a number in m/s, or "ramp:FROM:TO:SECONDS".
+SpeedSpec parse_speed_spec(const std::string& text, const std::string& file, const std::string& key);
+
+}  // namespace agewalk
