@@ -21,11 +21,12 @@ configure: deps
 build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The main job: two 1.75 m subjects at 1.2 m/s, one with the identity profile and one with hip flexion
-# scaled by 0.8; the velocity control loop turns the smaller hip excursion into a higher cadence.
+# The main job: the default sample session, young (25) against elderly (80) at their preferred speeds,
+# then the seed paper's mechanism alone: the same body at the same speed with hip flexion scaled by 0.8.
 demo: build
-	$(CLI) metrics --subject label=identity,height=1.75,speed=1.2,gait=identity \
-	  --subject label=hip-x0.8,height=1.75,speed=1.2,gait=sample_sessions/reduced-hip.gait.json
+	$(CLI) metrics sample_sessions/young-vs-elderly.agewalk.json
+	@echo
+	$(CLI) metrics sample_sessions/identity-vs-reduced-hip.agewalk.json
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

@@ -73,7 +73,7 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
   subjects.expect_array(1, 4);
   for (std::size_t i = 0; i < subjects.size(); ++i) {
     const JsonReader q = subjects.at(i);
-    q.allow_only({"label", "age", "sex", "height", "leg_length", "speed", "gait"});
+    q.allow_only({"label", "age", "sex", "height", "leg_length", "speed", "gait", "pattern"});
     Subject sub;
     sub.label = q.string_or("label", "subject " + std::to_string(i + 1));
     sub.age = q.number("age", L::kAgeMin, L::kAgeMax);
@@ -101,6 +101,7 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
       }
     }
     sub.gait = q.string_or("gait", "");
+    sub.pattern = q.string_or("pattern", "");
     s.subjects.push_back(sub);
   }
   if (r.has("video")) {
@@ -161,6 +162,7 @@ std::string Session::to_json_text() const {
         break;
     }
     if (!s.gait.empty()) q["gait"] = s.gait;
+    if (!s.pattern.empty()) q["pattern"] = s.pattern;
     j["subjects"].push_back(q);
   }
   j["video"] = {{"width", video.width}, {"height", video.height}, {"fps", video.fps}, {"layout", video.layout},

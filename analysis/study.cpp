@@ -22,7 +22,8 @@ StudyResult run_study(const Session& session, const StudyOptions& options) {
     ro.rate = options.rate;
     ro.duration = options.duration > 0 ? options.duration : (s.speed.kind == SpeedSpec::Kind::Ramp ? s.speed.duration : 0);
     ro.seed = session.seed;
-    r.trial = record_trial(r.subject, pattern, ro);
+    r.trial = s.pattern.empty() ? record_trial(r.subject, pattern, ro)
+                                : record_trial(r.subject, Pattern::named_or_file(s.pattern), ro);
     r.curves = normalise(r.trial);
     r.metrics = compute_metrics(r.trial, r.curves);
     out.subjects.push_back(std::move(r));

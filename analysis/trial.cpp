@@ -53,6 +53,7 @@ Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const
   const double t_start = w.pose().time;
   strikes = 0;
   const std::size_t max_frames = static_cast<std::size_t>(o.rate * 3600);
+  double tail_end = -1;
   for (std::size_t f = 0; f < max_frames; ++f) {
     const double trial_time = w.pose().time - t_start;
     if (f > 0) w.step(dt, subject.speed_at(trial_time + dt));
@@ -88,7 +89,11 @@ Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const
       if (f > 0 && (p.events & ev[k]))
         tr.engine_events.push_back({k < 2 ? Side::Right : Side::Left, k % 2 == 0, frame, tr.time.back()});
     if (f > 0 && (p.events & kRightHeelStrike)) ++strikes;
-    if (o.duration > 0 ? tr.time.back() >= o.duration - 1e-9 : strikes > o.strides) break;
+    // After the last heel strike, 0.1 s more so that the event detector can confirm it.
+    if (o.duration > 0 ? tr.time.back() >= o.duration - 1e-9 : strikes > o.strides) {
+      if (tail_end < 0) tail_end = tr.time.back() + 0.1;
+      if (tr.time.back() >= tail_end - 1e-9) break;
+    }
   }
   tr.events = detect_events(tr);
   return tr;

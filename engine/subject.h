@@ -24,6 +24,7 @@ struct Subject {
   double leg_length = 0;   // m, 0 = 0.530 height
   SpeedSpec speed;
   std::string gait;        // empty: the age profile; else a built-in profile name or a gait file path
+  std::string pattern;     // empty: the session's pattern
 };
 
 // Allowed ranges (used by every loader and the CLI, and shown in their messages).

@@ -19,7 +19,8 @@ agewalk_test(engine_tests
   LIBS agewalk_engine)
 
 agewalk_test(analysis_tests
-  SOURCES analysis/test_reference.cpp analysis/test_spatiotemporal.cpp
+  SOURCES analysis/test_age.cpp analysis/test_export.cpp analysis/test_reference.cpp
+          analysis/test_spatiotemporal.cpp
   LIBS agewalk_analysis)
 
 agewalk_test(cli_tests

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <string>
@@ -82,5 +83,74 @@ TEST(Cli, BadGaitFileStopsTheRunWithTheLoaderMessage) {
   const CliRun r = run("metrics --subject gait=" + path);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("keys[0].dofs.hip_flexion.scale"), std::string::npos) << r.out;
+  std::remove(path.c_str());
+}
+
+TEST(Cli, DefaultSessionMetricsShowTheSpeedLawAndTheComparison) {
+  const CliRun r = run("metrics " + kSrc + "/sample_sessions/young-vs-elderly.agewalk.json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* w : {"bohannon-andrews-2011", "normative", "elderly vs young", "cadence", "stage 2"})
+    EXPECT_NE(r.out.find(w), std::string::npos) << w << "\n" << r.out;
+}
+
+TEST(Cli, SpeedLawAndMatchedSpeedCanBeChosen) {
+  const CliRun r = run("metrics --format json --speed-law imms-edholm-1981 --subject label=a,age=70");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["subjects"][0]["speed_law"], "imms-edholm-1981");
+  EXPECT_NEAR(j["subjects"][0]["speed_mps"].get<double>(), 1.669 - 0.0119 * 70, 0.02);
+  const CliRun m = run("metrics --format json --match-speed 1.1 --subject age=25 --subject age=85");
+  ASSERT_EQ(m.code, 0) << m.out;
+  const auto k = nlohmann::json::parse(m.out);
+  EXPECT_NEAR(k["subjects"][0]["speed_mps"].get<double>(), 1.1, 0.015);
+  EXPECT_NEAR(k["subjects"][1]["speed_mps"].get<double>(), 1.1, 0.02);
+}
+
+TEST(Cli, CurvesHave101RowsAndTheDocumentedColumns) {
+  const CliRun r = run("curves --subject label=a,age=30");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out.rfind("cycle_pct,hip_flexion_r,hip_flexion_l,knee_flexion_r,knee_flexion_l,ankle_flexion_r,", 0), 0u);
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 102);
+}
+
+TEST(Cli, ExportWritesEachFormat) {
+  const std::string dir = ::testing::TempDir();
+  for (const char* to : {"csv", "json", "bvh", "mot", "c3d"}) {
+    const std::string out = dir + "/agewalk-cli-export." + to;
+    const CliRun r = run(std::string("export --subject age=40 --strides 3 --to ") + to + " --output " + out);
+    ASSERT_EQ(r.code, 0) << to << ": " << r.out;
+    FILE* f = fopen(out.c_str(), "rb");
+    ASSERT_NE(f, nullptr) << to;
+    fseek(f, 0, SEEK_END);
+    EXPECT_GT(ftell(f), 1000) << to;
+    fclose(f);
+    std::remove(out.c_str());
+  }
+  // Several subjects: one file each, named after them.
+  const std::string out = dir + "/pair.bvh";
+  const CliRun r = run("export " + kSrc + "/sample_sessions/young-vs-elderly.agewalk.json --strides 3 --to bvh --output " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  for (const char* f : {"/pair-young.bvh", "/pair-elderly.bvh"}) {
+    FILE* h = fopen((dir + f).c_str(), "rb");
+    EXPECT_NE(h, nullptr) << f;
+    if (h) fclose(h);
+    std::remove((dir + f).c_str());
+  }
+}
+
+TEST(Cli, CheckValidatesSessionsAndRefusesBadOnes) {
+  for (const char* s : {"young-vs-elderly", "young-vs-elderly-speed-matched", "four-ages", "speed-ramp",
+                        "classic-vs-normative", "identity-vs-reduced-hip"}) {
+    const CliRun r = run("check " + kSrc + "/sample_sessions/" + s + ".agewalk.json");
+    EXPECT_EQ(r.code, 0) << s << ": " << r.out;
+  }
+  const std::string path = ::testing::TempDir() + "/bad.agewalk.json";
+  FILE* f = fopen(path.c_str(), "w");
+  fputs(R"({"format":"agewalk-session/1","subjects":[{"age":200}]})", f);
+  fclose(f);
+  const CliRun r = run("check " + path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("subjects[0].age"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[0, 120]"), std::string::npos) << r.out;
   std::remove(path.c_str());
 }

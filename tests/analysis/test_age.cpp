@@ -1,0 +1,163 @@
+// The age model against what it must show: MODEL.md section 4 and the calibration data.
+#include "analysis/study.h"
+#include "engine/age_model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace agewalk;
+
+namespace {
+
+Subject person(const std::string& label, double age, double height = 1.70) {
+  Subject s;
+  s.label = label;
+  s.age = age;
+  s.height = height;
+  return s;
+}
+
+StudyResult study(std::vector<Subject> subjects, double match = 0, std::uint32_t seed = 1, int strides = 10) {
+  Session s;
+  s.subjects = std::move(subjects);
+  if (match > 0) s.match_speed = match;
+  s.seed = seed;
+  StudyOptions o;
+  o.strides = strides;
+  return run_study(s, o);
+}
+
+}  // namespace
+
+TEST(AgeModel, TwentyFiveAgainstEightyAtPreferredSpeeds) {
+  const StudyResult r = study({person("young", 25), person("old", 80)});
+  const GaitMetrics& y = r.subjects[0].metrics;
+  const GaitMetrics& o = r.subjects[1].metrics;
+  // Bohannon & Andrews 2011, women: 1.341 m/s in the twenties; between 1.132 (70s) and 0.943 (80-99) at 80.
+  EXPECT_NEAR(y.speed_mps, 1.341, 0.015);
+  EXPECT_LT(o.speed_mps, 1.132);
+  EXPECT_GT(o.speed_mps, 0.943);
+  EXPECT_LT(o.step_length_m, y.step_length_m);
+  EXPECT_GT(o.stride_time_s, y.stride_time_s);
+  EXPECT_GT(o.stance_pct, y.stance_pct);
+  EXPECT_GT(o.double_support_pct, y.double_support_pct);
+  EXPECT_LT(o.rom_hip, y.rom_hip);
+  EXPECT_LT(o.rom_knee, y.rom_knee);
+  EXPECT_LT(o.rom_ankle, y.rom_ankle);
+  EXPECT_LT(o.rom_shoulder, 0.5 * y.rom_shoulder);  // much less arm swing
+  EXPECT_LT(o.rom_pelvis_rotation, y.rom_pelvis_rotation);
+  EXPECT_LT(o.com_vertical_excursion_m, y.com_vertical_excursion_m);
+  // Judge et al. 1996: step length / leg length 0.74 at 26 against 0.65 at 79, at usual pace.
+  EXPECT_NEAR(y.step_length_m / r.subjects[0].subject.body.leg_length(), 0.74, 0.04);
+  EXPECT_NEAR(o.step_length_m / r.subjects[1].subject.body.leg_length(), 0.65, 0.05);
+}
+
+TEST(AgeModel, SpeedMatchedOlderTakeShorterStepsAtHigherCadence) {
+  for (double v : {1.0, 1.25}) {
+    const StudyResult r = study({person("young", 25), person("old", 80)}, v);
+    const GaitMetrics& y = r.subjects[0].metrics;
+    const GaitMetrics& o = r.subjects[1].metrics;
+    EXPECT_NEAR(y.speed_mps, v, 0.01 * v);
+    EXPECT_NEAR(o.speed_mps, v, 0.015 * v);
+    const double step = 100 * (1 - o.step_length_m / y.step_length_m);
+    const double cadence = 100 * (o.cadence_spm / y.cadence_spm - 1);
+    // Fukuchi et al. 2018: at the same speed older adults take about 5 % shorter steps at 5 % higher cadence.
+    EXPECT_GE(step, 3.0) << v;
+    EXPECT_LE(step, 8.0) << v;
+    EXPECT_GE(cadence, 3.0) << v;
+    EXPECT_LE(cadence, 8.0) << v;
+    std::printf("at %.2f m/s, 80 against 25 years: steps %.1f %% shorter, cadence %.1f %% higher\n", v, step, cadence);
+  }
+}
+
+TEST(AgeModel, StageThreeIsArrhythmicAndReproducible) {
+  const StudyResult a = study({person("65", 65), person("92", 92)}, 0, 5, 20);
+  const StudyResult b = study({person("65", 65), person("92", 92)}, 0, 5, 20);
+  const StudyResult c = study({person("65", 65), person("92", 92)}, 0, 6, 20);
+  const double cv1 = a.subjects[0].metrics.stride_time_cv_pct, cv3 = a.subjects[1].metrics.stride_time_cv_pct;
+  EXPECT_LT(cv1, 3.0);
+  EXPECT_GT(cv3, 2.0 * cv1);
+  EXPECT_GT(cv3, 5.0);
+  EXPECT_EQ(a.subjects[1].trial.time.size(), b.subjects[1].trial.time.size());
+  EXPECT_EQ(a.subjects[1].metrics.stride_time_cv_pct, b.subjects[1].metrics.stride_time_cv_pct);
+  EXPECT_NE(a.subjects[1].metrics.stride_time_cv_pct, c.subjects[1].metrics.stride_time_cv_pct);
+  std::printf("stride-time CV: %.1f %% at 65 (stage 1), %.1f %% at 92 (stage 3)\n", cv1, cv3);
+}
+
+TEST(AgeModel, AnyAgeGivesAProfileInterpolatedFromTheStageFiles) {
+  const AgeModel& m = AgeModel::builtin();
+  const Personification s1 = Profile::builtin("stage1").at(1.0), s2 = Profile::builtin("stage2").at(1.0);
+  const Personification mid = m.profile_for(72.5).at(1.0);  // half way between the anchors 66 and 79
+  const std::size_t hip = index(Dof::HipFlexion), sh = index(Dof::ShoulderFlexion);
+  EXPECT_NEAR(mid.scale[hip], 0.5 * (s1.scale[hip] + s2.scale[hip]), 1e-12);
+  EXPECT_NEAR(mid.offset[sh], 0.5 * (s1.offset[sh] + s2.offset[sh]), 1e-12);
+  EXPECT_EQ(m.profile_for(20).at(1.0).scale[hip], 1.0);
+  EXPECT_EQ(m.profile_for(100).at(1.0).scale[hip], Profile::builtin("stage3").at(1.0).scale[hip]);
+  // The older profile lowers hip flexion more at higher speeds: older adults speed up by cadence.
+  EXPECT_LT(Profile::builtin("stage2").at(2.0).scale[hip], Profile::builtin("stage2").at(0.5).scale[hip]);
+  // Stage 3: no arm swing, arrhythmic stepping, longer stance.
+  const Personification s3 = Profile::builtin("stage3").at(1.0);
+  EXPECT_LE(s3.scale[sh], 0.1);
+  EXPECT_GT(s3.stride_time_cv, 0.05);
+  EXPECT_GT(s3.stance_offset, s1.stance_offset);
+  // An aged profile is a gait file like any other.
+  const Profile p = m.profile_for(83);
+  EXPECT_TRUE(Profile::from_json_text(p.to_json_text(), "aged.gait.json") == p);
+}
+
+TEST(AgeModel, OlderAdultsSpeedUpMostlyByCadence) {
+  Subject y = person("young", 25, 1.75), o = person("old", 78, 1.72);
+  for (Subject* s : {&y, &o}) {
+    s->speed.kind = SpeedSpec::Kind::Value;
+    s->speed.value = 0.8;
+  }
+  const StudyResult slow = study({y, o});
+  y.speed.value = o.speed.value = 1.5;
+  const StudyResult fast = study({y, o});
+  const double step_gain_y = fast.subjects[0].metrics.step_length_m / slow.subjects[0].metrics.step_length_m;
+  const double step_gain_o = fast.subjects[1].metrics.step_length_m / slow.subjects[1].metrics.step_length_m;
+  const double cad_gain_y = fast.subjects[0].metrics.cadence_spm / slow.subjects[0].metrics.cadence_spm;
+  const double cad_gain_o = fast.subjects[1].metrics.cadence_spm / slow.subjects[1].metrics.cadence_spm;
+  EXPECT_LT(step_gain_o, step_gain_y);
+  EXPECT_GT(cad_gain_o, cad_gain_y);
+  std::printf("0.8 -> 1.5 m/s: young steps x%.3f cadence x%.3f; old steps x%.3f cadence x%.3f\n", step_gain_y,
+              cad_gain_y, step_gain_o, cad_gain_o);
+}
+
+TEST(Trial, KinematicEventsAgreeWithTheEngineWithinOneFrame) {
+  for (double age : {25.0, 80.0, 92.0}) {
+    const StudyResult r = study({person("s", age)});
+    const Trial& t = r.subjects[0].trial;
+    ASSERT_GE(t.events.size(), 30u);
+    int worst = 0;
+    std::size_t matched = 0;
+    for (const GaitEventRecord& e : t.engine_events) {
+      int best = 1 << 20;
+      for (const GaitEventRecord& k : t.events)
+        if (k.side == e.side && k.heel_strike == e.heel_strike) best = std::min(best, std::abs(k.frame - e.frame));
+      if (best <= 1) ++matched;
+      worst = std::max(worst, best);
+    }
+    EXPECT_LE(worst, 1) << age;
+    EXPECT_EQ(matched, t.engine_events.size()) << age;
+    EXPECT_EQ(t.events.size(), t.engine_events.size()) << age;
+  }
+}
+
+TEST(Trial, CyclesAreNormalisedTo101SamplesPerSide) {
+  const StudyResult r = study({person("s", 30)});
+  const CycleCurves& c = r.subjects[0].curves;
+  for (std::size_t a = 0; a < kAngleCount; ++a) EXPECT_GE(c.strides[a], 9);
+  // The left side, normalised to its own heel strikes, has the right side's shape.
+  for (int i = 0; i <= 100; ++i)
+    EXPECT_NEAR(c.mean[index(Angle::KneeFlexionL)][static_cast<std::size_t>(i)],
+                c.mean[index(Angle::KneeFlexionR)][static_cast<std::size_t>(i)], 2.0);
+  // Knee: loading-response flexion early in stance, peak flexion in swing near 60 deg.
+  EXPECT_GT(r.subjects[0].metrics.knee_flexion_swing_max, 50);
+  EXPECT_LT(r.subjects[0].metrics.knee_flexion_swing_max, 70);
+  EXPECT_GT(r.subjects[0].metrics.knee_flexion_stance_max, 8);
+  EXPECT_GT(c.toe_off_pct[0], 60);
+  EXPECT_LT(c.toe_off_pct[0], 70);
+}

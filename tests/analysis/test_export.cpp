@@ -1,0 +1,227 @@
+// Every export read back with the project's own readers, and checked against the values written.
+#include "analysis/export.h"
+#include "engine/atomic_file.h"
+#include "engine/error.h"
+
+#include <gtest/gtest.h>
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+using namespace agewalk;
+
+namespace {
+
+const StudyResult& result() {
+  static const StudyResult r = [] {
+    Session s;
+    Subject a;
+    a.label = "young";
+    a.age = 25;
+    Subject b;
+    b.label = "old";
+    b.age = 80;
+    s.subjects = {a, b};
+    StudyOptions o;
+    o.strides = 4;
+    return run_study(s, o);
+  }();
+  return r;
+}
+
+glm::dquat from_zxy(double z, double x, double y) {
+  const double d = M_PI / 180;
+  return glm::angleAxis(z * d, glm::dvec3(0, 0, 1)) * glm::angleAxis(x * d, glm::dvec3(1, 0, 0)) *
+         glm::angleAxis(y * d, glm::dvec3(0, 1, 0));
+}
+
+}  // namespace
+
+TEST(Export, MetricsJsonHasTheDocumentedShape) {
+  const auto j = nlohmann::json::parse(metrics_json(result()));
+  ASSERT_EQ(j.size(), 1u);
+  ASSERT_EQ(j["subjects"].size(), 2u);
+  const std::vector<std::string> keys = {"label", "age", "sex", "height_m", "leg_length_m", "speed_law", "pattern",
+                                         "speed_mps", "cadence_spm", "step_length_m", "stride_length_m",
+                                         "stride_time_s", "stance_pct", "swing_pct", "double_support_pct",
+                                         "stride_time_cv_pct", "rom_deg", "peaks_deg", "com_vertical_excursion_m",
+                                         "com_lateral_excursion_m", "foot_slip_m"};
+  const auto& s = j["subjects"][0];
+  EXPECT_EQ(s.size(), keys.size());
+  for (const auto& k : keys) EXPECT_TRUE(s.contains(k)) << k;
+  for (const char* k : {"hip_flexion", "knee_flexion", "ankle_flexion", "pelvis_tilt", "pelvis_obliquity",
+                        "pelvis_rotation", "shoulder_flexion", "elbow_flexion"})
+    EXPECT_TRUE(s["rom_deg"].contains(k)) << k;
+  for (const char* k : {"hip_flexion_max", "hip_extension_max", "knee_flexion_stance_max", "knee_flexion_swing_max",
+                        "ankle_dorsiflexion_max", "ankle_plantarflexion_max"})
+    EXPECT_TRUE(s["peaks_deg"].contains(k)) << k;
+  EXPECT_EQ(s["speed_law"], "bohannon-andrews-2011");
+  EXPECT_EQ(s["pattern"], "normative");
+  EXPECT_EQ(s["sex"], "female");
+  EXPECT_GT(s["peaks_deg"]["hip_extension_max"].get<double>(), 0);  // positive degrees
+  EXPECT_GT(s["peaks_deg"]["ankle_plantarflexion_max"].get<double>(), 0);
+}
+
+TEST(Export, CurvesCsvHas101RowsAndPrefixedColumns) {
+  std::istringstream in(curves_csv(result()));
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("cycle_pct,young:hip_flexion_r,young:hip_flexion_l,young:knee_flexion_r,young:knee_flexion_l,"
+                         "young:ankle_flexion_r,young:ankle_flexion_l,young:pelvis_tilt,young:pelvis_obliquity,"
+                         "young:pelvis_rotation,young:trunk_rotation,young:shoulder_flexion_r,young:shoulder_flexion_l,"
+                         "young:elbow_flexion_r,young:elbow_flexion_l",
+                         0),
+            0u)
+      << header;
+  int rows = 0;
+  std::string line;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 101);
+}
+
+TEST(Export, BvhReadsBackWithTheHierarchyAndTheMotion) {
+  const SubjectResult& s = result().subjects[0];
+  const BvhData b = read_bvh(bvh(s));
+  ASSERT_EQ(b.joints.size(), kJointCount);
+  EXPECT_EQ(b.joints[0], "HumanoidRoot");
+  EXPECT_EQ(b.channels[0].size(), 6u);
+  EXPECT_EQ(b.frames, static_cast<int>(s.trial.frames()));
+  EXPECT_NEAR(b.frame_time, 1.0 / s.trial.rate, 1e-6);
+  // Offsets in centimetres: the thigh.
+  for (std::size_t j = 0; j < b.joints.size(); ++j) {
+    if (b.joints[j] == "r_knee") {
+      EXPECT_NEAR(b.offsets[j][1], -100 * s.subject.body.dims().thigh, 1e-3);
+    }
+  }
+  // Root translation and every joint's rotation come back from the numbers written.
+  for (std::size_t f = 0; f < s.trial.frames(); f += 37) {
+    const auto& row = b.motion[f];
+    EXPECT_NEAR(row[0], 100 * s.trial.joints[f][0].x, 1e-3);
+    EXPECT_NEAR(row[1], 100 * s.trial.joints[f][0].y, 1e-3);
+    std::size_t c = 3;
+    for (const std::string& name : b.joints) {
+      std::size_t j = 0;
+      while (kJointNames[j] != name) ++j;
+      const glm::dquat q = from_zxy(row[c], row[c + 1], row[c + 2]);
+      const glm::dquat want = s.trial.local_rotation[f][j];
+      EXPECT_GT(std::fabs(glm::dot(q, want)), 1 - 1e-8) << name << " frame " << f;
+      c += 3;
+    }
+  }
+}
+
+TEST(Export, OpenSimMotionUsesItsNamesAndSigns) {
+  const SubjectResult& s = result().subjects[0];
+  const MotData m = read_mot(mot(s));
+  EXPECT_TRUE(m.in_degrees);
+  EXPECT_EQ(m.rows, static_cast<int>(s.trial.frames()));
+  EXPECT_EQ(m.columns, static_cast<int>(m.labels.size()));
+  ASSERT_EQ(m.data.size(), s.trial.frames());
+  auto col = [&](const std::string& n) {
+    for (std::size_t i = 0; i < m.labels.size(); ++i)
+      if (m.labels[i] == n) return i;
+    ADD_FAILURE() << "no column " << n;
+    return std::size_t{0};
+  };
+  const std::size_t f = 50;
+  EXPECT_NEAR(m.data[f][col("time")], s.trial.time[f], 1e-6);
+  EXPECT_NEAR(m.data[f][col("hip_flexion_r")], s.trial.angle[index(Angle::HipFlexionR)][f], 1e-5);
+  EXPECT_NEAR(m.data[f][col("knee_angle_r")], -s.trial.angle[index(Angle::KneeFlexionR)][f], 1e-5);
+  EXPECT_NEAR(m.data[f][col("ankle_angle_r")], s.trial.angle[index(Angle::AnkleFlexionR)][f], 1e-5);
+  EXPECT_NEAR(m.data[f][col("pelvis_tilt")], -s.trial.angle[index(Angle::PelvisTilt)][f], 1e-5);
+  // OpenSim's knee is negative in flexion: in swing it is well below zero.
+  double lowest = 0;
+  for (const auto& row : m.data) lowest = std::min(lowest, row[col("knee_angle_r")]);
+  EXPECT_LT(lowest, -45);
+}
+
+TEST(Export, C3dFollowsTheSpecificationAndReadsBack) {
+  const SubjectResult& s = result().subjects[0];
+  const std::string bytes = c3d(s);
+  ASSERT_EQ(bytes.size() % 512, 0u);
+  // Header: parameter section in block 2, the key 0x50, points, frames, float data, rate.
+  EXPECT_EQ(static_cast<unsigned char>(bytes[0]), 2);
+  EXPECT_EQ(static_cast<unsigned char>(bytes[1]), 0x50);
+  auto i16 = [&](std::size_t at) { return static_cast<int16_t>(static_cast<unsigned char>(bytes[at]) | (static_cast<unsigned char>(bytes[at + 1]) << 8)); };
+  auto f32 = [&](std::size_t at) { float v; std::memcpy(&v, bytes.data() + at, 4); return v; };
+  const int points = static_cast<int>(kJointCount + kSiteCount + 8);
+  EXPECT_EQ(i16(2), points);
+  EXPECT_EQ(i16(4), 0);                                     // no analog channels
+  EXPECT_EQ(i16(6), 1);                                     // first frame
+  EXPECT_EQ(i16(8), static_cast<int>(s.trial.frames()));    // last frame
+  EXPECT_LT(f32(12), 0.0f);                                 // negative scale: float data
+  EXPECT_FLOAT_EQ(f32(20), 100.0f);                         // frame rate
+  // Parameter section: processor type 84 (Intel) in its 4th byte.
+  EXPECT_EQ(static_cast<unsigned char>(bytes[512 + 3]), 84);
+  const int param_blocks = static_cast<unsigned char>(bytes[512 + 2]);
+  EXPECT_EQ(i16(16), 2 + param_blocks);                     // data start block
+
+  const C3dData c = read_c3d(bytes);
+  EXPECT_EQ(c.points, points);
+  ASSERT_EQ(c.labels.size(), static_cast<std::size_t>(points));
+  EXPECT_EQ(c.labels[0], "HumanoidRoot");
+  EXPECT_EQ(c.labels[kJointCount + kSiteCount], "LHipAngles");
+  ASSERT_EQ(c.frames.size(), s.trial.frames());
+  EXPECT_NEAR(c.frames[30][index(Joint::RAnkle)][0], 1000 * s.trial.joints[30][index(Joint::RAnkle)].x, 0.01);
+  EXPECT_NEAR(c.frames[30][index(Joint::RAnkle)][1], 1000 * s.trial.joints[30][index(Joint::RAnkle)].y, 0.01);
+  EXPECT_NEAR(c.frames[30][kJointCount + kSiteCount + 3][0], s.trial.angle[index(Angle::KneeFlexionR)][30], 1e-3);
+  // Events with Plug-in-Gait contexts and labels, times in seconds from frame 1.
+  ASSERT_EQ(c.event_contexts.size(), s.trial.events.size());
+  for (std::size_t k = 0; k < c.event_contexts.size(); ++k) {
+    const GaitEventRecord& e = s.trial.events[k];
+    EXPECT_EQ(c.event_contexts[k], e.side == Side::Left ? "Left" : "Right");
+    EXPECT_EQ(c.event_labels[k], e.heel_strike ? "Foot Strike" : "Foot Off");
+    EXPECT_NEAR(c.event_times[2 * k + 1], e.time + 0.01, 1e-4);
+  }
+  EXPECT_EQ(c.strings.at("POINT:UNITS")[0], "mm");
+}
+
+TEST(Export, WritersWriteAtomically) {
+  const std::string path = ::testing::TempDir() + "/agewalk-export.bvh";
+  write_file_atomic(path, bvh(result().subjects[0]));
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "HIERARCHY");
+  std::remove(path.c_str());
+}
+
+TEST(Session, RoundTripsAndRefusesBadFiles) {
+  Session s;
+  s.title = "t";
+  Subject a;
+  a.label = "a";
+  a.age = 70;
+  a.speed.kind = SpeedSpec::Kind::Ramp;
+  a.speed.from = 0.6;
+  a.speed.to = 1.4;
+  a.speed.duration = 8;
+  s.subjects = {a};
+  s.match_speed = 1.1;
+  const Session back = Session::from_json_text(s.to_json_text(), "s.agewalk.json");
+  EXPECT_EQ(back.to_json_text(), s.to_json_text());
+  auto refused = [](const std::string& text, const std::string& key) {
+    try {
+      Session::from_json_text(text, "bad.agewalk.json");
+    } catch (const LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << "accepted " << text;
+  };
+  const std::string head = R"({"format":"agewalk-session/1","subjects":[)";
+  refused(head + R"({"age":-5}]})", "subjects[0].age");
+  refused(head + R"({"age":200}]})", "subjects[0].age");
+  refused(head + R"({"age":30,"height":0}]})", "subjects[0].height");
+  refused(head + R"({"age":30,"height":3}]})", "subjects[0].height");
+  refused(head + R"({"age":30,"speed":0}]})", "subjects[0].speed");
+  refused(head + R"({"age":30,"speed":-1}]})", "subjects[0].speed");
+  refused(head + R"({"age":30,"speed":5}]})", "subjects[0].speed");
+  refused(head + R"({"age":30,"colour":"red"}]})", "subjects[0].colour");
+  refused(head + R"({"age":"old"}]})", "subjects[0].age");
+  refused(R"({"format":"agewalk-session/1","subjects":[]})", "subjects");
+}
