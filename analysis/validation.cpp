@@ -193,7 +193,7 @@ std::string validation_report(const std::string& winter_path, const std::string&
   md += "\nSources: Winter DA (2009) *Biomechanics and Motor Control of Human Movement*, Table A.1; Fukuchi CA, "
         "Fukuchi RK, Duarte M (2018) PeerJ 6:e4640 (table from the BMClab h2a_age_spt repository); Bohannon RW, "
         "Andrews AW (2011) Physiotherapy 97:182-189; Imms FJ, Edholm OG (1981) Age Ageing 10:147-156; Judge JO et al. "
-        "(1996) Gait Posture 4:136-143; Gabell A, Nayak USL (1984) J Gerontol 39:662-666.\n";
+        "(1996), step length in advanced age; Gabell A, Nayak USL (1984) J Gerontol 39:662-666.\n";
   return md;
 }
 
