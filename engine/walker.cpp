@@ -214,6 +214,7 @@ GaitSolution Walker::solve(double speed) const {
 }
 
 void Walker::update_gait(double speed) {
+  ++gait_solves_;
   gait_ = solve(speed);
   gait_speed_ = speed;
   gait_valid_ = true;
@@ -623,8 +624,10 @@ void Walker::step(double dt, double speed) {
   Pose& P = pose_;
   P.events = 0;
   // The stride trim approaches its target smoothly (time constant 0.3 s), so the hip gain never jumps.
-  if (started_ && dt > 0 && std::fabs(stride_trim_target_ - stride_trim_) > 1e-7) {
-    stride_trim_ += (stride_trim_target_ - stride_trim_) * (1.0 - std::exp(-dt / 0.3));
+  if (started_ && dt > 0 && stride_trim_target_ != stride_trim_) {
+    const double step = (stride_trim_target_ - stride_trim_) * (1.0 - std::exp(-dt / 0.3));
+    // Close enough (0.002 % of the stride): snap, and stop re-solving the gait every frame.
+    stride_trim_ = std::fabs(stride_trim_target_ - stride_trim_) < 2e-5 ? stride_trim_target_ : stride_trim_ + step;
     gait_valid_ = false;
   }
   if (!started_ || !gait_valid_ || speed != gait_speed_) update_gait(speed);
@@ -651,7 +654,32 @@ void Walker::step(double dt, double speed) {
     if (dt <= 0) return;
   }
 
+  // Gait events fall between frames: the step is split at each of them, so that feet land and lift at
+  // the exact phase and strides do not depend on the frame rate.
+  double remaining = dt;
+  for (int part = 0; part < 8 && remaining > 0; ++part) {
+    const double f = gait_.frequency / stride_factor_;
+    double h = remaining, boundary = -1;
+    if (f > 0) {
+      const double r = gait_.stance_fraction;
+      double next = 2.0;
+      for (double b : {0.0, r, 0.5, wrap01(r + 0.5)}) {
+        const double d = wrap01(b - P.phase);
+        if (d > 1e-12 && d < next) next = d, boundary = b;
+      }
+      if (next / f < remaining - 1e-12) h = next / f;
+      else boundary = -1;
+    }
+    advance(h, boundary);
+    remaining -= h;
+  }
+}
+
+void Walker::advance(double dt, double boundary) {
+  Pose& P = pose_;
+  const double rds = gait_.stance_fraction;
   double phase = P.phase + gait_.frequency / stride_factor_ * dt;
+  if (boundary >= 0) phase = boundary == 0.0 ? 1.0 : boundary;  // land exactly on the event
   const bool wrapped = phase >= 1.0;
   phase = wrap01(phase);
   P.time += dt;
@@ -685,9 +713,21 @@ void Walker::step(double dt, double speed) {
     const glm::dvec3 pivot = P.joint_position[kAnkle[0]];  // the same point whichever part lands first
     if (have_right_pivot_ && gait_.stride_length > 0) {
       const double realised = std::hypot(pivot.x - last_right_pivot_.x, pivot.z - last_right_pivot_.z);
-      if (realised > 0.2 * gait_.stride_length) {
-        stride_trim_target_ =
-            std::clamp(stride_trim_ * std::clamp(gait_.stride_length / realised, 0.97, 1.03), 0.85, 1.15);
+      // Averaged over two strides (heel strike falls between frames), and only errors above 0.3 % of the
+      // stride are trimmed: below that the gait is left as it is and not re-solved.
+      // Strides walked while the trim is still moving are not measured.
+      if (stride_trim_ != stride_trim_target_) {
+        have_ratio_ = false;
+      } else if (realised > 0.2 * gait_.stride_length) {
+        const double ratio = gait_.stride_length / realised;
+        const double mean = have_ratio_ ? 0.5 * (ratio + last_ratio_) : ratio;
+        last_ratio_ = ratio;
+        if (have_ratio_ && std::fabs(mean - 1.0) > 3e-3) {
+          stride_trim_target_ = std::clamp(stride_trim_ * std::clamp(mean, 0.97, 1.03), 0.85, 1.15);
+          have_ratio_ = false;
+        } else {
+          have_ratio_ = true;
+        }
       }
     }
     last_right_pivot_ = pivot;

@@ -118,6 +118,10 @@ class Walker {
   // Replaces the profile; takes effect at the next step (the gait is re-solved).
   void set_profile(const Profile& p);
 
+  // How many times the gait (control loop, compiled pattern, step-length correction) has been solved:
+  // once per speed change, and while the stride trim settles.
+  std::size_t gait_solves() const { return gait_solves_; }
+
   // The velocity control loop for a speed, without stepping.
   GaitSolution solve(double speed) const;
 
@@ -142,6 +146,7 @@ class Walker {
   };
 
   void update_gait(double speed);
+  void advance(double dt, double boundary);
   void evaluate_dofs();
   void pattern_kinematics();
   void forward_kinematics(const std::array<bool, 2>& struck, const std::array<bool, 2>& lifted);
@@ -179,10 +184,13 @@ class Walker {
 
   bool started_ = false;
   double last_dt_ = 0;
+  std::size_t gait_solves_ = 0;
   double stride_trim_ = 1.0;          // feedback on the step-length correction, see step()
   double stride_trim_target_ = 1.0;
   glm::dvec3 last_right_pivot_{0.0};
   bool have_right_pivot_ = false;
+  double last_ratio_ = 1.0;
+  bool have_ratio_ = false;
   double stride_factor_ = 1;
   std::mt19937 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
