@@ -312,3 +312,16 @@ TEST(Walker, FootprintsMarkEachHeelStrike) {
   EXPECT_NEAR(b.ankle.x - a.ankle.x, g.stride_length, 0.01);
   EXPECT_GT(a.toe_off_time, a.heel_strike_time);
 }
+
+TEST(Walker, ConstantSpeedSolvesTheGaitOnceWhateverTheFrameRate) {
+  for (double rate : {30.0, 60.0, 100.0, 240.0}) {
+    Walker w(Body::from_height(kHeight), classic(), hip_scaled(0.85));
+    w.step(0.0, 1.2);
+    for (int i = 0; i < static_cast<int>(20 * rate); ++i) w.step(1.0 / rate, 1.2);
+    EXPECT_EQ(w.gait_solves(), 1u) << rate;
+    // And the realised stride is the personified one at every frame rate.
+    const FootprintTrail& f = w.footprints();
+    const double stride = f[f.size() - 1].ankle.x - f[f.size() - 3].ankle.x;
+    EXPECT_NEAR(stride / w.pose().stride_length, 1.0, 0.003) << rate;
+  }
+}
