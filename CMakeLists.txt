@@ -15,6 +15,16 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(AGEWALK_BUILD_TESTS "Build the tests" ON)
 option(AGEWALK_BUILD_BENCH "Build the benchmarks" ON)
+option(AGEWALK_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AGEWALK_FUZZ "Build the libFuzzer targets (clang)" OFF)
+
+if(AGEWALK_SANITIZE OR AGEWALK_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(AGEWALK_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # Our own code builds with warnings on and none tolerated in review; third-party headers are SYSTEM.
 add_library(agewalk_warnings INTERFACE)
@@ -39,4 +49,8 @@ endif()
 if(AGEWALK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(AGEWALK_FUZZ)
+  add_subdirectory(fuzz)
 endif()

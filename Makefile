@@ -6,7 +6,7 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CLI := $(BUILD_DIR)/bin/agewalk-cli
 
-.PHONY: all deps configure build demo test bench format clean
+.PHONY: all deps configure build demo test test-sanitize fuzz bench format clean
 
 all: build
 
@@ -31,6 +31,21 @@ demo: build
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+test-sanitize: deps
+	@if [ ! -f build-sanitize/build.ninja ]; then \
+	  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAGEWALK_SANITIZE=ON \
+	    -DAGEWALK_BUILD_BENCH=OFF; \
+	fi
+	cmake --build build-sanitize -j $(JOBS)
+	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS)
+
+# libFuzzer on every parser of user files, RUNS executions each (default one million).
+fuzz: build
+	@scripts/install-deps.sh fuzz
+	scripts/fuzz.sh
+
 bench: build
 	$(BUILD_DIR)/bin/agewalk-bench
 
@@ -38,4 +53,4 @@ format:
 	clang-format -i $$(git ls-files '*.h' '*.cpp')
 
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) build-sanitize build-fuzz

@@ -15,7 +15,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <unistd.h>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -152,7 +154,16 @@ std::string output_for(const std::string& path, const std::string& label, bool s
 
 }  // namespace
 
+// Interrupted (Ctrl-C, SIGTERM): remove a half-written temporary file, so that only the previous file or
+// none is ever found under the final name, and exit at once.
+extern "C" void on_interrupt(int sig) {
+  if (const char* tmp = atomic_write_in_progress()) ::unlink(tmp);
+  ::_exit(128 + sig);
+}
+
 int main(int argc, char** argv) {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
   CLI::App app{"agewalk-cli: virtual humans walking at any age, headless"};
   app.require_subcommand(1);
 
@@ -238,6 +249,9 @@ int main(int argc, char** argv) {
       std::printf("wrote %s\n", validation_output.c_str());
     }
   } catch (const LoadError& e) {
+    std::fprintf(stderr, "agewalk-cli: %s\n", e.what());
+    return kBadInput;
+  } catch (const WriteError& e) {
     std::fprintf(stderr, "agewalk-cli: %s\n", e.what());
     return kBadInput;
   } catch (const std::invalid_argument& e) {

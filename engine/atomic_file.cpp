@@ -1,24 +1,44 @@
 #include "engine/atomic_file.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
 #include <fcntl.h>
-#include <stdexcept>
 #include <unistd.h>
 
 namespace agewalk {
 
+namespace {
+char g_tmp[4096];
+volatile std::sig_atomic_t g_active = 0;
+
+// Marks the temporary file as under way for the lifetime of one write.
+struct InProgress {
+  explicit InProgress(const std::string& tmp) {
+    const std::size_t n = std::min(tmp.size(), sizeof g_tmp - 1);
+    std::memcpy(g_tmp, tmp.data(), n);
+    g_tmp[n] = '\0';
+    g_active = 1;
+  }
+  ~InProgress() { g_active = 0; }
+};
+}  // namespace
+
+const char* atomic_write_in_progress() { return g_active ? g_tmp : nullptr; }
+
 void write_file_atomic(const std::string& path, std::string_view content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const InProgress marker(tmp);
   auto fail = [&](const char* what) {
     const int e = errno;
     ::unlink(tmp.c_str());
-    throw std::runtime_error(path + ": cannot " + what + ": " + std::strerror(e));
+    throw WriteError(path + ": cannot " + what + ": " + std::strerror(e));
   };
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {
     const int e = errno;
-    throw std::runtime_error(path + ": cannot create the file: " + std::strerror(e));
+    throw WriteError(path + ": cannot create the file: " + std::strerror(e));
   }
   const char* p = content.data();
   std::size_t left = content.size();

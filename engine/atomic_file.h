@@ -2,12 +2,23 @@
 // then renamed over the target. An interrupted or failed write leaves the previous file or none.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace agewalk {
 
-// Throws std::runtime_error naming the file and the reason on failure.
+// A file could not be written: the message names it and says why (no such folder, no space, ...).
+class WriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws WriteError naming the file and the reason on failure.
 void write_file_atomic(const std::string& path, std::string_view content);
+
+// The temporary file of the write under way, or nullptr. Async-signal-safe, so that a SIGINT/SIGTERM
+// handler can unlink it before the program exits.
+const char* atomic_write_in_progress();
 
 }  // namespace agewalk

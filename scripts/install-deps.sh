@@ -12,6 +12,10 @@ packages=(
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
 )
+# `install-deps.sh fuzz`: clang with libFuzzer and the sanitizer runtimes as well.
+if [ "${1:-}" = "fuzz" ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

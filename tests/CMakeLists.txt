@@ -24,6 +24,12 @@ agewalk_test(analysis_tests
   LIBS agewalk_analysis)
 
 agewalk_test(cli_tests
-  SOURCES cli/test_cli.cpp
+  SOURCES cli/test_cli.cpp cli/test_hardening.cpp
   LIBS agewalk_engine)
 add_dependencies(cli_tests agewalk-cli)
+
+# test_walker.cpp replaces operator new/delete (malloc/free) to count allocations; GCC's inliner then
+# mistakes the matched pair for a mismatch.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(engine/test_walker.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)
+endif()

@@ -325,3 +325,37 @@ TEST(Walker, ConstantSpeedSolvesTheGaitOnceWhateverTheFrameRate) {
     EXPECT_NEAR(stride / w.pose().stride_length, 1.0, 0.003) << rate;
   }
 }
+
+TEST(Walker, TwentyFourHoursAtOneHundredHertzStayFiniteAndOnSpeed) {
+  Walker w(Body::from_height(kHeight), Pattern::builtin("normative"), hip_scaled(0.9));
+  const double dt = 0.01;
+  const long frames = 24L * 3600 * 100;
+  w.step(0.0, 1.1);
+  const long allocations = g_allocations.load();
+  double speed = 1.1;
+  bool finite = true, phase_ok = true, height_ok = true;
+  for (long i = 1; i <= frames; ++i) {
+    if (i % 1000 == 0) speed = 1.1 + 0.5 * std::sin(2 * M_PI * static_cast<double>(i) * dt / 600.0);  // every 10 s
+    w.step(dt, speed);
+    if (i % 97 == 0) {
+      const Pose& p = w.pose();
+      finite = finite && std::isfinite(p.com.x) && std::isfinite(p.com.y) && std::isfinite(p.com.z) &&
+               std::isfinite(p.joint(Joint::LAnkle).x) && std::isfinite(p.phase);
+      phase_ok = phase_ok && p.phase >= 0 && p.phase < 1;
+      height_ok = height_ok && p.com.y > 0.6 && p.com.y < 1.2;
+    }
+  }
+  EXPECT_TRUE(finite);
+  EXPECT_TRUE(phase_ok);
+  EXPECT_TRUE(height_ok);
+  EXPECT_EQ(g_allocations.load(), allocations);  // memory does not grow
+  EXPECT_NEAR(w.pose().time, 24 * 3600.0, 1e-4);
+  // After a day, at a constant 1.2 m/s, the realised speed over ten strides is still the requested one.
+  for (int i = 0; i < 3000; ++i) w.step(dt, 1.2);
+  const FootprintTrail& f = w.footprints();
+  const Footprint& a = f[f.size() - 21];
+  const Footprint& b = f[f.size() - 1];
+  const double v = (b.ankle.x - a.ankle.x) / (b.heel_strike_time - a.heel_strike_time);
+  EXPECT_NEAR(v / 1.2, 1.0, 0.01);
+  std::printf("after 24 h: %.0f km walked, realised %.4f m/s at 1.2 requested\n", b.ankle.x / 1000, v);
+}

@@ -1,0 +1,3 @@
+#include "analysis/export.h"
+#include "fuzz_common.h"
+AGEWALK_FUZZ_TARGET((void)agewalk::read_mot(text))

@@ -1,0 +1,206 @@
+// Bad input, interrupted writes and determinism, end to end through agewalk-cli: every bad input gets
+// one clear message and exit code 2, nothing crashes, and no truncated file is ever left under its name.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <fcntl.h>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+namespace {
+
+struct Result {
+  int code = -1;
+  bool signalled = false;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(AGEWALK_CLI) + " " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.signalled = WIFSIGNALED(status);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string dir() {
+  static const std::string d = [] {
+    std::string t = ::testing::TempDir() + "/agewalk-hardening-" + std::to_string(::getpid());
+    ::mkdir(t.c_str(), 0755);
+    return t;
+  }();
+  return d;
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string path = dir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool exists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+bool leftover_temporaries(const std::string& path) {
+  const std::string cmd = "ls " + path + ".tmp.* 2>/dev/null | wc -l";
+  FILE* p = popen(cmd.c_str(), "r");
+  int n = 0;
+  if (fscanf(p, "%d", &n) != 1) n = 0;
+  pclose(p);
+  return n > 0;
+}
+
+struct Case {
+  const char* what;
+  std::string file_text;          // a session file with this content, or
+  std::string args;               // these arguments
+  std::vector<std::string> says;  // words the one message must hold
+};
+
+std::string session(const std::string& subject) {
+  return R"({"format": "agewalk-session/1", "subjects": [)" + subject + "]}";
+}
+
+}  // namespace
+
+TEST(BadInput, EachIsRefusedWithOneClearMessage) {
+  const std::string big = dir() + "/huge.agewalk.json";
+  {
+    std::ofstream out(big, std::ios::binary);
+    out << "{";
+  }
+  ASSERT_EQ(::truncate(big.c_str(), 100ll << 20), 0);
+  ::mkdir((dir() + "/folder.agewalk.json").c_str(), 0755);
+  const std::vector<Case> cases = {
+      {"wrong type", session(R"({"age": "old"})"), "", {"subjects[0].age", "must be a number"}},
+      {"missing key", R"({"format": "agewalk-session/1"})", "", {"subjects", "missing"}},
+      {"unknown key", session(R"({"age": 30, "colour": "red"})"), "", {"subjects[0].colour", "allowed"}},
+      {"NaN", session(R"({"age": NaN})"), "", {"age", "NaN"}},
+      {"Infinity", session(R"({"age": 1e999})"), "", {"age", "out of range"}},
+      {"age -5", session(R"({"age": -5})"), "", {"subjects[0].age", "[0, 120]"}},
+      {"age 200", session(R"({"age": 200})"), "", {"subjects[0].age", "[0, 120]"}},
+      {"height 0", session(R"({"age": 30, "height": 0})"), "", {"subjects[0].height", "[0.5, 2.5]"}},
+      {"height 3", session(R"({"age": 30, "height": 3})"), "", {"subjects[0].height", "[0.5, 2.5]"}},
+      {"speed 0", session(R"({"age": 30, "speed": 0})"), "", {"subjects[0].speed", "[0.05, 3]"}},
+      {"speed negative", session(R"({"age": 30, "speed": -1})"), "", {"subjects[0].speed", "[0.05, 3]"}},
+      {"speed above walking", session(R"({"age": 30, "speed": 4.5})"), "", {"subjects[0].speed", "[0.05, 3]"}},
+      {"empty file", "", "", {"empty"}},
+      {"binary file", std::string("\x7f" "ELF\0\1\2", 7), "", {"binary"}},
+      {"100 MB file", "", "metrics " + big, {"huge.agewalk.json", "too large"}},
+      {"missing file", "", "metrics " + dir() + "/nope.agewalk.json", {"nope.agewalk.json", "does not exist"}},
+      {"directory", "", "metrics " + dir() + "/folder.agewalk.json", {"folder.agewalk.json", "directory"}},
+      {"unwritable folder", "", "export --subject age=30 --strides 2 --to bvh --output /nonexistent-folder/x.bvh",
+       {"/nonexistent-folder/x.bvh", "cannot create"}},
+      {"bad subject value", "", "metrics --subject age=30,speed=fast", {"speed", "[0.05, 3]"}},
+      {"bad gait file", "", "metrics --subject gait=" + dir() + "/nothing.gait.json", {"nothing.gait.json"}},
+  };
+  int i = 0;
+  for (const Case& c : cases) {
+    std::string args = c.args;
+    if (args.empty()) args = "metrics " + write("case" + std::to_string(i) + ".agewalk.json", c.file_text);
+    ++i;
+    const Result r = run(args);
+    EXPECT_FALSE(r.signalled) << c.what;
+    EXPECT_EQ(r.code, 2) << c.what << ": " << r.out;
+    for (const std::string& w : c.says) EXPECT_NE(r.out.find(w), std::string::npos) << c.what << ": " << r.out;
+    // One message: a single line.
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << c.what << ": " << r.out;
+  }
+  std::remove(big.c_str());
+}
+
+TEST(BadInput, FullDiskLeavesNoFile) {
+  const std::string mnt = dir() + "/small";
+  ::mkdir(mnt.c_str(), 0755);
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, "size=64k") != 0) GTEST_SKIP() << "cannot mount a small tmpfs here";
+  const std::string out = mnt + "/walk.bvh";
+  const Result r = run("export --subject age=30 --strides 10 --to bvh --output " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_FALSE(r.signalled);
+  EXPECT_NE(r.out.find("walk.bvh"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("No space left"), std::string::npos) << r.out;
+  EXPECT_FALSE(exists(out));
+  EXPECT_FALSE(leftover_temporaries(out));
+  ::umount(mnt.c_str());
+}
+
+TEST(InterruptedWrites, KillingAnExportLeavesThePreviousFileOrAComplete) {
+  const std::string out = dir() + "/interrupted.bvh";
+  const std::string previous = "previous file\n";
+  int completed = 0, interrupted = 0;
+  for (int delay_ms : {30, 120, 250, 400, 600, 900, 1300, 2000}) {
+    for (int sig : {SIGTERM, SIGINT}) {
+      write("interrupted.bvh", previous);
+      const pid_t pid = fork();
+      ASSERT_GE(pid, 0);
+      if (pid == 0) {
+        const int devnull = ::open("/dev/null", O_WRONLY);
+        ::dup2(devnull, 1);
+        ::dup2(devnull, 2);
+        ::execl(AGEWALK_CLI, AGEWALK_CLI, "export", "--subject", "age=30", "--strides", "400", "--to", "bvh",
+                "--output", out.c_str(), static_cast<char*>(nullptr));
+        ::_exit(127);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+      ::kill(pid, sig);
+      int status = 0;
+      ::waitpid(pid, &status, 0);
+      const std::string now = slurp(out);
+      if (now == previous) {
+        ++interrupted;
+      } else {
+        // Otherwise the export finished before the signal: the whole new file.
+        ++completed;
+        EXPECT_EQ(now.rfind("HIERARCHY", 0), 0u);
+        EXPECT_NE(now.find("Frame Time:"), std::string::npos);
+        EXPECT_EQ(now.back(), '\n');
+      }
+      EXPECT_FALSE(leftover_temporaries(out)) << "after " << delay_ms << " ms";
+    }
+  }
+  EXPECT_GT(interrupted, 0);
+  std::printf("interrupted exports: %d kept the previous file, %d had completed\n", interrupted, completed);
+}
+
+TEST(Determinism, SameSessionAndSeedGiveIdenticalOutputs) {
+  const std::string s = std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/four-ages.agewalk.json";
+  const Result a = run("metrics --format json " + s), b = run("metrics --format json " + s);
+  ASSERT_EQ(a.code, 0);
+  EXPECT_EQ(a.out, b.out);
+  for (const char* to : {"bvh", "c3d"}) {
+    const std::string p1 = dir() + "/d1." + to, p2 = dir() + "/d2." + to;
+    ASSERT_EQ(run(std::string("export ") + s + " --strides 3 --to " + to + " --output " + p1).code, 0);
+    ASSERT_EQ(run(std::string("export ") + s + " --strides 3 --to " + to + " --output " + p2).code, 0);
+    for (const char* who : {"-25_y", "-92_y__stage_3_"}) {
+      const std::string f1 = dir() + "/d1" + who + "." + to, f2 = dir() + "/d2" + who + "." + to;
+      const std::string x = slurp(f1), y = slurp(f2);
+      EXPECT_FALSE(x.empty()) << f1;
+      EXPECT_EQ(x, y) << to << who;
+    }
+  }
+}
