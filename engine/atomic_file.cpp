@@ -27,6 +27,8 @@ struct InProgress {
 
 const char* atomic_write_in_progress() { return g_active ? g_tmp : nullptr; }
 
+WriteError::~WriteError() = default;
+
 void write_file_atomic(const std::string& path, std::string_view content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const InProgress marker(tmp);

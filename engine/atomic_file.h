@@ -12,6 +12,7 @@ namespace agewalk {
 class WriteError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  ~WriteError() override;  // out of line: one type identity across libraries and sanitizer builds
 };
 
 // Throws WriteError naming the file and the reason on failure.

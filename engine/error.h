@@ -10,6 +10,7 @@ class LoadError : public std::runtime_error {
  public:
   LoadError(const std::string& file, const std::string& key, const std::string& what)
       : std::runtime_error(compose(file, key, what)), file_(file), key_(key) {}
+  ~LoadError() override;  // out of line: one type identity across libraries and sanitizer builds
   const std::string& file() const { return file_; }
   const std::string& key() const { return key_; }
 

@@ -14,6 +14,8 @@ namespace agewalk {
 
 using nlohmann::json;
 
+LoadError::~LoadError() = default;
+
 std::string format_number(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6g", v);
