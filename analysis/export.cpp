@@ -272,9 +272,9 @@ BvhData read_bvh(const std::string& text) {
       if (!end_site && !d.offsets.empty()) d.offsets.back() = o;
     } else if (tok == "CHANNELS") {
       int n = 0;
-      in >> n;
+      if (!(in >> n) || n < 0 || n > 6 || d.channels.empty()) fail("has a CHANNELS line with other than 0 to 6 channels");
       for (int i = 0; i < n; ++i) {
-        in >> tok;
+        if (!(in >> tok)) fail("ends inside a CHANNELS line");
         d.channels.back().push_back(tok);
       }
     } else if (tok == "}") {
@@ -282,10 +282,13 @@ BvhData read_bvh(const std::string& text) {
     }
   }
   if (tok != "MOTION") fail("has no MOTION section");
-  in >> tok >> d.frames;  // Frames:
-  in >> tok >> tok >> d.frame_time;  // Frame Time:
+  if (!(in >> tok >> d.frames) || tok != "Frames:" || d.frames < 0 || d.frames > 10000000)
+    fail("has no valid 'Frames:' line");
+  if (!(in >> tok >> tok >> d.frame_time) || !(d.frame_time > 0)) fail("has no valid 'Frame Time:' line");
+  if (d.joints.size() > 1000) fail("has more than 1000 joints");
   std::size_t nch = 0;
   for (const auto& c : d.channels) nch += c.size();
+  if (nch == 0 && d.frames > 0) fail("has motion but no channels");
   for (int f = 0; f < d.frames; ++f) {
     std::vector<double> row(nch);
     for (double& v : row)
@@ -325,14 +328,21 @@ std::string mot(const SubjectResult& s) {
 }
 
 MotData read_mot(const std::string& text) {
+  auto fail = [](const std::string& w) { throw LoadError("mot", "", w); };
+  auto integer = [&](const std::string& v, const char* key) {
+    char* end = nullptr;
+    const long x = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || x < 0 || x > 100000000) fail(std::string("has a bad ") + key + " value '" + v + "'");
+    return static_cast<int>(x);
+  };
   std::istringstream in(text);
   std::string line;
   MotData d;
   bool header = true;
   while (std::getline(in, line)) {
     if (header) {
-      if (line.rfind("nRows=", 0) == 0) d.rows = std::stoi(line.substr(6));
-      else if (line.rfind("nColumns=", 0) == 0) d.columns = std::stoi(line.substr(9));
+      if (line.rfind("nRows=", 0) == 0) d.rows = integer(line.substr(6), "nRows");
+      else if (line.rfind("nColumns=", 0) == 0) d.columns = integer(line.substr(9), "nColumns");
       else if (line.rfind("inDegrees=", 0) == 0) d.in_degrees = line.substr(10) == "yes";
       else if (line == "endheader") {
         header = false;
@@ -349,6 +359,7 @@ MotData read_mot(const std::string& text) {
     while (ls >> v) row.push_back(v);
     if (!row.empty()) d.data.push_back(row);
   }
+  if (header) fail("has no endheader line");
   return d;
 }
 
@@ -537,15 +548,20 @@ std::string c3d(const SubjectResult& s) {
 C3dData read_c3d(const std::string& bytes) {
   auto fail = [](const std::string& w) { throw LoadError("c3d", "", w); };
   if (bytes.size() < 1024) fail("is shorter than a header and a parameter block");
-  auto u8 = [&](std::size_t at) { return static_cast<unsigned char>(bytes[at]); };
-  auto s8 = [&](std::size_t at) { return static_cast<signed char>(bytes[at]); };
-  auto i16 = [&](std::size_t at) { return static_cast<int16_t>(u8(at) | (u8(at + 1) << 8)); };
+  auto need = [&](std::size_t at, std::size_t n) {
+    if (at > bytes.size() || n > bytes.size() - at) fail("ends inside a record (byte " + std::to_string(at) + ")");
+  };
+  auto u8 = [&](std::size_t at) { need(at, 1); return static_cast<unsigned char>(bytes[at]); };
+  auto s8 = [&](std::size_t at) { need(at, 1); return static_cast<signed char>(bytes[at]); };
+  auto i16 = [&](std::size_t at) { need(at, 2); return static_cast<int16_t>(u8(at) | (u8(at + 1) << 8)); };
   auto f32 = [&](std::size_t at) {
+    need(at, 4);
     float v;
     std::memcpy(&v, bytes.data() + at, 4);
     return v;
   };
   if (u8(1) != 0x50) fail("header byte 2 is not the C3D key 0x50");
+  if (u8(0) < 2) fail("names a parameter block before the header");
   C3dData c;
   const std::size_t param_at = (static_cast<std::size_t>(u8(0)) - 1) * 512;
   c.points = i16(2);
@@ -554,20 +570,24 @@ C3dData read_c3d(const std::string& bytes) {
   c.scale = f32(12);
   const int data_start = i16(16);
   c.rate = f32(20);
+  if (c.points < 0 || c.first_frame < 1 || c.last_frame < c.first_frame - 1 || data_start < 2)
+    fail("has a header with impossible counts");
   if (u8(param_at + 3) != 84) fail("is not an Intel-format file");
   std::map<int, std::string> groups;
   std::size_t at = param_at + 4;
   std::map<std::string, std::vector<float>> floats;
-  while (at < bytes.size()) {
+  for (int records = 0; records < 100000; ++records) {
     const int name_len = std::abs(static_cast<int>(s8(at)));
     const int id = s8(at + 1);
     if (name_len == 0) break;
+    need(at + 2, static_cast<std::size_t>(name_len));
     const std::string name = bytes.substr(at + 2, static_cast<std::size_t>(name_len));
     const std::size_t off_at = at + 2 + static_cast<std::size_t>(name_len);
     const int next = i16(off_at);
+    if (next < 0) fail("has a parameter record pointing backwards");
     if (id < 0) {
       groups[-id] = name;
-    } else {
+    } else if (id > 0) {
       const int type = s8(off_at + 2);
       const int nd = u8(off_at + 3);
       std::vector<int> dims;
@@ -575,6 +595,7 @@ C3dData read_c3d(const std::string& bytes) {
       const std::size_t data_at = off_at + 4 + static_cast<std::size_t>(nd);
       const std::string key = groups[id] + ":" + name;
       if (type == -1 && nd == 2) {
+        need(data_at, static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]));
         for (int k = 0; k < dims[1]; ++k) {
           std::string v = bytes.substr(data_at + static_cast<std::size_t>(k * dims[0]), static_cast<std::size_t>(dims[0]));
           while (!v.empty() && v.back() == ' ') v.pop_back();
@@ -583,6 +604,7 @@ C3dData read_c3d(const std::string& bytes) {
       } else if (type == 4) {
         std::size_t n = 1;
         for (int dd : dims) n *= static_cast<std::size_t>(dd);
+        need(data_at, 4 * n);
         for (std::size_t k = 0; k < n; ++k) floats[key].push_back(f32(data_at + 4 * k));
       }
     }
@@ -594,8 +616,10 @@ C3dData read_c3d(const std::string& bytes) {
   c.event_labels = c.strings["EVENT:LABELS"];
   c.event_times = floats["EVENT:TIMES"];
   const std::size_t frames = static_cast<std::size_t>(c.last_frame - c.first_frame + 1);
-  std::size_t p = (static_cast<std::size_t>(data_start) - 1) * 512;
-  if (p + frames * static_cast<std::size_t>(c.points) * 16 > bytes.size()) fail("point data ends early");
+  const std::size_t p0 = (static_cast<std::size_t>(data_start) - 1) * 512;
+  const std::size_t per_frame = static_cast<std::size_t>(c.points) * 16;
+  if (p0 > bytes.size() || (per_frame > 0 && frames > (bytes.size() - p0) / per_frame)) fail("point data ends early");
+  std::size_t p = p0;
   for (std::size_t f = 0; f < frames; ++f) {
     std::vector<std::array<float, 4>> fr;
     for (int k = 0; k < c.points; ++k, p += 16) fr.push_back({f32(p), f32(p + 4), f32(p + 8), f32(p + 12)});

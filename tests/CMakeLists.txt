@@ -19,7 +19,7 @@ agewalk_test(engine_tests
   LIBS agewalk_engine)
 
 agewalk_test(analysis_tests
-  SOURCES analysis/test_age.cpp analysis/test_export.cpp analysis/test_reference.cpp
+  SOURCES analysis/test_age.cpp analysis/test_export.cpp analysis/test_fuzz_regressions.cpp analysis/test_reference.cpp
           analysis/test_spatiotemporal.cpp
   LIBS agewalk_analysis)
 
