@@ -8,6 +8,7 @@ agewalk_embed(${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp NAMESPACE agewalk::bu
 add_library(agewalk_engine STATIC
   atomic_file.cpp
   body.cpp
+  builtin.cpp
   json_reader.cpp
   pattern.cpp
   profile.cpp

@@ -9,3 +9,15 @@ std::string_view embedded_file(std::string_view name);  // empty when absent
 std::size_t embedded_file_count();
 std::string_view embedded_file_name(std::size_t i);
 }  // namespace agewalk::builtin
+
+#include <string>
+#include <vector>
+
+namespace agewalk::builtin {
+// Names of the built-in files ending in suffix (".gait.json"), without it.
+std::vector<std::string> names(std::string_view suffix);
+// The text of built-in NAME+suffix; throws LoadError(key, "no built-in <kind> named ...") listing them.
+std::string_view text(std::string_view name, std::string_view suffix, const char* key, const char* kind);
+// A name or a path: paths contain a '/' or ".json".
+bool is_path(std::string_view name_or_path);
+}  // namespace agewalk::builtin

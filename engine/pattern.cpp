@@ -190,32 +190,13 @@ Pattern Pattern::from_json_text(std::string_view text, const std::string& file) 
 
 Pattern Pattern::load(const std::string& path) { return from_json_text(read_text_file(path), path); }
 
-std::vector<std::string> Pattern::builtin_names() {
-  std::vector<std::string> names;
-  const std::string suffix = ".pattern.json";
-  for (std::size_t i = 0; i < builtin::embedded_file_count(); ++i) {
-    std::string n(builtin::embedded_file_name(i));
-    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
-      names.push_back(n.substr(0, n.size() - suffix.size()));
-  }
-  return names;
-}
+std::vector<std::string> Pattern::builtin_names() { return builtin::names(".pattern.json"); }
 
 Pattern Pattern::builtin(std::string_view name) {
-  const std::string file = std::string(name) + ".pattern.json";
-  std::string_view text = builtin::embedded_file(file);
-  if (text.empty()) {
-    std::string known;
-    for (const auto& n : builtin_names()) known += (known.empty() ? "" : ", ") + n;
-    throw LoadError("", "pattern", "no built-in pattern named '" + std::string(name) + "'; built-in: " + known);
-  }
-  return from_json_text(text, "built-in " + file);
+  return from_json_text(builtin::text(name, ".pattern.json", "pattern", "pattern"), "built-in " + std::string(name) + ".pattern.json");
 }
 
-Pattern Pattern::named_or_file(const std::string& s) {
-  if (s.find('/') != std::string::npos || s.find(".json") != std::string::npos) return load(s);
-  return builtin(s);
-}
+Pattern Pattern::named_or_file(const std::string& s) { return builtin::is_path(s) ? load(s) : builtin(s); }
 
 std::size_t Pattern::regime(double rv, double* x) const {
   double lo = 0;

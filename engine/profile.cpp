@@ -108,33 +108,13 @@ Profile Profile::from_json_text(std::string_view text, const std::string& file) 
 
 Profile Profile::load(const std::string& path) { return from_json_text(read_text_file(path), path); }
 
-std::vector<std::string> Profile::builtin_names() {
-  std::vector<std::string> names;
-  const std::string suffix = ".gait.json";
-  for (std::size_t i = 0; i < builtin::embedded_file_count(); ++i) {
-    const std::string n(builtin::embedded_file_name(i));
-    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
-      names.push_back(n.substr(0, n.size() - suffix.size()));
-  }
-  return names;
-}
+std::vector<std::string> Profile::builtin_names() { return builtin::names(".gait.json"); }
 
 Profile Profile::builtin(std::string_view name) {
-  const std::string file = std::string(name) + ".gait.json";
-  const std::string_view text = builtin::embedded_file(file);
-  if (text.empty()) {
-    std::string known;
-    for (const auto& n : builtin_names()) known += (known.empty() ? "" : ", ") + n;
-    throw LoadError("", "gait", "no built-in profile named '" + std::string(name) + "'; built-in: " + known +
-                                    ", or a path to a gait file");
-  }
-  return from_json_text(text, "built-in " + file);
+  return from_json_text(builtin::text(name, ".gait.json", "gait", "profile"), "built-in " + std::string(name) + ".gait.json");
 }
 
-Profile Profile::named_or_file(const std::string& s) {
-  if (s.find('/') != std::string::npos || s.find(".json") != std::string::npos) return load(s);
-  return builtin(s);
-}
+Profile Profile::named_or_file(const std::string& s) { return builtin::is_path(s) ? load(s) : builtin(s); }
 
 std::string Profile::to_json_text() const {
   nlohmann::ordered_json j;

@@ -68,32 +68,13 @@ SpeedLaw SpeedLaw::from_json_text(std::string_view text, const std::string& file
 
 SpeedLaw SpeedLaw::load(const std::string& path) { return from_json_text(read_text_file(path), path); }
 
-std::vector<std::string> SpeedLaw::builtin_names() {
-  std::vector<std::string> names;
-  const std::string suffix = ".speed-law.json";
-  for (std::size_t i = 0; i < builtin::embedded_file_count(); ++i) {
-    const std::string n(builtin::embedded_file_name(i));
-    if (n.size() > suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
-      names.push_back(n.substr(0, n.size() - suffix.size()));
-  }
-  return names;
-}
+std::vector<std::string> SpeedLaw::builtin_names() { return builtin::names(".speed-law.json"); }
 
 SpeedLaw SpeedLaw::builtin(std::string_view name) {
-  const std::string file = std::string(name) + ".speed-law.json";
-  const std::string_view text = builtin::embedded_file(file);
-  if (text.empty()) {
-    std::string known;
-    for (const auto& n : builtin_names()) known += (known.empty() ? "" : ", ") + n;
-    throw LoadError("", "speed_law", "no built-in speed law named '" + std::string(name) + "'; built-in: " + known);
-  }
-  return from_json_text(text, "built-in " + file);
+  return from_json_text(builtin::text(name, ".speed-law.json", "speed_law", "speed law"), "built-in " + std::string(name) + ".speed-law.json");
 }
 
-SpeedLaw SpeedLaw::named_or_file(const std::string& s) {
-  if (s.find('/') != std::string::npos || s.find(".json") != std::string::npos) return load(s);
-  return builtin(s);
-}
+SpeedLaw SpeedLaw::named_or_file(const std::string& s) { return builtin::is_path(s) ? load(s) : builtin(s); }
 
 double SpeedLaw::speed(double age, Sex sex) const {
   const auto& y = speeds_[sex == Sex::Female ? 0 : 1];
