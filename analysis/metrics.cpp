@@ -98,8 +98,7 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
     const int tr_ = first_after(to_r, a), hl = first_after(hs_l, a), tl = first_after(to_l, a);
     if (tr_ > 0 && tr_ < b) stance.push_back((T(tr_) - T(a)) / st);
     if (hl > 0 && hl < b) {
-      const int tl2 = first_after(to_l, hl - 1) == tl ? tl : tl;
-      (void)tl2;
+      // Double support: right heel strike to left toe off, and left heel strike to right toe off.
       const int tr2 = first_after(to_r, hl);
       if (tl > 0 && tl < hl && tr2 > 0 && tr2 <= b) ds.push_back(((T(tl) - T(a)) + (T(tr2) - T(hl))) / st);
     }

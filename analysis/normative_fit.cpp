@@ -131,7 +131,6 @@ NormativeFitReport fit_normative_pattern(const std::string& winter_path, const s
       {"knee_flexion", 1, knee_min, {0.25, 0.55, 0.85}, {0.80, 0.90, 0.97}},
       {"ankle_flexion", 2, mean(ankle), {0.60, 0.80, 0.93}, {0.60, 0.80, 0.93}},
   };
-  const double bounds[4] = {0.0, 0.5, 1.3, 3.0};
   for (const Curve& c : curves) {
     const std::vector<double> y = smooth_cycle(w.normalised[static_cast<std::size_t>(c.index)]);
     const std::vector<int> knots = knot_samples(y);
@@ -142,7 +141,6 @@ NormativeFitReport fit_normative_pattern(const std::string& winter_path, const s
         const double tw = k / 100.0, v = y[static_cast<std::size_t>(k)];
         const Gain& g = (c.index == 1 && tw >= 0.35) ? c.swing_gain : c.stance_gain;
         const double gb[4] = {g.at0, g.at05, g.at13, g.at3(rep.winter_rv)};
-        (void)bounds;
         const double lo = gb[r], hi = gb[r + 1];
         // value = base + g(RV) (v - base), g = lo + (hi - lo) x within the regime.
         const double vc = round_to(c.base + lo * (v - c.base), 1e-4), vx = round_to((hi - lo) * (v - c.base), 1e-4);

@@ -508,8 +508,7 @@ double Walker::root_height() const {
 // Plants both feet where the pattern puts them, for the first frame.
 void Walker::plant_feet() {
   Pose& P = pose_;
-  pattern_kinematics();
-  const double y = root_height();
+  pattern_kinematics();  // the root at height 0: only where the feet are on the ground matters here
   for (int s = 0; s < 2; ++s) {
     FootLock& L = lock_[s];
     L = FootLock{};
@@ -518,7 +517,6 @@ void Walker::plant_feet() {
     L.ball = L.landing_pitch < 0;
     L.pivot = P.joint_position[kAnkle[s]] + L.landing * (L.ball ? forefoot() : body_.site_offset(static_cast<Site>(kHeel[s])));
     L.pivot.y = 0;
-    (void)y;
   }
 }
 
