@@ -21,6 +21,9 @@ corpus() {  # target -> seed files
     bvh|mot|c3d) ls "$BUILD"/seed."$1" ;;
   esac
 }
+# Inputs up to 64 KiB for the JSON loaders; 4 KiB for the export readers, whose seeds are large and
+# whose structure is explored better (and a million runs finish in minutes) with short inputs.
+max_len() { case "$1" in bvh|mot|c3d) echo 4096 ;; *) echo 65536 ;; esac; }
 # Seeds for the readers: real exports.
 "$BUILD"/bin/agewalk-cli export --subject age=30 --strides 2 --to bvh --output "$BUILD/seed.bvh" >/dev/null 2>&1 || \
   build/bin/agewalk-cli export --subject age=30 --strides 2 --to bvh --output "$BUILD/seed.bvh" >/dev/null
@@ -33,6 +36,6 @@ for t in session gait pattern speed_law bvh mot c3d; do
   mkdir -p "$dir"
   for s in $(corpus $t); do cp "$s" "$dir/"; done
   echo "== fuzz_$t: $RUNS runs"
-  "$BUILD/bin/fuzz_$t" -runs="$RUNS" -max_len=65536 -timeout=10 -artifact_prefix="fuzz/findings/$t-" \
+  "$BUILD/bin/fuzz_$t" -runs="$RUNS" -max_len="$(max_len $t)" -timeout=10 -artifact_prefix="fuzz/findings/$t-" \
     -print_final_stats=1 "$dir" 2>&1 | grep -E "stat::number_of_executed_units|Done|ERROR|SUMMARY" || true
 done
