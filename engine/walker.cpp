@@ -445,6 +445,7 @@ void Walker::land(int s) {
   L.pivot = ankle + L.landing * (L.ball ? forefoot() : body_.site_offset(static_cast<Site>(kHeel[s])));
   L.pivot.y = 0;
   L.solved = false;
+  L.carry_offset_set = false;
 }
 
 // Two-bone hip/knee correction aiming the ankle at `ankle`, then the ankle turned so that the foot has
@@ -540,8 +541,18 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
     if (carries[0] && carries[1]) {
       const double phase_of[2] = {P.phase, wrap01(P.phase + 0.5)};
       const int lead = phase_of[0] < phase_of[1] ? 0 : 1;
-      const double w = smoothstep(0.0, 1.0, phase_of[lead] / std::max(P.stance_fraction - 0.5, 1e-6));
-      x = (1.0 - w) * x_from[1 - lead] + w * x_from[lead];
+      // The leading foot takes over in the first third of double support: the trailing foot, already on
+      // its toes, absorbs what the two disagree on by raising its heel (see reach()).
+      const double w = smoothstep(0.0, 0.35, phase_of[lead] / std::max(P.stance_fraction - 0.5, 1e-6));
+      // Where the two feet disagree on the root when the leading one takes over (the pattern's own double
+      // support is not exactly consistent, and the landing reach moves the foot), the difference is
+      // handed over with the carry rather than imposed on the landing leg at once.
+      FootLock& L = lock_[lead];
+      if (!L.carry_offset_set) {
+        L.carry_offset = x_from[lead] - x_from[1 - lead];
+        L.carry_offset_set = true;
+      }
+      x = (1.0 - w) * x_from[1 - lead] + w * (x_from[lead] - (1.0 - w) * L.carry_offset);
     } else if (carries[0] || carries[1]) {
       x = x_from[carries[0] ? 0 : 1];
     }
@@ -560,6 +571,10 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
     if (P.stance[s] && !struck[s]) {
       stance_foot(s);
       a = lock_[s].ankle;
+      // A foot rolling on its toes can reach further by raising its heel (see reach()), so its limit is
+      // let go smoothly as the heel rises over the first 15 degrees.
+      if (lock_[s].ball) weight = 1.0 - smoothstep(0.0, 15.0, -pitch_of(lock_[s].foot));
+      if (weight <= 0) continue;
     } else {
       const double phase = s == 0 ? P.phase : wrap01(P.phase + 0.5);
       const double rds = P.stance_fraction;

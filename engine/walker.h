@@ -143,6 +143,8 @@ class Walker {
     // Joint corrections at toe off, faded out early in swing (local hip and ankle rotations, knee deg).
     glm::dquat lift_hip{1, 0, 0, 0}, lift_knee{1, 0, 0, 0}, lift_ankle{1, 0, 0, 0};
     bool solved = false;             // stance_foot ran this frame
+    double carry_offset = 0;         // root disagreement with the trailing foot when this one took over
+    bool carry_offset_set = false;
   };
 
   void update_gait(double speed);
