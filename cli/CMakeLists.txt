@@ -1,4 +1,5 @@
 # cli: agewalk-cli, the headless front end (no Qt).
 find_package(CLI11 REQUIRED)
 add_executable(agewalk-cli main.cpp)
-target_link_libraries(agewalk-cli PRIVATE agewalk_analysis CLI11::CLI11 agewalk_warnings)
+target_link_libraries(agewalk-cli PRIVATE agewalk_viz CLI11::CLI11 agewalk_warnings)
+vtk_module_autoinit(TARGETS agewalk-cli MODULES ${VTK_LIBRARIES})

@@ -10,6 +10,8 @@
 #include "engine/pattern.h"
 #include "engine/profile.h"
 #include "engine/speed_law.h"
+#include "viz/renderer.h"
+#include "viz/video.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -190,6 +192,30 @@ int main(int argc, char** argv) {
   exp->add_option("--output", output, "Output file (one per subject, named after it, when there are several)")->required();
   exp->add_option("--fps", fps, "Frames per second of time series")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
 
+  Common ro;
+  std::string video_out;
+  int vw = 0, vh = 0;
+  double vfps = 0, vdur = 0, vspeed = 0;
+  CLI::App* render = app.add_subcommand("render", "Render the session as a side-by-side comparison video (needs an X server)");
+  add_common(render, ro);
+  render->add_option("--output", video_out, "Video file (.mp4: H.264; MJPG .avi when H.264 is not available)")->required();
+  render->add_option("--width", vw, "Frame width (even)")->check(CLI::Range(320, 3840));
+  render->add_option("--height", vh, "Frame height (even)")->check(CLI::Range(240, 2160));
+  render->add_option("--fps", vfps, "Frames per second")->check(CLI::Range(1.0, 120.0));
+  render->add_option("--duration", vdur, "Seconds of the session's clock")->check(CLI::Range(0.1, 3600.0));
+  render->add_option("--speed", vspeed, "Playback speed: 0.5 writes slow motion")->check(CLI::Range(0.05, 4.0));
+
+  Common so;
+  std::string png_out;
+  double snap_t = 1.0;
+  int sw = 1280, sh = 720;
+  CLI::App* snapshot = app.add_subcommand("snapshot", "Render one frame of the session as PNG (needs an X server)");
+  add_common(snapshot, so);
+  snapshot->add_option("--time", snap_t, "Time on the session's clock (s)")->check(CLI::Range(0.0, 3600.0));
+  snapshot->add_option("--output", png_out, "PNG file")->required();
+  snapshot->add_option("--width", sw, "Image width")->check(CLI::Range(320, 3840))->capture_default_str();
+  snapshot->add_option("--height", sh, "Image height")->check(CLI::Range(240, 2160))->capture_default_str();
+
   std::string check_path;
   CLI::App* check = app.add_subcommand("check", "Validate a session, gait, pattern or speed-law file");
   check->add_option("FILE", check_path, "The file to validate")->required();
@@ -233,6 +259,40 @@ int main(int argc, char** argv) {
           write_file_atomic(path, to == "csv" ? timeseries_csv(s) : to == "bvh" ? bvh(s) : to == "mot" ? mot(s) : c3d(s));
           std::printf("wrote %s (%zu frames)\n", path.c_str(), s.trial.frames());
         }
+      }
+    } else if (*render || *snapshot) {
+      const Common& c = *render ? ro : so;
+      const Session session = build_session(c);
+      StudyOptions opt;
+      opt.strides = c.strides;
+      opt.duration = *render ? (vdur > 0 ? vdur : session.duration) : snap_t + 0.5;
+      const StudyResult study = run_study(session, opt);
+      RenderOptions ropt;
+      ropt.width = *render ? (vw > 0 ? vw : session.video.width) : sw;
+      ropt.height = *render ? (vh > 0 ? vh : session.video.height) : sh;
+      Renderer renderer(study, ropt);
+      if (*snapshot) {
+        renderer.draw(snap_t);
+        renderer.save_png(png_out);
+        std::printf("wrote %s (%dx%d, t = %.2f s)\n", png_out.c_str(), ropt.width, ropt.height, snap_t);
+      } else {
+        VideoOptions vo;
+        vo.fps = vfps > 0 ? vfps : session.video.fps;
+        vo.duration = opt.duration;
+        vo.playback_speed = vspeed > 0 ? vspeed : session.video.playback_speed;
+        int shown = -1;
+        const VideoReport rep = write_video(renderer, study, video_out, vo, [&](int k, int n) {
+          const int pct = 100 * k / n;
+          if (pct / 10 != shown / 10 || k == n) {
+            std::fprintf(stderr, "\rrendering: %3d %% (%d/%d frames)", pct, k, n);
+            shown = pct;
+          }
+          return true;
+        });
+        std::fprintf(stderr, "\n");
+        std::printf("wrote %s: %s, %dx%d, %d frames at %.0f fps (%.1f s of video), rendered at %.1f frames/s\n",
+                    rep.path.c_str(), rep.codec.c_str(), rep.width, rep.height, rep.frames, vo.fps, rep.frames / vo.fps,
+                    rep.render_fps);
       }
     } else if (*check) {
       return check_file(check_path);

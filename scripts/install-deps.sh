@@ -11,6 +11,9 @@ packages=(
   libglm-dev nlohmann-json3-dev
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # visualisation and video (VTK's Debian build brings Qt 5 with it), and rendering without a display
+  libvtk9-dev libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev libopencv-dev
+  xvfb xauth ffmpeg
 )
 # `install-deps.sh fuzz`: clang with libFuzzer and the sanitizer runtimes as well.
 if [ "${1:-}" = "fuzz" ]; then

@@ -23,6 +23,11 @@ agewalk_test(analysis_tests
           analysis/test_spatiotemporal.cpp
   LIBS agewalk_analysis)
 
+agewalk_test(viz_tests
+  SOURCES viz/test_render.cpp
+  LIBS agewalk_viz)
+vtk_module_autoinit(TARGETS viz_tests MODULES ${VTK_LIBRARIES})
+
 agewalk_test(cli_tests
   SOURCES cli/test_cli.cpp cli/test_hardening.cpp
   LIBS agewalk_engine)

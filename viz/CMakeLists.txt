@@ -1,2 +1,5 @@
-# viz: VTK scenes and charts, offscreen rendering and video export (OpenCV). No Qt.
-# Filled by the visualisation issue; the engine and analysis layers build without it.
+# viz: VTK scenes, offscreen rendering and video export (OpenCV). No Qt.
+add_library(agewalk_viz STATIC renderer.cpp video.cpp)
+target_link_libraries(agewalk_viz PUBLIC agewalk_analysis ${VTK_LIBRARIES} ${OpenCV_LIBS} PRIVATE agewalk_warnings)
+target_include_directories(agewalk_viz SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+vtk_module_autoinit(TARGETS agewalk_viz MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,101 @@
+// Offscreen rendering under Xvfb: the frame has content, and the video holds what the renderer drew.
+#include "viz/renderer.h"
+#include "viz/video.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <unistd.h>
+
+using namespace agewalk;
+
+namespace {
+
+const StudyResult& study() {
+  static const StudyResult r = [] {
+    Session s = Session::load(std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json");
+    StudyOptions o;
+    o.duration = 2.0;
+    return run_study(s, o);
+  }();
+  return r;
+}
+
+// Pixels near a colour (BGR), as a fraction of the image.
+double share(const std::vector<unsigned char>& bgr, int b, int g, int r) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 2 < bgr.size(); i += 3)
+    if (std::abs(bgr[i] - b) < 40 && std::abs(bgr[i + 1] - g) < 40 && std::abs(bgr[i + 2] - r) < 40) ++n;
+  return static_cast<double>(n) / static_cast<double>(bgr.size() / 3);
+}
+
+}  // namespace
+
+TEST(Render, FrameShowsBothWalkersWithTheirSideColours) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X server (run under xvfb-run)";
+  RenderOptions o;
+  o.width = 640;
+  o.height = 360;
+  Renderer r(study(), o);
+  r.draw(1.0);
+  const std::vector<unsigned char>& img = r.grab_bgr();
+  ASSERT_EQ(img.size(), 640u * 360u * 3u);
+  EXPECT_GT(share(img, 67, 160, 46), 0.002);   // right side, green
+  EXPECT_GT(share(img, 50, 60, 214), 0.002);   // left side, red
+  EXPECT_GT(share(img, 56, 46, 41), 0.05);     // the title bar
+  // Not blank: many distinct grey levels.
+  std::vector<int> seen(256, 0);
+  for (std::size_t i = 1; i < img.size(); i += 3) seen[img[i]] = 1;
+  int levels = 0;
+  for (int v : seen) levels += v;
+  EXPECT_GT(levels, 60);
+  // The two walkers are in their own halves: green in both.
+  std::vector<unsigned char> left, right;
+  for (int y = 60; y < 360; ++y)
+    for (int x = 0; x < 640; ++x) {
+      auto& dst = x < 320 ? left : right;
+      const unsigned char* p = &img[(static_cast<std::size_t>(y) * 640 + static_cast<std::size_t>(x)) * 3];
+      dst.insert(dst.end(), p, p + 3);
+    }
+  EXPECT_GT(share(left, 67, 160, 46), 0.002);
+  EXPECT_GT(share(right, 67, 160, 46), 0.002);
+}
+
+TEST(Video, DecodesWithTheRequestedSizeFramesAndRateAndHoldsTheRenderedFrames) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X server (run under xvfb-run)";
+  RenderOptions o;
+  o.width = 320;
+  o.height = 240;
+  Renderer r(study(), o);
+  VideoOptions v;
+  v.fps = 10;
+  v.duration = 1.5;
+  const std::string path = ::testing::TempDir() + "/agewalk-test-" + std::to_string(::getpid()) + ".mp4";
+  const VideoReport rep = write_video(r, study(), path, v);
+  EXPECT_EQ(rep.frames, 15);
+  const VideoProbe p = probe_video(rep.path);
+  EXPECT_EQ(p.frames, 15);
+  EXPECT_EQ(p.width, 320);
+  EXPECT_EQ(p.height, 240);
+  EXPECT_NEAR(p.fps, 10.0, 0.01);
+  // Frame 7 of the video is the renderer's picture at t = 0.7 s (within the codec's loss).
+  cv::VideoCapture cap(rep.path);
+  cv::Mat frame;
+  for (int k = 0; k <= 7; ++k) ASSERT_TRUE(cap.read(frame));
+  r.draw(0.7);
+  const std::vector<unsigned char>& want = r.grab_bgr();
+  double diff = 0;
+  for (std::size_t i = 0; i < want.size(); ++i) diff += std::abs(static_cast<int>(frame.data[i]) - static_cast<int>(want[i]));
+  diff /= static_cast<double>(want.size());
+  EXPECT_LT(diff, 6.0);
+  // A later frame differs: the walkers move.
+  r.draw(1.2);
+  const std::vector<unsigned char>& later = r.grab_bgr();
+  double moved = 0;
+  for (std::size_t i = 0; i < later.size(); ++i) moved += std::abs(static_cast<int>(frame.data[i]) - static_cast<int>(later[i]));
+  EXPECT_GT(moved / static_cast<double>(later.size()), diff);
+  std::remove(rep.path.c_str());
+}

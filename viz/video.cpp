@@ -1,0 +1,98 @@
+#include "viz/video.h"
+
+#include "engine/atomic_file.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <unistd.h>
+
+namespace agewalk {
+
+namespace {
+
+// The temporary name keeps the extension, which tells OpenCV the container.
+std::string temporary_for(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  const std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
+  return path.substr(0, path.size() - ext.size()) + ".tmp." + std::to_string(::getpid()) + ext;
+}
+
+}  // namespace
+
+VideoProbe probe_video(const std::string& path) {
+  VideoProbe p;
+  cv::VideoCapture cap(path);
+  if (!cap.isOpened()) return p;
+  p.width = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_WIDTH));
+  p.height = static_cast<int>(cap.get(cv::CAP_PROP_FRAME_HEIGHT));
+  p.fps = cap.get(cv::CAP_PROP_FPS);
+  cv::Mat frame;
+  while (cap.read(frame)) ++p.frames;
+  return p;
+}
+
+VideoReport write_video(Renderer& r, const StudyResult& study, const std::string& path, const VideoOptions& o,
+                        const std::function<bool(int, int)>& progress) {
+  VideoReport rep;
+  rep.path = path;
+  rep.width = r.width();
+  rep.height = r.height();
+  if (rep.width % 2 || rep.height % 2) throw WriteError(path + ": the video size must be even, got " +
+                                                        std::to_string(rep.width) + "x" + std::to_string(rep.height));
+  const double clock = o.duration > 0 ? o.duration : study_duration(study);
+  const double speed = o.playback_speed > 0 ? o.playback_speed : 1.0;
+  const int frames = std::max(1, static_cast<int>(std::lround(clock / speed * o.fps)));
+  std::string tmp = temporary_for(path);
+  cv::VideoWriter writer;
+  rep.codec = "h264";
+  writer.open(tmp, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), o.fps, cv::Size(rep.width, rep.height), true);
+  if (!writer.isOpened()) {
+    // No H.264 encoder: Motion-JPEG in AVI beside the requested name.
+    std::fprintf(stderr, "agewalk: H.264 is not available here; writing Motion-JPEG (AVI) instead\n");
+    rep.codec = "mjpeg";
+    rep.path = path.substr(0, path.find_last_of('.')) + ".avi";
+    tmp = temporary_for(rep.path);
+    writer.open(tmp, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), o.fps, cv::Size(rep.width, rep.height), true);
+    if (!writer.isOpened()) throw WriteError(path + ": cannot open a video writer (neither H.264 nor MJPG)");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < frames; ++k) {
+    r.draw(k / o.fps * speed);
+    const std::vector<unsigned char>& bgr = r.grab_bgr();
+    if (bgr.size() != static_cast<std::size_t>(rep.width) * static_cast<std::size_t>(rep.height) * 3) {
+      writer.release();
+      ::unlink(tmp.c_str());
+      throw WriteError(path + ": a frame came out at the wrong size; nothing was written");
+    }
+    const cv::Mat frame(rep.height, rep.width, CV_8UC3, const_cast<unsigned char*>(bgr.data()));
+    writer.write(frame);
+    if (progress && !progress(k + 1, frames)) {
+      writer.release();
+      ::unlink(tmp.c_str());
+      throw WriteError(path + ": cancelled; nothing was written");
+    }
+  }
+  writer.release();
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rep.render_fps = frames / std::max(rep.seconds, 1e-9);
+  // OpenCV drops frames silently: count them before the file takes its name.
+  const VideoProbe probe = probe_video(tmp);
+  if (probe.frames != frames || probe.width != rep.width || probe.height != rep.height) {
+    ::unlink(tmp.c_str());
+    throw WriteError(path + ": the encoder wrote " + std::to_string(probe.frames) + " of " + std::to_string(frames) +
+                     " frames; nothing was kept");
+  }
+  if (std::rename(tmp.c_str(), rep.path.c_str()) != 0) {
+    ::unlink(tmp.c_str());
+    throw WriteError(rep.path + ": cannot rename the finished video into place");
+  }
+  rep.frames = frames;
+  return rep;
+}
+
+}  // namespace agewalk

@@ -1,0 +1,35 @@
+// Comparison videos: frames of a Renderer written with OpenCV, H.264 in MP4 (fourcc avc1), or MJPG in AVI
+// when H.264 is not available. Written to a temporary file, checked, then renamed.
+#pragma once
+
+#include "viz/renderer.h"
+
+#include <functional>
+#include <string>
+
+namespace agewalk {
+
+struct VideoOptions {
+  double fps = 30;
+  double duration = 0;        // s of the study's clock; 0 = the whole study
+  double playback_speed = 1;  // 0.5 = slow motion: the clock advances half as fast as the video
+};
+
+struct VideoReport {
+  std::string path, codec;
+  int frames = 0, width = 0, height = 0;
+  double seconds = 0, render_fps = 0;
+};
+
+// progress(frame, frames) is called after each frame; returning false cancels (no file is left).
+VideoReport write_video(Renderer& renderer, const StudyResult& study, const std::string& path,
+                        const VideoOptions& options, const std::function<bool(int, int)>& progress = {});
+
+struct VideoProbe {
+  int frames = 0, width = 0, height = 0;
+  double fps = 0;
+};
+// Reads a video back with OpenCV and counts its frames.
+VideoProbe probe_video(const std::string& path);
+
+}  // namespace agewalk
