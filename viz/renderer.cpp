@@ -3,6 +3,16 @@
 #include "engine/atomic_file.h"
 
 #include <vtkActor.h>
+#include <vtkAxis.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -83,6 +93,15 @@ struct Renderer::Impl {
   };
   std::vector<View> views;
   std::vector<unsigned char> bgr;
+  // Joint-angle charts over the gait cycle along the bottom, one per angle, with each subject's mean
+  // curve, its toe off (dashed) and a cursor at its current phase.
+  struct Chart {
+    vtkSmartPointer<vtkRenderer> renderer;
+    vtkSmartPointer<vtkChartXY> chart;
+    std::vector<vtkSmartPointer<vtkTable>> cursors;
+    double ymin = 0, ymax = 1;
+  };
+  std::vector<Chart> charts;
 
   Impl(const StudyResult& s, const RenderOptions& o) : study(s), options(o) {
     window->SetOffScreenRendering(1);
@@ -101,14 +120,135 @@ struct Renderer::Impl {
     title_view->AddActor2D(title);
     window->AddRenderer(title_view);
     const int n = static_cast<int>(study.subjects.size());
-    for (int i = 0; i < n; ++i) views.push_back(make_view(i, n, 1 - title_h));
+    const double chart_h = o.charts ? 0.34 : 0.0;
+    for (int i = 0; i < n; ++i) views.push_back(make_view(i, n, 1 - title_h, chart_h));
+    if (o.charts) {
+      const Angle angles[] = {Angle::HipFlexionR, Angle::KneeFlexionR, Angle::AnkleFlexionR};
+      const char* titles[] = {"Hip flexion (deg)", "Knee flexion (deg)", "Ankle dorsiflexion (deg)"};
+      for (int c = 0; c < 3; ++c) charts.push_back(make_chart(angles[c], titles[c], c / 3.0, (c + 1) / 3.0, chart_h));
+    }
   }
 
-  View make_view(int i, int n, double top) {
+  // Subject colours in the charts (the skeletons use side colours).
+  static void subject_colour(std::size_t i, unsigned char rgb[3]) {
+    static const unsigned char k[4][3] = {{31, 90, 180}, {230, 120, 20}, {120, 60, 160}, {20, 140, 140}};
+    for (int c = 0; c < 3; ++c) rgb[c] = k[i % 4][c];
+  }
+
+  Chart make_chart(Angle angle, const char* heading, double x0, double x1, double top) {
+    Chart c;
+    c.renderer = vtkSmartPointer<vtkRenderer>::New();
+    c.renderer->SetViewport(x0, 0, x1, top);
+    c.renderer->SetBackground(1, 1, 1);
+    c.chart = vtkSmartPointer<vtkChartXY>::New();
+    vtkNew<vtkContextScene> scene;
+    vtkNew<vtkContextActor> actor;
+    scene->AddItem(c.chart);
+    actor->SetScene(scene);
+    c.renderer->AddActor(actor);
+    scene->SetRenderer(c.renderer);
+    const int font = std::max(9, options.height / 60);
+    c.chart->SetTitle(heading);
+    c.chart->GetTitleProperties()->SetFontSize(font + 2);
+    c.chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("gait cycle (%)");
+    c.chart->GetAxis(vtkAxis::LEFT)->SetTitle("");
+    for (int ax : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+      c.chart->GetAxis(ax)->GetTitleProperties()->SetFontSize(font);
+      c.chart->GetAxis(ax)->GetLabelProperties()->SetFontSize(font);
+    }
+    c.chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+    c.chart->GetAxis(vtkAxis::BOTTOM)->SetRange(0, 100);
+    c.ymin = 1e9;
+    c.ymax = -1e9;
+    for (const SubjectResult& s : study.subjects)
+      for (double v : s.curves.mean[index(angle)]) c.ymin = std::min(c.ymin, v), c.ymax = std::max(c.ymax, v);
+    const double pad = 0.08 * (c.ymax - c.ymin + 1);
+    c.ymin -= pad;
+    c.ymax += pad;
+    c.chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+    c.chart->GetAxis(vtkAxis::LEFT)->SetRange(c.ymin, c.ymax);
+    for (std::size_t i = 0; i < study.subjects.size(); ++i) {
+      const SubjectResult& s = study.subjects[i];
+      unsigned char rgb[3];
+      subject_colour(i, rgb);
+      vtkNew<vtkTable> t;
+      vtkNew<vtkDoubleArray> xs, ys;
+      xs->SetName("cycle");
+      ys->SetName(s.subject.subject.label.c_str());
+      for (int k = 0; k <= 100; ++k) {
+        xs->InsertNextValue(k);
+        ys->InsertNextValue(s.curves.mean[index(angle)][static_cast<std::size_t>(k)]);
+      }
+      t->AddColumn(xs);
+      t->AddColumn(ys);
+      vtkPlot* line = c.chart->AddPlot(vtkChart::LINE);
+      line->SetInputData(t, 0, 1);
+      line->SetColor(rgb[0], rgb[1], rgb[2], 255);
+      line->SetWidth(2.5);
+      // Toe off, dashed.
+      vtkNew<vtkTable> to;
+      vtkNew<vtkDoubleArray> tx, ty;
+      tx->SetName("x");
+      ty->SetName((s.subject.subject.label + " toe off").c_str());
+      const double pct = s.curves.toe_off_pct[0];
+      tx->InsertNextValue(pct);
+      tx->InsertNextValue(pct);
+      ty->InsertNextValue(c.ymin);
+      ty->InsertNextValue(c.ymax);
+      to->AddColumn(tx);
+      to->AddColumn(ty);
+      vtkPlot* dash = c.chart->AddPlot(vtkChart::LINE);
+      dash->SetInputData(to, 0, 1);
+      dash->SetColor(rgb[0], rgb[1], rgb[2], 160);
+      dash->GetPen()->SetLineType(vtkPen::DASH_LINE);
+      dash->SetWidth(1.0);
+      dash->SetLegendVisibility(false);
+      // Cursor at the current phase.
+      vtkNew<vtkTable> cur;
+      vtkNew<vtkDoubleArray> cx, cy;
+      cx->SetName("x");
+      cy->SetName((s.subject.subject.label + " now").c_str());
+      cx->InsertNextValue(0);
+      cx->InsertNextValue(0);
+      cy->InsertNextValue(c.ymin);
+      cy->InsertNextValue(c.ymax);
+      cur->AddColumn(cx);
+      cur->AddColumn(cy);
+      vtkPlot* cursor = c.chart->AddPlot(vtkChart::LINE);
+      cursor->SetInputData(cur, 0, 1);
+      cursor->SetColor(rgb[0], rgb[1], rgb[2], 255);
+      cursor->SetWidth(2.0);
+      cursor->SetLegendVisibility(false);
+      c.cursors.push_back(cur);
+    }
+    c.chart->SetShowLegend(true);
+    c.chart->GetLegend()->GetLabelProperties()->SetFontSize(font);
+    c.chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+    c.chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+    window->AddRenderer(c.renderer);
+    return c;
+  }
+
+  // Moves each chart's cursors to the subjects' phases at time t (data stay, only two values change).
+  void update_charts(double t) {
+    for (Chart& c : charts)
+      for (std::size_t i = 0; i < study.subjects.size(); ++i) {
+        const Trial& tr = study.subjects[i].trial;
+        if (tr.frames() == 0) continue;
+        const std::size_t f = std::min(static_cast<std::size_t>(std::lround(t * tr.rate)), tr.frames() - 1);
+        const double pct = 100.0 * tr.phase[f];
+        vtkTable* cur = c.cursors[i];
+        cur->SetValue(0, 0, pct);
+        cur->SetValue(1, 0, pct);
+        cur->Modified();
+      }
+  }
+
+  View make_view(int i, int n, double top, double bottom) {
     View v;
     v.head = vtkSmartPointer<vtkActor>::New();
     v.renderer = vtkSmartPointer<vtkRenderer>::New();
-    v.renderer->SetViewport(static_cast<double>(i) / n, 0, static_cast<double>(i + 1) / n, top);
+    v.renderer->SetViewport(static_cast<double>(i) / n, bottom, static_cast<double>(i + 1) / n, top);
     v.renderer->SetBackground(0.97, 0.97, 0.98);
     v.renderer->SetBackground2(0.80, 0.86, 0.93);
     v.renderer->GradientBackgroundOn();
@@ -345,6 +485,7 @@ int Renderer::height() const { return impl_->options.height; }
 
 void Renderer::draw(double t) {
   for (std::size_t i = 0; i < impl_->views.size(); ++i) impl_->update(impl_->views[i], impl_->study.subjects[i], t);
+  impl_->update_charts(t);
   impl_->window->Render();
 }
 

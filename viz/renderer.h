@@ -14,6 +14,7 @@ namespace agewalk {
 struct RenderOptions {
   int width = 1280, height = 720;
   bool multisampling = false;  // off for video: four times faster in software rendering
+  bool charts = true;          // hip, knee and ankle curves along the bottom, with cursors
 };
 
 class Renderer {

@@ -43,8 +43,8 @@ TEST(Render, FrameShowsBothWalkersWithTheirSideColours) {
   r.draw(1.0);
   const std::vector<unsigned char>& img = r.grab_bgr();
   ASSERT_EQ(img.size(), 640u * 360u * 3u);
-  EXPECT_GT(share(img, 67, 160, 46), 0.002);   // right side, green
-  EXPECT_GT(share(img, 50, 60, 214), 0.002);   // left side, red
+  EXPECT_GT(share(img, 67, 160, 46), 0.001);   // right side, green
+  EXPECT_GT(share(img, 50, 60, 214), 0.001);   // left side, red
   EXPECT_GT(share(img, 56, 46, 41), 0.05);     // the title bar
   // Not blank: many distinct grey levels.
   std::vector<int> seen(256, 0);
@@ -60,8 +60,13 @@ TEST(Render, FrameShowsBothWalkersWithTheirSideColours) {
       const unsigned char* p = &img[(static_cast<std::size_t>(y) * 640 + static_cast<std::size_t>(x)) * 3];
       dst.insert(dst.end(), p, p + 3);
     }
-  EXPECT_GT(share(left, 67, 160, 46), 0.002);
-  EXPECT_GT(share(right, 67, 160, 46), 0.002);
+  EXPECT_GT(share(left, 67, 160, 46), 0.001);
+  EXPECT_GT(share(right, 67, 160, 46), 0.001);
+  // The charts along the bottom carry both subjects' curves in their colours (blue, orange).
+  const std::size_t from = static_cast<std::size_t>(360 - 110) * 640 * 3;
+  const std::vector<unsigned char> bottom(img.begin() + static_cast<std::ptrdiff_t>(from), img.end());
+  EXPECT_GT(share(bottom, 180, 90, 31), 0.003);
+  EXPECT_GT(share(bottom, 20, 120, 230), 0.003);
 }
 
 TEST(Video, DecodesWithTheRequestedSizeFramesAndRateAndHoldsTheRenderedFrames) {
