@@ -13,25 +13,23 @@ namespace {
 char g_tmp[4096];
 volatile std::sig_atomic_t g_active = 0;
 
-// Marks the temporary file as under way for the lifetime of one write.
-struct InProgress {
-  explicit InProgress(const std::string& tmp) {
-    const std::size_t n = std::min(tmp.size(), sizeof g_tmp - 1);
-    std::memcpy(g_tmp, tmp.data(), n);
-    g_tmp[n] = '\0';
-    g_active = 1;
-  }
-  ~InProgress() { g_active = 0; }
-};
 }  // namespace
 
 const char* atomic_write_in_progress() { return g_active ? g_tmp : nullptr; }
+
+TemporaryFileMark::TemporaryFileMark(const std::string& tmp) {
+  const std::size_t n = std::min(tmp.size(), sizeof g_tmp - 1);
+  std::memcpy(g_tmp, tmp.data(), n);
+  g_tmp[n] = '\0';
+  g_active = 1;
+}
+TemporaryFileMark::~TemporaryFileMark() { g_active = 0; }
 
 WriteError::~WriteError() = default;
 
 void write_file_atomic(const std::string& path, std::string_view content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const InProgress marker(tmp);
+  const TemporaryFileMark marker(tmp);
   auto fail = [&](const char* what) {
     const int e = errno;
     ::unlink(tmp.c_str());

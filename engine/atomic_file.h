@@ -22,4 +22,14 @@ void write_file_atomic(const std::string& path, std::string_view content);
 // handler can unlink it before the program exits.
 const char* atomic_write_in_progress();
 
+// For writers that fill a temporary file themselves (video): marks it as the write in progress for its
+// lifetime, so that the same handler removes it.
+class TemporaryFileMark {
+ public:
+  explicit TemporaryFileMark(const std::string& tmp);
+  ~TemporaryFileMark();
+  TemporaryFileMark(const TemporaryFileMark&) = delete;
+  TemporaryFileMark& operator=(const TemporaryFileMark&) = delete;
+};
+
 }  // namespace agewalk

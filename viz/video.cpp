@@ -60,6 +60,7 @@ VideoReport write_video(Renderer& r, const StudyResult& study, const std::string
     writer.open(tmp, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), o.fps, cv::Size(rep.width, rep.height), true);
     if (!writer.isOpened()) throw WriteError(path + ": cannot open a video writer (neither H.264 nor MJPG)");
   }
+  const TemporaryFileMark marker(tmp);  // Ctrl-C removes it
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < frames; ++k) {
     r.draw(k / o.fps * speed);

@@ -6,6 +6,7 @@
 #include <array>
 #include <fcntl.h>
 #include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -203,4 +204,32 @@ TEST(Determinism, SameSessionAndSeedGiveIdenticalOutputs) {
       EXPECT_EQ(x, y) << to << who;
     }
   }
+}
+
+TEST(InterruptedWrites, CtrlCDuringARenderLeavesNoFile) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "rendering needs an X server (run under xvfb-run)";
+  const std::string out = dir() + "/interrupted.mp4";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, 1);
+    ::dup2(devnull, 2);
+    ::execl(AGEWALK_CLI, AGEWALK_CLI, "render", (std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json").c_str(),
+            "--output", out.c_str(), "--width", "640", "--height", "360", "--duration", "60",
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT) << status;
+  EXPECT_FALSE(exists(out));
+  const std::string cmd = "ls " + dir() + "/interrupted.tmp.* 2>/dev/null | wc -l";
+  FILE* p = popen(cmd.c_str(), "r");
+  int n = 0;
+  if (fscanf(p, "%d", &n) != 1) n = 0;
+  pclose(p);
+  EXPECT_EQ(n, 0) << "a temporary video was left behind";
 }
