@@ -67,8 +67,31 @@ bool exists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
-bool leftover_temporaries(const std::string& path) {
-  const std::string cmd = "ls " + path + ".tmp.* 2>/dev/null | wc -l";
+// Starts agewalk-cli with these arguments, output discarded, sends it `sig` after `delay_ms` and returns
+// its wait status.
+int run_and_kill(const std::vector<std::string>& args, int delay_ms, int sig) {
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    ::dup2(devnull, 1);
+    ::dup2(devnull, 2);
+    std::vector<char*> argv = {const_cast<char*>(AGEWALK_CLI)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(AGEWALK_CLI, argv.data());
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+  ::kill(pid, sig);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return status;
+}
+
+// Whether temporary files named like `stem.tmp.*` are left in the test folder.
+bool leftover(const std::string& pattern) {
+  const std::string cmd = "ls " + pattern + " 2>/dev/null | wc -l";
   FILE* p = popen(cmd.c_str(), "r");
   int n = 0;
   if (fscanf(p, "%d", &n) != 1) n = 0;
@@ -146,7 +169,7 @@ TEST(BadInput, FullDiskLeavesNoFile) {
   EXPECT_NE(r.out.find("walk.bvh"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("No space left"), std::string::npos) << r.out;
   EXPECT_FALSE(exists(out));
-  EXPECT_FALSE(leftover_temporaries(out));
+  EXPECT_FALSE(leftover(out + ".tmp.*"));
   ::umount(mnt.c_str());
 }
 
@@ -157,20 +180,7 @@ TEST(InterruptedWrites, KillingAnExportLeavesThePreviousFileOrAComplete) {
   for (int delay_ms : {30, 120, 250, 400, 600, 900, 1300, 2000}) {
     for (int sig : {SIGTERM, SIGINT}) {
       write("interrupted.bvh", previous);
-      const pid_t pid = fork();
-      ASSERT_GE(pid, 0);
-      if (pid == 0) {
-        const int devnull = ::open("/dev/null", O_WRONLY);
-        ::dup2(devnull, 1);
-        ::dup2(devnull, 2);
-        ::execl(AGEWALK_CLI, AGEWALK_CLI, "export", "--subject", "age=30", "--strides", "400", "--to", "bvh",
-                "--output", out.c_str(), static_cast<char*>(nullptr));
-        ::_exit(127);
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-      ::kill(pid, sig);
-      int status = 0;
-      ::waitpid(pid, &status, 0);
+      run_and_kill({"export", "--subject", "age=30", "--strides", "400", "--to", "bvh", "--output", out}, delay_ms, sig);
       const std::string now = slurp(out);
       if (now == previous) {
         ++interrupted;
@@ -181,7 +191,7 @@ TEST(InterruptedWrites, KillingAnExportLeavesThePreviousFileOrAComplete) {
         EXPECT_NE(now.find("Frame Time:"), std::string::npos);
         EXPECT_EQ(now.back(), '\n');
       }
-      EXPECT_FALSE(leftover_temporaries(out)) << "after " << delay_ms << " ms";
+      EXPECT_FALSE(leftover(out + ".tmp.*")) << "after " << delay_ms << " ms";
     }
   }
   EXPECT_GT(interrupted, 0);
@@ -209,27 +219,10 @@ TEST(Determinism, SameSessionAndSeedGiveIdenticalOutputs) {
 TEST(InterruptedWrites, CtrlCDuringARenderLeavesNoFile) {
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "rendering needs an X server (run under xvfb-run)";
   const std::string out = dir() + "/interrupted.mp4";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    ::dup2(devnull, 1);
-    ::dup2(devnull, 2);
-    ::execl(AGEWALK_CLI, AGEWALK_CLI, "render", (std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json").c_str(),
-            "--output", out.c_str(), "--width", "640", "--height", "360", "--duration", "60",
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
-  ::kill(pid, SIGINT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  const int status = run_and_kill({"render", std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json",
+                                   "--output", out, "--width", "640", "--height", "360", "--duration", "60"},
+                                  2500, SIGINT);
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT) << status;
   EXPECT_FALSE(exists(out));
-  const std::string cmd = "ls " + dir() + "/interrupted.tmp.* 2>/dev/null | wc -l";
-  FILE* p = popen(cmd.c_str(), "r");
-  int n = 0;
-  if (fscanf(p, "%d", &n) != 1) n = 0;
-  pclose(p);
-  EXPECT_EQ(n, 0) << "a temporary video was left behind";
+  EXPECT_FALSE(leftover(dir() + "/interrupted.tmp.*")) << "a temporary video was left behind";
 }
