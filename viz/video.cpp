@@ -6,6 +6,10 @@
 #include <opencv2/videoio.hpp>
 
 #include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <unistd.h>
@@ -62,23 +66,56 @@ VideoReport write_video(Renderer& r, const StudyResult& study, const std::string
   }
   const TemporaryFileMark marker(tmp);  // Ctrl-C removes it
   const auto start = std::chrono::steady_clock::now();
+  // Rendering (this thread, which owns the OpenGL context) overlaps encoding (a second thread): frames
+  // pass through a queue of at most three.
+  std::mutex m;
+  std::condition_variable changed;
+  std::deque<std::vector<unsigned char>> queue;
+  bool done = false;
+  std::thread encoder([&] {
+    for (;;) {
+      std::vector<unsigned char> bgr;
+      {
+        std::unique_lock<std::mutex> lock(m);
+        changed.wait(lock, [&] { return !queue.empty() || done; });
+        if (queue.empty()) return;
+        bgr = std::move(queue.front());
+        queue.pop_front();
+      }
+      changed.notify_all();
+      writer.write(cv::Mat(rep.height, rep.width, CV_8UC3, bgr.data()));
+    }
+  });
+  auto finish = [&] {
+    {
+      std::lock_guard<std::mutex> lock(m);
+      done = true;
+    }
+    changed.notify_all();
+    encoder.join();
+    writer.release();
+  };
   for (int k = 0; k < frames; ++k) {
     r.draw(k / o.fps * speed);
     const std::vector<unsigned char>& bgr = r.grab_bgr();
     if (bgr.size() != static_cast<std::size_t>(rep.width) * static_cast<std::size_t>(rep.height) * 3) {
-      writer.release();
+      finish();
       ::unlink(tmp.c_str());
       throw WriteError(path + ": a frame came out at the wrong size; nothing was written");
     }
-    const cv::Mat frame(rep.height, rep.width, CV_8UC3, const_cast<unsigned char*>(bgr.data()));
-    writer.write(frame);
+    {
+      std::unique_lock<std::mutex> lock(m);
+      changed.wait(lock, [&] { return queue.size() < 3; });
+      queue.push_back(bgr);
+    }
+    changed.notify_all();
     if (progress && !progress(k + 1, frames)) {
-      writer.release();
+      finish();
       ::unlink(tmp.c_str());
       throw WriteError(path + ": cancelled; nothing was written");
     }
   }
-  writer.release();
+  finish();
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   rep.render_fps = frames / std::max(rep.seconds, 1e-9);
   // OpenCV drops frames silently: count them before the file takes its name.
