@@ -93,6 +93,8 @@ struct Renderer::Impl {
   };
   std::vector<View> views;
   std::vector<unsigned char> bgr;
+  // Reads the frame just rendered; made once, and told not to render the window again.
+  vtkNew<vtkWindowToImageFilter> grabber;
   // Joint-angle charts over the gait cycle along the bottom, one per angle, with each subject's mean
   // curve, its toe off (dashed) and a cursor at its current phase.
   struct Chart {
@@ -122,6 +124,10 @@ struct Renderer::Impl {
     const int n = static_cast<int>(study.subjects.size());
     const double chart_h = o.charts ? 0.34 : 0.0;
     for (int i = 0; i < n; ++i) views.push_back(make_view(i, n, 1 - title_h, chart_h));
+    grabber->SetInput(window);
+    grabber->SetInputBufferTypeToRGB();
+    grabber->ReadFrontBufferOff();
+    grabber->ShouldRerenderOff();
     if (o.charts) {
       const Angle angles[] = {Angle::HipFlexionR, Angle::KneeFlexionR, Angle::AnkleFlexionR};
       const char* titles[] = {"Hip flexion (deg)", "Knee flexion (deg)", "Ankle dorsiflexion (deg)"};
@@ -490,10 +496,8 @@ void Renderer::draw(double t) {
 }
 
 const std::vector<unsigned char>& Renderer::grab_bgr() {
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(impl_->window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
+  vtkWindowToImageFilter* grab = impl_->grabber;
+  grab->Modified();
   grab->Update();
   vtkImageData* img = grab->GetOutput();
   int dims[3];
@@ -515,10 +519,8 @@ const std::vector<unsigned char>& Renderer::grab_bgr() {
 }
 
 void Renderer::save_png(const std::string& path) {
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(impl_->window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
+  vtkWindowToImageFilter* grab = impl_->grabber;
+  grab->Modified();
   grab->Update();
   vtkNew<vtkPNGWriter> png;
   png->SetInputConnection(grab->GetOutputPort());
