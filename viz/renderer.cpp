@@ -141,6 +141,28 @@ struct Renderer::Impl {
     for (int c = 0; c < 3; ++c) rgb[c] = k[i % 4][c];
   }
 
+  // A vertical line across a chart at x, kept out of the legend; returns its two-row table.
+  static vtkSmartPointer<vtkTable> vertical_line(Chart& c, double x, const unsigned char rgb[3], unsigned char alpha,
+                                                 float width, bool dashed) {
+    auto t = vtkSmartPointer<vtkTable>::New();
+    vtkNew<vtkDoubleArray> xs, ys;
+    xs->SetName("x");
+    ys->SetName("y");
+    for (double y : {c.ymin, c.ymax}) {
+      xs->InsertNextValue(x);
+      ys->InsertNextValue(y);
+    }
+    t->AddColumn(xs);
+    t->AddColumn(ys);
+    vtkPlot* line = c.chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(t, 0, 1);
+    line->SetColor(rgb[0], rgb[1], rgb[2], alpha);
+    line->SetWidth(width);
+    if (dashed) line->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    line->SetLegendVisibility(false);
+    return t;
+  }
+
   Chart make_chart(Angle angle, const char* heading, double x0, double x1, double top) {
     Chart c;
     c.renderer = vtkSmartPointer<vtkRenderer>::New();
@@ -191,41 +213,9 @@ struct Renderer::Impl {
       line->SetInputData(t, 0, 1);
       line->SetColor(rgb[0], rgb[1], rgb[2], 255);
       line->SetWidth(2.5);
-      // Toe off, dashed.
-      vtkNew<vtkTable> to;
-      vtkNew<vtkDoubleArray> tx, ty;
-      tx->SetName("x");
-      ty->SetName((s.subject.subject.label + " toe off").c_str());
-      const double pct = s.curves.toe_off_pct[0];
-      tx->InsertNextValue(pct);
-      tx->InsertNextValue(pct);
-      ty->InsertNextValue(c.ymin);
-      ty->InsertNextValue(c.ymax);
-      to->AddColumn(tx);
-      to->AddColumn(ty);
-      vtkPlot* dash = c.chart->AddPlot(vtkChart::LINE);
-      dash->SetInputData(to, 0, 1);
-      dash->SetColor(rgb[0], rgb[1], rgb[2], 160);
-      dash->GetPen()->SetLineType(vtkPen::DASH_LINE);
-      dash->SetWidth(1.0);
-      dash->SetLegendVisibility(false);
-      // Cursor at the current phase.
-      vtkNew<vtkTable> cur;
-      vtkNew<vtkDoubleArray> cx, cy;
-      cx->SetName("x");
-      cy->SetName((s.subject.subject.label + " now").c_str());
-      cx->InsertNextValue(0);
-      cx->InsertNextValue(0);
-      cy->InsertNextValue(c.ymin);
-      cy->InsertNextValue(c.ymax);
-      cur->AddColumn(cx);
-      cur->AddColumn(cy);
-      vtkPlot* cursor = c.chart->AddPlot(vtkChart::LINE);
-      cursor->SetInputData(cur, 0, 1);
-      cursor->SetColor(rgb[0], rgb[1], rgb[2], 255);
-      cursor->SetWidth(2.0);
-      cursor->SetLegendVisibility(false);
-      c.cursors.push_back(cur);
+      // Toe off, dashed; and a cursor at the current phase, moved each frame.
+      vertical_line(c, s.curves.toe_off_pct[0], rgb, 160, 1.0, true);
+      c.cursors.push_back(vertical_line(c, 0.0, rgb, 255, 2.0, false));
     }
     c.chart->SetShowLegend(true);
     c.chart->GetLegend()->GetLabelProperties()->SetFontSize(font);

@@ -32,14 +32,18 @@ double share(const std::vector<unsigned char>& bgr, int b, int g, int r) {
   return static_cast<double>(n) / static_cast<double>(bgr.size() / 3);
 }
 
+Renderer small_renderer(int width, int height) {
+  RenderOptions o;
+  o.width = width;
+  o.height = height;
+  return Renderer(study(), o);
+}
+
 }  // namespace
 
 TEST(Render, FrameShowsBothWalkersWithTheirSideColours) {
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X server (run under xvfb-run)";
-  RenderOptions o;
-  o.width = 640;
-  o.height = 360;
-  Renderer r(study(), o);
+  Renderer r = small_renderer(640, 360);
   r.draw(1.0);
   const std::vector<unsigned char>& img = r.grab_bgr();
   ASSERT_EQ(img.size(), 640u * 360u * 3u);
@@ -71,10 +75,7 @@ TEST(Render, FrameShowsBothWalkersWithTheirSideColours) {
 
 TEST(Video, DecodesWithTheRequestedSizeFramesAndRateAndHoldsTheRenderedFrames) {
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X server (run under xvfb-run)";
-  RenderOptions o;
-  o.width = 320;
-  o.height = 240;
-  Renderer r(study(), o);
+  Renderer r = small_renderer(320, 240);
   VideoOptions v;
   v.fps = 10;
   v.duration = 1.5;
