@@ -52,6 +52,7 @@ fuzz: build
 
 bench: build
 	$(BUILD_DIR)/bin/agewalk-bench
+	xvfb-run -a -s "-screen 0 1920x1080x24" $(BUILD_DIR)/bin/agewalk-bench-render
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cpp')

@@ -213,3 +213,44 @@ std::vector<MetricDifference> compare(const GaitMetrics& a, const GaitMetrics& b
 }
 
 }  // namespace agewalk
+
+namespace agewalk {
+
+ComPath com_path(const Trial& trial, double stride_time_s) {
+  ComPath p;
+  const std::size_t n = trial.com.size();
+  if (n == 0) return p;
+  p.forward.resize(n);
+  p.lateral.resize(n);
+  p.vertical.resize(n);
+  double my = 0, mz = 0;
+  for (const glm::dvec3& c : trial.com) my += c.y, mz += c.z;
+  my /= static_cast<double>(n);
+  mz /= static_cast<double>(n);
+  // Centred moving average of the forward position over one stride (a prefix sum), shrinking at the ends.
+  const auto half = static_cast<std::size_t>(std::max(1.0, 0.5 * stride_time_s * trial.rate));
+  std::vector<double> prefix(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + trial.com[i].x;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t w = std::min({half, i, n - 1 - i});
+    const double avg = (prefix[i + w + 1] - prefix[i - w]) / static_cast<double>(2 * w + 1);
+    p.forward[i] = trial.com[i].x - avg;
+    p.lateral[i] = trial.com[i].z - mz;
+    p.vertical[i] = trial.com[i].y - my;
+  }
+  return p;
+}
+
+std::array<GaitPhase, 7> gait_phases(double stance_pct) {
+  const double s = std::clamp(stance_pct, 51.0, 99.0);
+  const double ds = s - 50.0, swing = 100.0 - s;
+  return {{{"loading response", "LR", 0, ds},
+           {"mid-stance", "MSt", ds, 0.5 * s},
+           {"terminal stance", "TSt", 0.5 * s, 50},
+           {"pre-swing", "PSw", 50, s},
+           {"initial swing", "ISw", s, s + swing / 3},
+           {"mid-swing", "MSw", s + swing / 3, s + 2 * swing / 3},
+           {"terminal swing", "TSw", s + 2 * swing / 3, 100}}};
+}
+
+}  // namespace agewalk

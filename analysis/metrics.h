@@ -39,4 +39,23 @@ struct MetricDifference {
 };
 std::vector<MetricDifference> compare(const GaitMetrics& a, const GaitMetrics& b);
 
+// The centre of mass about its own progression, per frame (m): forward minus its moving average over one
+// stride, lateral and vertical minus their means. Forward against lateral is the top view's "bow tie"
+// (a figure of eight: forward speed varies twice per stride, lateral sway once).
+struct ComPath {
+  std::vector<double> forward, lateral, vertical;
+};
+ComPath com_path(const Trial& trial, double stride_time_s);
+
+// The gait-cycle phases of Perry's terminology, from heel strike (0 %) to the next (100 %), scaled to a
+// subject's stance: loading response ends at the opposite toe off (stance - 50 %), terminal stance at the
+// opposite heel strike (50 %), pre-swing at toe off; swing is split in thirds. With 62 % stance this is
+// Perry's 0-12-31-50-62-75-87-100.
+struct GaitPhase {
+  const char* name;
+  const char* abbreviation;
+  double begin_pct, end_pct;
+};
+std::array<GaitPhase, 7> gait_phases(double stance_pct);
+
 }  // namespace agewalk

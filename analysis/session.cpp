@@ -14,6 +14,19 @@ namespace agewalk {
 
 namespace {
 
+template <std::size_t N>
+bool one_of(const std::array<const char*, N>& names, const std::string& v) {
+  for (const char* n : names)
+    if (v == n) return true;
+  return false;
+}
+template <std::size_t N>
+std::string list(const std::array<const char*, N>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < N; ++i) out += std::string(i ? (i + 1 == N ? " or " : ", ") : "") + "\"" + names[i] + "\"";
+  return out;
+}
+
 using L = SubjectLimits;
 
 std::string range(double lo, double hi) { return "[" + format_number(lo) + ", " + format_number(hi) + "]"; }
@@ -111,16 +124,22 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
     s.video.height = v.has("height") ? v.integer("height", 240, 4320) : s.video.height;
     s.video.fps = v.number_or("fps", s.video.fps, 1, 240);
     s.video.layout = v.string_or("layout", s.video.layout);
-    if (s.video.layout != "side-by-side" && s.video.layout != "stacked" && s.video.layout != "ghost")
-      v.at("layout").fail("must be \"side-by-side\", \"stacked\" or \"ghost\", got \"" + s.video.layout + "\"");
+    if (!one_of(kLayoutNames, s.video.layout))
+      v.at("layout").fail("must be one of " + list(kLayoutNames) + ", got \"" + s.video.layout + "\"");
     s.video.playback_speed = v.number_or("playback_speed", 1.0, 0.05, 4.0);
     s.video.camera = v.string_or("camera", s.video.camera);
+    if (!one_of(kCameraNames, s.video.camera))
+      v.at("camera").fail("must be one of " + list(kCameraNames) + ", got \"" + s.video.camera + "\"");
   }
   if (r.has("charts")) {
     const JsonReader c = r.at("charts");
     c.expect_array(0, 16);
     s.charts.clear();
-    for (std::size_t i = 0; i < c.size(); ++i) s.charts.push_back(c.at(i).string());
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      s.charts.push_back(c.at(i).string());
+      if (!one_of(kChartNames, s.charts.back()))
+        c.at(i).fail("must be one of " + list(kChartNames) + ", got \"" + s.charts.back() + "\"");
+    }
   }
   return s;
 }

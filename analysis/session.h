@@ -4,18 +4,26 @@
 
 #include "engine/subject.h"
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace agewalk {
 
+// What a session may name: the views' layouts, camera presets and charts (viz draws them).
+inline constexpr std::array<const char*, 4> kLayoutNames = {"side-by-side", "stacked", "lanes", "ghost"};
+inline constexpr std::array<const char*, 5> kCameraNames = {"side", "front", "top", "three-quarter", "follow"};
+inline constexpr std::array<const char*, 12> kChartNames = {
+    "hip", "knee", "ankle", "pelvis-tilt", "pelvis-obliquity", "pelvis-rotation", "shoulder", "elbow",
+    "gait-diagram", "com", "com-top", "metrics"};
+
 struct VideoSettings {
   int width = 1920, height = 1080;
   double fps = 30;
-  std::string layout = "side-by-side";  // side-by-side | stacked | ghost
+  std::string layout = "side-by-side";  // one of kLayoutNames
   double playback_speed = 1.0;          // 0.5 = slow motion
-  std::string camera = "side";          // side | front | top | three-quarter | follow
+  std::string camera = "side";          // one of kCameraNames
 };
 
 struct Session {

@@ -163,6 +163,21 @@ extern "C" void on_interrupt(int sig) {
   ::_exit(128 + sig);
 }
 
+// "a,b, c" -> {"a", "b", "c"}
+static std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  for (char ch : text + ",") {
+    if (ch == ',') {
+      if (!item.empty()) out.push_back(item);
+      item.clear();
+    } else if (ch != ' ') {
+      item += ch;
+    }
+  }
+  return out;
+}
+
 int main(int argc, char** argv) {
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
@@ -204,6 +219,17 @@ int main(int argc, char** argv) {
   render->add_option("--fps", vfps, "Frames per second")->check(CLI::Range(1.0, 120.0));
   render->add_option("--duration", vdur, "Seconds of the session's clock")->check(CLI::Range(0.1, 3600.0));
   render->add_option("--speed", vspeed, "Playback speed: 0.5 writes slow motion")->check(CLI::Range(0.05, 4.0));
+  // Views: the session's video settings unless given here.
+  std::string layout, camera, charts;
+  auto add_views = [&](CLI::App* c) {
+    c->add_option("--layout", layout, "side-by-side, stacked, lanes (one scene) or ghost (B over A)")
+        ->check(CLI::IsMember({"side-by-side", "stacked", "lanes", "ghost"}));
+    c->add_option("--camera", camera, "Camera preset")->check(CLI::IsMember({"side", "front", "top", "three-quarter", "follow"}));
+    c->add_option("--charts", charts,
+                  "Comma-separated charts along the bottom, or none: hip, knee, ankle, pelvis-tilt, pelvis-obliquity, "
+                  "pelvis-rotation, shoulder, elbow, gait-diagram, com, com-top, metrics");
+  };
+  add_views(render);
 
   Common so;
   std::string png_out;
@@ -215,6 +241,7 @@ int main(int argc, char** argv) {
   snapshot->add_option("--output", png_out, "PNG file")->required();
   snapshot->add_option("--width", sw, "Image width")->check(CLI::Range(320, 3840))->capture_default_str();
   snapshot->add_option("--height", sh, "Image height")->check(CLI::Range(240, 2160))->capture_default_str();
+  add_views(snapshot);
 
   std::string check_path;
   CLI::App* check = app.add_subcommand("check", "Validate a session, gait, pattern or speed-law file");
@@ -265,11 +292,16 @@ int main(int argc, char** argv) {
       const Session session = build_session(c);
       StudyOptions opt;
       opt.strides = c.strides;
-      opt.duration = *render ? (vdur > 0 ? vdur : session.duration) : snap_t + 0.5;
+      // --strides without --duration records that many strides; the video is then as long as the study.
+      const bool by_strides = *render && render->count("--strides") > 0 && vdur <= 0;
+      opt.duration = by_strides ? 0.0 : *render ? (vdur > 0 ? vdur : session.duration) : snap_t + 0.5;
       const StudyResult study = run_study(session, opt);
-      RenderOptions ropt;
+      RenderOptions ropt = render_options(session);
       ropt.width = *render ? (vw > 0 ? vw : session.video.width) : sw;
       ropt.height = *render ? (vh > 0 ? vh : session.video.height) : sh;
+      if (!layout.empty()) ropt.layout = parse_layout(layout);
+      if (!camera.empty()) ropt.camera = parse_camera(camera);
+      if (!charts.empty()) ropt.charts = charts == "none" ? std::vector<ChartKind>{} : parse_charts(split_list(charts));
       Renderer renderer(study, ropt);
       if (*snapshot) {
         renderer.draw(snap_t);
@@ -278,7 +310,7 @@ int main(int argc, char** argv) {
       } else {
         VideoOptions vo;
         vo.fps = vfps > 0 ? vfps : session.video.fps;
-        vo.duration = opt.duration;
+        vo.duration = by_strides ? study_duration(study) : opt.duration;
         vo.playback_speed = vspeed > 0 ? vspeed : session.video.playback_speed;
         int shown = -1;
         const VideoReport rep = write_video(renderer, study, video_out, vo, [&](int k, int n) {

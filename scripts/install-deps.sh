@@ -12,8 +12,10 @@ packages=(
   # command line, tests, benchmarks
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   # visualisation and video (VTK's Debian build brings Qt 5 with it), and rendering without a display
-  libvtk9-dev libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev libopencv-dev
+  libvtk9-dev libx11-dev libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev libopencv-dev
   xvfb xauth ffmpeg
+  # H.264 at x264's fast presets through OpenCV's GStreamer backend (appsrc, videoconvert, x264enc, mp4mux)
+  gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-ugly
 )
 # `install-deps.sh fuzz`: clang with libFuzzer and the sanitizer runtimes as well.
 if [ "${1:-}" = "fuzz" ]; then

@@ -1,9 +1,8 @@
-// Offscreen rendering of a session: each subject's walker in its own viewport (side by side), with the
-// ground grid, footprints and the centre-of-mass trail, and a title bar; frames grabbed for video or PNG.
-// No VTK in this header: the pipeline lives in renderer.cpp.
+// Offscreen rendering of a session: the 3D views, a row of charts along the bottom and a title bar in one
+// frame, grabbed for video or PNG. No VTK in this header: the pipeline lives in renderer.cpp.
 #pragma once
 
-#include "analysis/study.h"
+#include "viz/views.h"
 
 #include <memory>
 #include <string>
@@ -14,8 +13,17 @@ namespace agewalk {
 struct RenderOptions {
   int width = 1280, height = 720;
   bool multisampling = false;  // off for video: four times faster in software rendering
-  bool charts = true;          // hip, knee and ankle curves along the bottom, with cursors
+  bool title = true;           // the title bar with the session's title
+  bool scene = true;           // the 3D views
+  Layout layout = Layout::SideBySide;
+  Camera camera = Camera::Side;
+  std::vector<ChartKind> charts = {ChartKind::Knee, ChartKind::Hip, ChartKind::GaitDiagram, ChartKind::ComVertical};
+  Style style;
 };
+
+// Reads a session's video settings and charts into render options (throws std::invalid_argument on
+// names viz does not know).
+RenderOptions render_options(const Session& session);
 
 class Renderer {
  public:
@@ -38,8 +46,5 @@ class Renderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// The time line of a study: the longest trial.
-double study_duration(const StudyResult& study);
 
 }  // namespace agewalk

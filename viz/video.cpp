@@ -11,6 +11,8 @@
 #include <mutex>
 #include <thread>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <cstdio>
 #include <unistd.h>
 
@@ -24,6 +26,22 @@ std::string temporary_for(const std::string& path) {
   const auto dot = path.find_last_of('.');
   const std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
   return path.substr(0, path.size() - ext.size()) + ".tmp." + std::to_string(::getpid()) + ext;
+}
+
+bool ends_with(const std::string& s, const char* tail) {
+  const std::size_t n = std::strlen(tail);
+  return s.size() >= n && s.compare(s.size() - n, n, tail) == 0;
+}
+
+// A GStreamer pipeline from OpenCV's frames (BGR) to an MP4 file, the path quoted for its parser.
+std::string gstreamer_pipeline(const std::string& file) {
+  std::string quoted;
+  for (char c : file) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  return "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc speed-preset=ultrafast pass=qual quantizer=21 "
+         "key-int-max=60 ! video/x-h264,profile=high ! mp4mux ! filesink location=\"" + quoted + "\"";
 }
 
 }  // namespace
@@ -54,14 +72,22 @@ VideoReport write_video(Renderer& r, const StudyResult& study, const std::string
   std::string tmp = temporary_for(path);
   cv::VideoWriter writer;
   rep.codec = "h264";
-  writer.open(tmp, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), o.fps, cv::Size(rep.width, rep.height), true);
+  const cv::Size size(rep.width, rep.height);
+  // H.264 through GStreamer's x264 at its "ultrafast" preset when OpenCV has that backend and the
+  // plugins are there (FFmpeg through OpenCV always encodes at x264's slower "medium" preset), else
+  // through FFmpeg (fourcc avc1).
+  if (!std::getenv("AGEWALK_NO_GSTREAMER") && ends_with(path, ".mp4")) {
+    writer.open(gstreamer_pipeline(tmp), cv::CAP_GSTREAMER, 0, o.fps, size, true);
+    if (writer.isOpened()) rep.codec = "h264 (x264 ultrafast, GStreamer)";
+  }
+  if (!writer.isOpened()) writer.open(tmp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), o.fps, size, true);
   if (!writer.isOpened()) {
     // No H.264 encoder: Motion-JPEG in AVI beside the requested name.
     std::fprintf(stderr, "agewalk: H.264 is not available here; writing Motion-JPEG (AVI) instead\n");
     rep.codec = "mjpeg";
     rep.path = path.substr(0, path.find_last_of('.')) + ".avi";
     tmp = temporary_for(rep.path);
-    writer.open(tmp, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), o.fps, cv::Size(rep.width, rep.height), true);
+    writer.open(tmp, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), o.fps, size, true);
     if (!writer.isOpened()) throw WriteError(path + ": cannot open a video writer (neither H.264 nor MJPG)");
   }
   const TemporaryFileMark marker(tmp);  // Ctrl-C removes it

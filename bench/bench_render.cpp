@@ -1,0 +1,68 @@
+// Rendering and video export benchmarks (Google Benchmark). They render, so they need an X server:
+// `make bench` runs them under xvfb-run. Not tests.
+#include "viz/renderer.h"
+#include "viz/video.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <string>
+#include <unistd.h>
+
+using namespace agewalk;
+
+namespace {
+
+const StudyResult& study() {
+  static const StudyResult r = [] {
+    Session s = Session::load(std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json");
+    StudyOptions o;
+    o.duration = 12.0;
+    return run_study(s, o);
+  }();
+  return r;
+}
+
+RenderOptions options(int w, int h, bool charts) {
+  RenderOptions o;
+  o.width = w;
+  o.height = h;
+  if (!charts) o.charts.clear();
+  return o;
+}
+
+// One frame of the default two-subject layout: draw (scene update and render) and grab.
+void BM_RenderFrame(benchmark::State& state) {
+  Renderer r(study(), options(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state.range(2) != 0));
+  double t = 0;
+  for (int i = 0; i < 30; ++i) r.draw(t += 1.0 / 30), r.grab_bgr();  // warm up
+  for (auto _ : state) {
+    t += 1.0 / 30;
+    if (t > 11.5) t = 0.5;
+    r.draw(t);
+    benchmark::DoNotOptimize(r.grab_bgr().data());
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_RenderFrame)->Args({1280, 720, 1})->Args({1280, 720, 0})->Args({1920, 1080, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A fixed export: 10 s of the clock at 30 fps (300 frames), H.264, the default layout.
+void BM_Export(benchmark::State& state) {
+  const std::string path = "/tmp/agewalk-bench-" + std::to_string(::getpid()) + ".mp4";
+  Renderer r(study(), options(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), true));
+  VideoOptions vo;
+  vo.fps = 30;
+  vo.duration = 10;
+  double fps = 0;
+  for (auto _ : state) {
+    const VideoReport rep = write_video(r, study(), path, vo);
+    fps = rep.render_fps;
+  }
+  std::remove(path.c_str());
+  state.counters["fps"] = fps;
+}
+BENCHMARK(BM_Export)->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,544 @@
+// The 3D walkers: skeletons (tubes and spheres sized by the body), heads, the ground with metre lines,
+// footprints fading with age and the centre-of-mass trail with its shadow. Pipelines are built in
+// set_study(); update(t) only moves points, actors and cameras.
+#include "viz/views.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkGlyph3D.h>
+#include <vtkNew.h>
+#include <vtkPlaneSource.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace agewalk {
+
+namespace {
+
+const unsigned char kTrunk[3] = {90, 100, 120};
+const double kGround[3] = {0.93, 0.93, 0.90};
+constexpr double kLaneWidth = 1.2;  // m between lanes
+
+// Bones as joint-index pairs (or -1 - site index for sites), with their side (0 right, 1 left, -1 trunk).
+struct Bone {
+  int a, b, side;
+};
+int site(Site s) { return -1 - static_cast<int>(index(s)); }
+const Bone kBones[] = {
+    {index(Joint::RHip), index(Joint::RKnee), 0}, {index(Joint::RKnee), index(Joint::RAnkle), 0},
+    {index(Joint::RAnkle), site(Site::RHeel), 0}, {site(Site::RHeel), site(Site::RToe), 0},
+    {index(Joint::RAnkle), site(Site::RToe), 0},
+    {index(Joint::LHip), index(Joint::LKnee), 1},   {index(Joint::LKnee), index(Joint::LAnkle), 1},
+    {index(Joint::LAnkle), site(Site::LHeel), 1},   {site(Site::LHeel), site(Site::LToe), 1},
+    {index(Joint::LAnkle), site(Site::LToe), 1},
+    {index(Joint::RHip), index(Joint::LHip), -1},   {index(Joint::HumanoidRoot), index(Joint::Vl5), -1},
+    {index(Joint::Vl5), index(Joint::Skullbase), -1}, {index(Joint::Skullbase), site(Site::HeadTop), -1},
+    {index(Joint::RShoulder), index(Joint::LShoulder), -1},
+    {index(Joint::RShoulder), index(Joint::RElbow), 0}, {index(Joint::RElbow), index(Joint::RWrist), 0},
+    {index(Joint::RWrist), site(Site::RHand), 0},
+    {index(Joint::LShoulder), index(Joint::LElbow), 1},  {index(Joint::LElbow), index(Joint::LWrist), 1},
+    {index(Joint::LWrist), site(Site::LHand), 1},
+};
+constexpr int kBoneCount = sizeof(kBones) / sizeof(kBones[0]);
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+// Position of joint or site k at fractional frame f of a trial.
+glm::dvec3 point(const Trial& t, double f, int k) {
+  const std::size_t n = t.frames();
+  const double c = std::clamp(f, 0.0, static_cast<double>(n - 1));
+  const auto i = static_cast<std::size_t>(std::floor(c));
+  const std::size_t j = std::min(i + 1, n - 1);
+  const double w = c - static_cast<double>(i);
+  auto at = [&](std::size_t q) {
+    return k >= 0 ? t.joints[q][static_cast<std::size_t>(k)] : t.sites[q][static_cast<std::size_t>(-1 - k)];
+  };
+  return at(i) + w * (at(j) - at(i));
+}
+
+}  // namespace
+
+std::size_t frame_at(const Trial& trial, double t) {
+  if (trial.frames() == 0) return 0;
+  const double f = std::max(0.0, t * trial.rate);
+  return std::min(static_cast<std::size_t>(std::lround(f)), trial.frames() - 1);
+}
+
+double study_duration(const StudyResult& study) {
+  double d = 0;
+  for (const SubjectResult& s : study.subjects)
+    if (!s.trial.time.empty()) d = std::max(d, s.trial.time.back());
+  return d;
+}
+
+struct SceneView::Impl {
+  vtkRenderWindow* window;
+  Rect area;
+  Style style;
+  const StudyResult* study = nullptr;
+  Layout layout = Layout::SideBySide;
+  Camera camera = Camera::Side;
+
+  struct Walker {
+    std::size_t subject = 0, view = 0;
+    double lane_z = 0;
+    bool ghost = false;
+    std::vector<double> progression;  // the COM's forward position smoothed over a stride, per frame
+    vtkSmartPointer<vtkPolyData> bones, joints, prints, trail, trail_shadow;
+    std::vector<vtkSmartPointer<vtkActor>> body;  // tubes, joints, head: moved together
+    vtkSmartPointer<vtkActor> head, prints_actor, trail_actor, shadow_actor;
+  };
+  struct View {
+    vtkSmartPointer<vtkRenderer> renderer;
+    std::vector<std::size_t> walkers;
+    double lanes_half_width = 0;
+  };
+  std::vector<View> views;
+  std::vector<Walker> walkers;
+
+  Impl(vtkRenderWindow* w, Rect a, const Style& s) : window(w), area(a), style(s) {}
+  ~Impl() { clear(); }
+
+  void clear() {
+    for (View& v : views) window->RemoveRenderer(v.renderer);
+    views.clear();
+    walkers.clear();
+  }
+
+  void rebuild() {
+    clear();
+    if (!study || study->subjects.empty()) return;
+    const std::size_t n = study->subjects.size();
+    const bool shared = layout == Layout::Lanes || layout == Layout::Ghost;
+    const std::size_t nv = shared ? 1 : n;
+    for (std::size_t v = 0; v < nv; ++v) {
+      View view;
+      view.renderer = vtkSmartPointer<vtkRenderer>::New();
+      view.renderer->SetBackground(0.97, 0.97, 0.98);
+      view.renderer->SetBackground2(0.80, 0.86, 0.93);
+      view.renderer->GradientBackgroundOn();
+      views.push_back(view);
+      window->AddRenderer(view.renderer);
+    }
+    set_viewports();
+    double reach = 10;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Trial& tr = study->subjects[i].trial;
+      if (!tr.joints.empty()) reach = std::max(reach, tr.joints.back()[0].x + 15);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      Walker w;
+      w.subject = i;
+      w.view = shared ? 0 : i;
+      if (layout == Layout::Lanes) w.lane_z = (static_cast<double>(n - 1) * 0.5 - static_cast<double>(i)) * kLaneWidth;
+      w.ghost = layout == Layout::Ghost && i > 0;
+      views[w.view].walkers.push_back(i);
+      views[w.view].lanes_half_width = std::max(views[w.view].lanes_half_width, std::fabs(w.lane_z));
+      make_walker(w, views[w.view].renderer);
+      walkers.push_back(std::move(w));
+    }
+    for (View& v : views) make_ground(v, reach);
+    make_labels();
+  }
+
+  void set_viewports() {
+    const std::size_t nv = views.size();
+    for (std::size_t v = 0; v < nv; ++v) {
+      const double a = static_cast<double>(v) / static_cast<double>(nv), b = static_cast<double>(v + 1) / static_cast<double>(nv);
+      if (layout == Layout::Stacked)  // first subject on top
+        views[v].renderer->SetViewport(area.x0, area.y1 - b * (area.y1 - area.y0), area.x1,
+                                       area.y1 - a * (area.y1 - area.y0));
+      else
+        views[v].renderer->SetViewport(area.x0 + a * (area.x1 - area.x0), area.y0, area.x0 + b * (area.x1 - area.x0),
+                                       area.y1);
+    }
+  }
+
+  void make_ground(View& v, double reach) {
+    const double half = 1.5 + v.lanes_half_width;
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetOrigin(-5, 0, -half);
+    plane->SetPoint1(reach, 0, -half);
+    plane->SetPoint2(-5, 0, half);
+    vtkNew<vtkPolyDataMapper> pm;
+    pm->SetInputConnection(plane->GetOutputPort());
+    vtkNew<vtkActor> ground;
+    ground->SetMapper(pm);
+    ground->GetProperty()->SetColor(kGround[0], kGround[1], kGround[2]);
+    ground->GetProperty()->SetLighting(false);  // flat: the headlight grazes it, and unlit is cheaper to fill
+    v.renderer->AddActor(ground);
+    // Metre lines across the walkway, and the lane edges.
+    vtkNew<vtkPoints> gp;
+    vtkNew<vtkCellArray> gl;
+    auto line = [&](double x0, double z0, double x1, double z1) {
+      const vtkIdType a = gp->InsertNextPoint(x0, 0.001, z0), b = gp->InsertNextPoint(x1, 0.001, z1);
+      gl->InsertNextCell(2);
+      gl->InsertCellPoint(a);
+      gl->InsertCellPoint(b);
+    };
+    for (int x = -5; x <= static_cast<int>(reach); ++x) line(x, -half, x, half);
+    for (std::size_t i : v.walkers)
+      if (layout == Layout::Lanes)
+        for (double e : {-0.5, 0.5}) line(-5, walkers_z(i) + e * kLaneWidth, reach, walkers_z(i) + e * kLaneWidth);
+    vtkNew<vtkPolyData> grid;
+    grid->SetPoints(gp);
+    grid->SetLines(gl);
+    vtkNew<vtkPolyDataMapper> gm;
+    gm->SetInputData(grid);
+    vtkNew<vtkActor> ga;
+    ga->SetMapper(gm);
+    ga->GetProperty()->SetColor(0.72, 0.72, 0.70);
+    ga->GetProperty()->SetLighting(false);
+    v.renderer->AddActor(ga);
+  }
+  double walkers_z(std::size_t i) const {
+    for (const Walker& w : walkers)
+      if (w.subject == i) return w.lane_z;
+    return 0;
+  }
+
+  void make_walker(Walker& w, vtkRenderer* ren) {
+    const SubjectResult& s = study->subjects[w.subject];
+    const double scale = s.subject.body.dims().height / 1.75;
+    const double opacity = w.ghost ? style.ghost_opacity : 1.0;
+    const Trial& tr = s.trial;
+    const ComPath path = com_path(tr, s.metrics.stride_time_s > 0 ? s.metrics.stride_time_s : 1.0);
+    w.progression.resize(tr.frames());
+    for (std::size_t k = 0; k < tr.frames(); ++k) w.progression[k] = tr.com[k].x - path.forward[k];
+
+    // Skeleton: bones as tubes coloured by side, joints as spheres.
+    w.bones = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> bp;
+    bp->SetNumberOfPoints(2 * kBoneCount);
+    vtkNew<vtkCellArray> bl;
+    vtkNew<vtkUnsignedCharArray> colours;
+    colours->SetNumberOfComponents(3);
+    for (int b = 0; b < kBoneCount; ++b) {
+      bl->InsertNextCell(2);
+      bl->InsertCellPoint(2 * b);
+      bl->InsertCellPoint(2 * b + 1);
+      const Colour c = kBones[b].side == 0 ? style.right : style.left;
+      const unsigned char rgb[3] = {c.r, c.g, c.b};
+      colours->InsertNextTypedTuple(kBones[b].side < 0 ? kTrunk : rgb);
+    }
+    w.bones->SetPoints(bp);
+    w.bones->SetLines(bl);
+    w.bones->GetCellData()->SetScalars(colours);
+    vtkNew<vtkTubeFilter> tubes;
+    tubes->SetInputData(w.bones);
+    tubes->SetRadius(0.022 * scale);
+    tubes->SetNumberOfSides(10);
+    tubes->CappingOn();
+    vtkNew<vtkPolyDataMapper> tm;
+    tm->SetInputConnection(tubes->GetOutputPort());
+    tm->SetScalarModeToUseCellData();
+    vtkNew<vtkActor> ta;
+    ta->SetMapper(tm);
+    w.joints = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> jp;
+    jp->SetNumberOfPoints(kJointCount);
+    w.joints->SetPoints(jp);
+    vtkNew<vtkSphereSource> ball;
+    ball->SetRadius(0.032 * scale);
+    ball->SetThetaResolution(12);
+    ball->SetPhiResolution(8);
+    vtkNew<vtkGlyph3D> glyphs;
+    glyphs->SetInputData(w.joints);
+    glyphs->SetSourceConnection(ball->GetOutputPort());
+    glyphs->ScalingOff();
+    vtkNew<vtkPolyDataMapper> jm;
+    jm->SetInputConnection(glyphs->GetOutputPort());
+    vtkNew<vtkActor> ja;
+    ja->SetMapper(jm);
+    ja->GetProperty()->SetColor(0.25, 0.28, 0.34);
+    // A head: a sphere over the skull base.
+    vtkNew<vtkSphereSource> skull;
+    skull->SetRadius(0.5 * s.subject.body.dims().head * 0.72);
+    skull->SetThetaResolution(20);
+    skull->SetPhiResolution(14);
+    vtkNew<vtkPolyDataMapper> hm;
+    hm->SetInputConnection(skull->GetOutputPort());
+    w.head = vtkSmartPointer<vtkActor>::New();
+    w.head->SetMapper(hm);
+    w.head->GetProperty()->SetColor(0.86, 0.72, 0.60);
+    for (vtkActor* a : {ta.Get(), ja.Get(), w.head.Get()}) {
+      a->GetProperty()->SetOpacity(opacity);
+      a->SetPosition(0, 0, w.lane_z);
+      ren->AddActor(a);
+    }
+    w.body = {ta.Get(), ja.Get()};
+
+    // Footprints and the centre-of-mass trail with its ground projection (not for ghosts: they would be
+    // drawn in the first subject's lane).
+    w.prints = vtkSmartPointer<vtkPolyData>::New();
+    w.trail = vtkSmartPointer<vtkPolyData>::New();
+    w.trail_shadow = vtkSmartPointer<vtkPolyData>::New();
+    auto overlay = [&](vtkPolyData* pd, double r, double g, double b, float width) {
+      vtkNew<vtkPolyDataMapper> m;
+      m->SetInputData(pd);
+      auto a = vtkSmartPointer<vtkActor>::New();
+      a->SetMapper(m);
+      a->GetProperty()->SetLighting(false);
+      if (width > 0) {
+        a->GetProperty()->SetColor(r, g, b);
+        a->GetProperty()->SetLineWidth(width);
+      } else {
+        m->SetScalarModeToUseCellData();
+      }
+      a->SetPosition(0, 0, w.lane_z);
+      a->SetVisibility(!w.ghost);
+      ren->AddActor(a);
+      return a;
+    };
+    const Colour sc = style.subjects[w.subject % style.subjects.size()];
+    w.prints_actor = overlay(w.prints, 0, 0, 0, 0);
+    w.trail_actor = overlay(w.trail, sc.r / 255.0, sc.g / 255.0, sc.b / 255.0, 3);
+    w.shadow_actor = overlay(w.trail_shadow, 0.45 + 0.4 * sc.r / 255.0, 0.45 + 0.4 * sc.g / 255.0,
+                             0.45 + 0.4 * sc.b / 255.0, 2);
+  }
+
+  std::string label_text(std::size_t i) const {
+    const SubjectResult& s = study->subjects[i];
+    const ResolvedSubject& r = s.subject;
+    std::string t = r.subject.label;
+    if (layout == Layout::Ghost && i > 0) t += " (translucent)";
+    return t + "\n" + fmt("%.0f", r.subject.age) + " years, " + std::string(name(r.subject.sex)) + ", " +
+           fmt("%.2f m", r.subject.height) + "\n" + fmt("%.2f m/s", s.metrics.speed_mps) + ", " +
+           fmt("%.0f steps/min", s.metrics.cadence_spm);
+  }
+
+  void make_labels() {
+    for (View& v : views) {
+      // One label per walker in its view; in a shared view, side by side across the top.
+      const std::size_t k = v.walkers.size();
+      for (std::size_t j = 0; j < k; ++j) {
+        const std::size_t i = v.walkers[j];
+        vtkNew<vtkTextActor> label;
+        label->SetInput(label_text(i).c_str());
+        label->GetTextProperty()->SetFontSize(std::max(11, style.font_px * 3 / 2));
+        const Colour c = style.subjects[i % style.subjects.size()];
+        if (k > 1)
+          label->GetTextProperty()->SetColor(0.6 * c.r / 255.0, 0.6 * c.g / 255.0, 0.6 * c.b / 255.0);
+        else
+          label->GetTextProperty()->SetColor(0.1, 0.1, 0.12);
+        label->GetTextProperty()->SetVerticalJustificationToTop();
+        label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+        label->SetPosition(0.02 + static_cast<double>(j) / static_cast<double>(k), 0.96);
+        v.renderer->AddActor2D(label);
+      }
+    }
+  }
+
+  void update(double t) {
+    if (!study) return;
+    const Walker* first = walkers.empty() ? nullptr : &walkers.front();
+    for (Walker& w : walkers) {
+      const SubjectResult& s = study->subjects[w.subject];
+      const Trial& tr = s.trial;
+      if (tr.frames() == 0) continue;
+      const double f = t * tr.rate;
+      // A ghost walks in the first walker's place: shifted by the difference of their progressions.
+      double dx = 0;
+      if (w.ghost && first && !first->progression.empty())
+        dx = first->progression[frame_at(study->subjects[first->subject].trial, t)] - w.progression[frame_at(tr, t)];
+      for (vtkActor* a : w.body) a->SetPosition(dx, 0, w.lane_z);
+      vtkPoints* bp = w.bones->GetPoints();
+      for (int b = 0; b < kBoneCount; ++b) {
+        const glm::dvec3 a = point(tr, f, kBones[b].a), c = point(tr, f, kBones[b].b);
+        bp->SetPoint(2 * b, a.x, a.y, a.z);
+        bp->SetPoint(2 * b + 1, c.x, c.y, c.z);
+      }
+      bp->Modified();
+      vtkPoints* jp = w.joints->GetPoints();
+      for (std::size_t j = 0; j < kJointCount; ++j) {
+        const glm::dvec3 p = point(tr, f, static_cast<int>(j));
+        jp->SetPoint(static_cast<vtkIdType>(j), p.x, p.y, p.z);
+      }
+      jp->Modified();
+      const glm::dvec3 a = point(tr, f, static_cast<int>(index(Joint::Skullbase)));
+      const glm::dvec3 b = point(tr, f, site(Site::HeadTop));
+      const glm::dvec3 hc = a + 0.55 * (b - a);
+      w.head->SetPosition(hc.x + dx, hc.y, hc.z + w.lane_z);
+      if (!w.ghost) update_marks(w, s, t, f);
+    }
+    for (View& v : views) place_camera(v, t);
+  }
+
+  // Footprints up to now, fading with age; the centre-of-mass trail and its ground projection.
+  void update_marks(Walker& w, const SubjectResult& s, double t, double f) {
+    const Trial& tr = s.trial;
+    vtkNew<vtkPoints> pp;
+    vtkNew<vtkCellArray> pc;
+    vtkNew<vtkUnsignedCharArray> pcol;
+    pcol->SetNumberOfComponents(3);
+    const double half = 0.5 * s.subject.body.dims().foot_width;
+    for (const GaitEventRecord& e : tr.events) {
+      if (!e.heel_strike || e.time > t) continue;
+      const auto q = static_cast<std::size_t>(std::min<int>(e.frame + 5, static_cast<int>(tr.frames()) - 1));
+      const glm::dvec3 h = tr.sites[q][index(e.side == Side::Right ? Site::RHeel : Site::LHeel)];
+      const glm::dvec3 o = tr.sites[q][index(e.side == Side::Right ? Site::RToe : Site::LToe)];
+      vtkIdType ids[4] = {pp->InsertNextPoint(h.x, 0.002, h.z - half), pp->InsertNextPoint(o.x, 0.002, o.z - half),
+                          pp->InsertNextPoint(o.x, 0.002, o.z + half), pp->InsertNextPoint(h.x, 0.002, h.z + half)};
+      pc->InsertNextCell(4, ids);
+      const double fade = std::clamp((t - e.time) / 8.0, 0.0, 0.85);
+      const Colour c = e.side == Side::Right ? style.right : style.left;
+      const double rgb[3] = {double(c.r), double(c.g), double(c.b)};
+      unsigned char mix[3];
+      for (int k = 0; k < 3; ++k) mix[k] = static_cast<unsigned char>(rgb[k] + fade * (255 * kGround[k] - rgb[k]));
+      pcol->InsertNextTypedTuple(mix);
+    }
+    w.prints->SetPoints(pp);
+    w.prints->SetPolys(pc);
+    w.prints->GetCellData()->SetScalars(pcol);
+
+    vtkNew<vtkPoints> cp, sp;
+    vtkNew<vtkCellArray> cl, sl;
+    const int last = static_cast<int>(std::min<double>(f, static_cast<double>(tr.frames() - 1)));
+    std::vector<vtkIdType> ids, sids;
+    for (int k = 0; k <= last; k += 3) {
+      const glm::dvec3& c = tr.com[static_cast<std::size_t>(k)];
+      ids.push_back(cp->InsertNextPoint(c.x, c.y, c.z));
+      sids.push_back(sp->InsertNextPoint(c.x, 0.003, c.z));
+    }
+    if (ids.size() >= 2) {
+      cl->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      sl->InsertNextCell(static_cast<vtkIdType>(sids.size()), sids.data());
+    }
+    w.trail->SetPoints(cp);
+    w.trail->SetLines(cl);
+    w.trail_shadow->SetPoints(sp);
+    w.trail_shadow->SetLines(sl);
+  }
+
+  void place_camera(View& v, double t) {
+    if (v.walkers.empty()) return;
+    // Track the walkers' smoothed progression: the first one in a ghost view, their mean otherwise.
+    double x = 0, h = 0;
+    std::size_t k = 0;
+    for (std::size_t i : v.walkers) {
+      const Walker& w = walkers[i];
+      if (w.ghost) continue;
+      const Trial& tr = study->subjects[i].trial;
+      if (!w.progression.empty()) x += w.progression[frame_at(tr, t)];
+      h = std::max(h, study->subjects[i].subject.body.dims().height);
+      ++k;
+    }
+    x /= static_cast<double>(std::max<std::size_t>(1, k));
+    const double zc = 0, wide = v.lanes_half_width;
+    vtkCamera* cam = v.renderer->GetActiveCamera();
+    cam->SetViewUp(0, 1, 0);
+    cam->SetViewAngle(32);
+    switch (camera) {
+      case Camera::Side:  // from the walker's right: walking left to right
+        cam->SetFocalPoint(x, 0.5 * h, zc);
+        cam->SetPosition(x - 0.6, 0.62 * h, zc + 2.6 * h + 1.4 * wide);
+        break;
+      case Camera::Front:  // ahead of the walkers, looking back at them
+        cam->SetFocalPoint(x, 0.5 * h, zc);
+        cam->SetPosition(x + 3.0 * h + 1.2 * wide, 0.6 * h, zc);
+        break;
+      case Camera::Top: {  // from above, walking left to right, the right side at the bottom
+        cam->SetFocalPoint(x, 0, zc);
+        cam->SetPosition(x, 2.4 * h + 1.6 * wide, zc);
+        cam->SetViewUp(0, 0, -1);
+        break;
+      }
+      case Camera::ThreeQuarter:  // front right, raised
+        cam->SetFocalPoint(x, 0.45 * h, zc);
+        cam->SetPosition(x + 1.9 * h + wide, 1.05 * h + 0.5 * wide, zc + 1.9 * h + wide);
+        break;
+      case Camera::Follow: {  // behind and above the first walker, looking where it goes
+        const Walker& w = walkers[v.walkers.front()];
+        const double fx = w.progression.empty() ? x : w.progression[frame_at(study->subjects[w.subject].trial, t)];
+        cam->SetFocalPoint(fx + 0.9 * h, 0.4 * h, zc);
+        cam->SetPosition(fx - 2.4 * h, 1.45 * h, zc + 0.5 * h + 0.5 * wide);
+        break;
+      }
+    }
+    v.renderer->ResetCameraClippingRange();
+  }
+};
+
+SceneView::SceneView(vtkRenderWindow* window, Rect area, const Style& style)
+    : impl_(std::make_unique<Impl>(window, area, style)) {}
+SceneView::~SceneView() = default;
+
+void SceneView::set_study(const StudyResult& study) {
+  impl_->study = &study;
+  impl_->rebuild();
+}
+void SceneView::set_layout(Layout layout) {
+  if (layout == impl_->layout) return;
+  impl_->layout = layout;
+  impl_->rebuild();
+}
+void SceneView::set_camera(Camera camera) { impl_->camera = camera; }
+void SceneView::set_area(Rect area) {
+  impl_->area = area;
+  impl_->set_viewports();
+}
+Layout SceneView::layout() const { return impl_->layout; }
+Camera SceneView::camera() const { return impl_->camera; }
+void SceneView::update(double t) { impl_->update(t); }
+
+// Names ------------------------------------------------------------------------------------------------
+
+namespace {
+constexpr const char* kLayouts[] = {"side-by-side", "stacked", "lanes", "ghost"};
+constexpr const char* kCameras[] = {"side", "front", "top", "three-quarter", "follow"};
+constexpr const char* kCharts[] = {"hip", "knee", "ankle", "pelvis-tilt", "pelvis-obliquity", "pelvis-rotation",
+                                   "shoulder", "elbow", "gait-diagram", "com", "com-top", "metrics"};
+constexpr const char* kTitles[] = {"Hip flexion (deg)", "Knee flexion (deg)", "Ankle dorsiflexion (deg)",
+                                   "Pelvic tilt, anterior (deg)", "Pelvic obliquity, up (deg)",
+                                   "Pelvic rotation, forward (deg)", "Shoulder flexion (deg)",
+                                   "Elbow flexion (deg)", "Stance (bars), swing, double support (shaded)",
+                                   "Vertical centre of mass (cm)", "Centre of mass, top view (cm)",
+                                   "A versus B"};
+
+template <typename E, std::size_t N>
+E parse(const char* const (&names)[N], const std::string& v, const char* what) {
+  std::string allowed;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (v == names[i]) return static_cast<E>(i);
+    allowed += std::string(i ? ", " : "") + names[i];
+  }
+  throw std::invalid_argument(std::string(what) + " must be one of " + allowed + "; got '" + v + "'");
+}
+}  // namespace
+
+Layout parse_layout(const std::string& n) { return parse<Layout>(kLayouts, n, "layout"); }
+Camera parse_camera(const std::string& n) { return parse<Camera>(kCameras, n, "camera"); }
+ChartKind parse_chart(const std::string& n) { return parse<ChartKind>(kCharts, n, "chart"); }
+std::vector<ChartKind> parse_charts(const std::vector<std::string>& names) {
+  std::vector<ChartKind> out;
+  for (const std::string& n : names) out.push_back(parse_chart(n));
+  return out;
+}
+const char* name(Layout l) { return kLayouts[static_cast<int>(l)]; }
+const char* name(Camera c) { return kCameras[static_cast<int>(c)]; }
+const char* name(ChartKind k) { return kCharts[static_cast<int>(k)]; }
+const char* title(ChartKind k) { return kTitles[static_cast<int>(k)]; }
+bool over_gait_cycle(ChartKind k) { return static_cast<int>(k) <= static_cast<int>(ChartKind::Elbow); }
+
+}  // namespace agewalk

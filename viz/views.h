@@ -1,0 +1,116 @@
+// The views of a study, each drawn into a region of any VTK render window: an offscreen window for
+// videos, snapshots and tests, or a desktop widget's window. They all follow one clock: update(t) moves
+// the walkers and the cursors; set_study() is the only call that rebuilds data.
+// No VTK in this header (the window is only named); the pipelines live in scene_view.cpp and chart_view.cpp.
+#pragma once
+
+#include "analysis/study.h"
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+class vtkRenderWindow;
+
+namespace agewalk {
+
+// Where a view sits in its window, as fractions of the window (x to the right, y up, as VTK's viewports).
+struct Rect {
+  double x0 = 0, y0 = 0, x1 = 1, y1 = 1;
+};
+
+// How the subjects share the 3D area: one viewport each (side by side or stacked), one scene with parallel
+// lanes, or one lane with the other subjects superimposed, translucent, on the first (ghost).
+enum class Layout { SideBySide, Stacked, Lanes, Ghost };
+// Camera presets. All of them travel with the walkers along the walkway (a camera on a dolly, smoothed);
+// follow rides behind and above the first walker, looking the way it walks.
+enum class Camera { Side, Front, Top, ThreeQuarter, Follow };
+enum class ChartKind {
+  Hip, Knee, Ankle, PelvisTilt, PelvisObliquity, PelvisRotation, Shoulder, Elbow,  // over the gait cycle
+  GaitDiagram,  // stance and swing bars over time, each foot of each subject
+  ComVertical,  // vertical centre of mass over time
+  ComTop,       // lateral against forward centre of mass (the top view's bow tie)
+  Metrics,      // the A-versus-B table
+};
+
+// The names used by sessions and the command line (analysis/session.h lists the same ones).
+Layout parse_layout(const std::string& name);  // throws std::invalid_argument naming the allowed values
+Camera parse_camera(const std::string& name);
+ChartKind parse_chart(const std::string& name);
+std::vector<ChartKind> parse_charts(const std::vector<std::string>& names);
+const char* name(Layout l);
+const char* name(Camera c);
+const char* name(ChartKind k);
+// A readable title with units, e.g. "Knee flexion (deg)".
+const char* title(ChartKind k);
+bool over_gait_cycle(ChartKind k);
+
+struct Colour {
+  unsigned char r, g, b;
+};
+struct Style {
+  Colour right{46, 160, 67}, left{214, 60, 50};  // skeleton sides (Vicon convention)
+  std::array<Colour, 4> subjects{{{31, 90, 180}, {230, 120, 20}, {120, 60, 160}, {20, 140, 140}}};  // in charts
+  int font_px = 0;            // base font size of labels and charts; 0: from the window height
+  bool phases = false;        // gait phases (LR, MSt, ...) behind the gait-cycle charts and the gait diagram
+  double ghost_opacity = 0.45;
+};
+
+class SceneView {
+ public:
+  SceneView(vtkRenderWindow* window, Rect area, const Style& style);
+  ~SceneView();
+  SceneView(const SceneView&) = delete;
+  SceneView& operator=(const SceneView&) = delete;
+
+  // Rebuilds the walkers for a study (its trials on one time line). The study must outlive the view or
+  // the next set_study().
+  void set_study(const StudyResult& study);
+  void set_layout(Layout layout);
+  void set_camera(Camera camera);
+  void set_area(Rect area);
+  Layout layout() const;
+  Camera camera() const;
+  // Poses every walker at time t (s) and moves the cameras. Does not render.
+  void update(double t);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+class ChartView {
+ public:
+  // The chart is drawn once into an image (data, axes, legend), shown as the background of its region;
+  // update() only moves the cursors over it. The image is redrawn when the data, the size or the page
+  // of a time chart change.
+  ChartView(vtkRenderWindow* window, Rect area, ChartKind kind, const Style& style);
+  ~ChartView();
+  ChartView(const ChartView&) = delete;
+  ChartView& operator=(const ChartView&) = delete;
+
+  void set_study(const StudyResult& study);
+  void set_area(Rect area);
+  void set_style(const Style& style);
+  ChartKind kind() const;
+  // Moves the cursors to time t (s). Does not render the window.
+  void update(double t);
+  // Scrubbing: the time on the clock that a click at window pixel (x, y) (origin bottom left) points to,
+  // near the current time now; nothing when the click is outside the plot area.
+  std::optional<double> time_at(int x, int y, double now) const;
+  // How many times the chart image has been drawn (to check that playback does not redraw it).
+  int redraws() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The time line of a study: the longest trial.
+double study_duration(const StudyResult& study);
+// The frame of a trial nearest to time t, clamped to the trial.
+std::size_t frame_at(const Trial& trial, double t);
+
+}  // namespace agewalk
