@@ -35,7 +35,7 @@ find_package(glm REQUIRED)
 # VTK and OpenCV for viz/ and the programs above it (engine and analysis use neither).
 find_package(VTK COMPONENTS CommonCore CommonDataModel FiltersSources FiltersCore RenderingCore RenderingOpenGL2
   RenderingFreeType RenderingAnnotation InteractionStyle IOImage ChartsCore ViewsContext2D RenderingContext2D
-  RenderingContextOpenGL2 REQUIRED)
+  RenderingContextOpenGL2 ImagingCore REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio imgcodecs)
 find_package(nlohmann_json 3.10 REQUIRED)
 

@@ -9,6 +9,7 @@ function(agewalk_test name)
   target_compile_definitions(${name} PRIVATE
     AGEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AGEWALK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    AGEWALK_BINARY_DIR="${PROJECT_BINARY_DIR}"
     AGEWALK_CLI="$<TARGET_FILE:agewalk-cli>")
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 endfunction()
@@ -20,16 +21,16 @@ agewalk_test(engine_tests
 
 agewalk_test(analysis_tests
   SOURCES analysis/test_age.cpp analysis/test_export.cpp analysis/test_fuzz_regressions.cpp analysis/test_reference.cpp
-          analysis/test_spatiotemporal.cpp
+          analysis/test_spatiotemporal.cpp analysis/test_com_phases.cpp
   LIBS agewalk_analysis)
 
 agewalk_test(viz_tests
-  SOURCES viz/test_render.cpp
+  SOURCES viz/test_render.cpp viz/test_baselines.cpp viz/test_views.cpp
   LIBS agewalk_viz)
 vtk_module_autoinit(TARGETS viz_tests MODULES ${VTK_LIBRARIES})
 
 agewalk_test(cli_tests
-  SOURCES cli/test_cli.cpp cli/test_hardening.cpp
+  SOURCES cli/test_cli.cpp cli/test_hardening.cpp cli/test_render_cli.cpp
   LIBS agewalk_engine)
 add_dependencies(cli_tests agewalk-cli)
 

@@ -338,10 +338,8 @@ struct SceneView::Impl {
         label->SetInput(label_text(i).c_str());
         label->GetTextProperty()->SetFontSize(std::max(11, style.font_px * 3 / 2));
         const Colour c = style.subjects[i % style.subjects.size()];
-        if (k > 1)
-          label->GetTextProperty()->SetColor(0.6 * c.r / 255.0, 0.6 * c.g / 255.0, 0.6 * c.b / 255.0);
-        else
-          label->GetTextProperty()->SetColor(0.1, 0.1, 0.12);
+        // In the subject's chart colour: the key to the charts' curves.
+        label->GetTextProperty()->SetColor(0.6 * c.r / 255.0, 0.6 * c.g / 255.0, 0.6 * c.b / 255.0);
         label->GetTextProperty()->SetVerticalJustificationToTop();
         label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
         label->SetPosition(0.02 + static_cast<double>(j) / static_cast<double>(k), 0.96);
@@ -512,7 +510,7 @@ constexpr const char* kCharts[] = {"hip", "knee", "ankle", "pelvis-tilt", "pelvi
 constexpr const char* kTitles[] = {"Hip flexion (deg)", "Knee flexion (deg)", "Ankle dorsiflexion (deg)",
                                    "Pelvic tilt, anterior (deg)", "Pelvic obliquity, up (deg)",
                                    "Pelvic rotation, forward (deg)", "Shoulder flexion (deg)",
-                                   "Elbow flexion (deg)", "Stance (bars), swing, double support (shaded)",
+                                   "Elbow flexion (deg)", "Stance bars, double support shaded",
                                    "Vertical centre of mass (cm)", "Centre of mass, top view (cm)",
                                    "A versus B"};
 

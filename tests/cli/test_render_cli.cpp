@@ -1,0 +1,133 @@
+// End to end: agewalk-cli render and snapshot, read back by ffprobe and OpenCV-independent checks.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string out;
+};
+
+Result sh(const std::string& cmd) {
+  Result r;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+Result cli(const std::string& args) { return sh(std::string(AGEWALK_CLI) + " " + args); }
+
+const std::string kSession = std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json";
+
+std::string temp(const std::string& name) {
+  return ::testing::TempDir() + "/agewalk-render-" + std::to_string(::getpid()) + "-" + name;
+}
+
+// ffprobe's view of the first video stream: codec_name, width, height, nb_read_frames, r_frame_rate.
+std::map<std::string, std::string> ffprobe(const std::string& path) {
+  const Result r = sh("ffprobe -v error -select_streams v:0 -count_frames -show_entries "
+                   "stream=codec_name,width,height,nb_read_frames,r_frame_rate -of default=noprint_wrappers=1 '" +
+                   path + "'");
+  std::map<std::string, std::string> m;
+  std::size_t at = 0;
+  while (at < r.out.size()) {
+    const std::size_t end = r.out.find('\n', at);
+    const std::string line = r.out.substr(at, end == std::string::npos ? std::string::npos : end - at);
+    const std::size_t eq = line.find('=');
+    if (eq != std::string::npos) m[line.substr(0, eq)] = line.substr(eq + 1);
+    if (end == std::string::npos) break;
+    at = end + 1;
+  }
+  return m;
+}
+
+#define SKIP_WITHOUT_X \
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "rendering needs an X server (run under xvfb-run)"
+
+}  // namespace
+
+TEST(RenderCli, ShortExportDecodesWithTheRequestedSizeFramesRateAndCodec) {
+  SKIP_WITHOUT_X;
+  const std::string out = temp("short.mp4");
+  const Result r = cli("render " + kSession + " --output " + out + " --width 640 --height 360 --fps 25 --duration 1.2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("30 frames"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("frames/s"), std::string::npos) << r.out;  // progress and speed on stderr
+  auto p = ffprobe(out);
+  EXPECT_EQ(p["codec_name"], "h264");
+  EXPECT_EQ(p["width"], "640");
+  EXPECT_EQ(p["height"], "360");
+  EXPECT_EQ(p["nb_read_frames"], "30");
+  EXPECT_EQ(p["r_frame_rate"], "25/1");
+  std::filesystem::remove(out);
+}
+
+TEST(RenderCli, SlowMotionWritesTwiceTheFramesForTheSameClock) {
+  SKIP_WITHOUT_X;
+  const std::string out = temp("slow.mp4");
+  const Result r = cli("render " + kSession + " --output " + out + " --width 480 --height 270 --fps 20 --duration 1 --speed 0.5 --charts none");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(ffprobe(out)["nb_read_frames"], "40");
+  std::filesystem::remove(out);
+}
+
+TEST(RenderCli, FfmpegPathAlsoWritesH264) {
+  SKIP_WITHOUT_X;
+  const std::string out = temp("ffmpeg.mp4");
+  const Result r = sh("AGEWALK_NO_GSTREAMER=1 " + std::string(AGEWALK_CLI) + " render " + kSession + " --output " + out +
+                   " --width 480 --height 270 --fps 10 --duration 1 --layout lanes --camera three-quarter --charts metrics,com-top");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto p = ffprobe(out);
+  EXPECT_EQ(p["codec_name"], "h264");
+  EXPECT_EQ(p["nb_read_frames"], "10");
+  std::filesystem::remove(out);
+}
+
+TEST(RenderCli, StridesSetTheLengthOfTheVideo) {
+  SKIP_WITHOUT_X;
+  const std::string out = temp("strides.mp4");
+  const Result r = cli("render " + kSession + " --output " + out + " --width 320 --height 240 --fps 10 --strides 3 --charts none");
+  ASSERT_EQ(r.code, 0) << r.out;
+  // Three strides after two warm-up strides, about a second each: 3 to 6 s of clock.
+  const int frames = std::atoi(ffprobe(out)["nb_read_frames"].c_str());
+  EXPECT_GT(frames, 30);
+  EXPECT_LT(frames, 65);
+  std::filesystem::remove(out);
+}
+
+TEST(RenderCli, UnknownViewNamesAreRefusedBeforeRendering) {
+  const std::string out = temp("never.mp4");
+  for (const std::string bad : {"--layout diagonal", "--camera drone", "--charts knee,spine"}) {
+    const Result r = cli("render " + kSession + " --output " + out + " " + bad);
+    EXPECT_EQ(r.code, 2) << bad << ": " << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  const Result r = cli("render " + kSession + " --output " + out + " --charts knee,spine");
+  EXPECT_NE(r.out.find("spine"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gait-diagram"), std::string::npos) << r.out;  // the allowed names
+}
+
+TEST(RenderCli, SnapshotWritesAPngOfTheRequestedSize) {
+  SKIP_WITHOUT_X;
+  const std::string out = temp("snap.png");
+  const Result r = cli("snapshot " + kSession + " --time 1.5 --output " + out + " --width 800 --height 450 --layout stacked");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto p = ffprobe(out);
+  EXPECT_EQ(p["width"], "800");
+  EXPECT_EQ(p["height"], "450");
+  std::filesystem::remove(out);
+}

@@ -1,0 +1,190 @@
+// Baseline images: known poses rendered offscreen and compared with the PNGs in tests/viz/baselines
+// through vtkImageDifference (the comparison VTK's own regression tests use). A failing case keeps its
+// image and the difference under the build's test-output folder. AGEWALK_UPDATE_BASELINES=1 rewrites
+// the baselines instead (then look at them before committing).
+#include "viz/renderer.h"
+
+#include <gtest/gtest.h>
+#include <vtkImageData.h>
+#include <vtkImageDifference.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+#include <vtkSmartPointer.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+using namespace agewalk;
+
+namespace {
+
+const StudyResult& study() {
+  static const StudyResult r = [] {
+    Session s = Session::load(std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json");
+    StudyOptions o;
+    o.duration = 3.0;
+    return run_study(s, o);
+  }();
+  return r;
+}
+
+std::string baseline(const std::string& name) { return std::string(AGEWALK_SOURCE_DIR) + "/tests/viz/baselines/" + name + ".png"; }
+std::string output(const std::string& name) {
+  const std::string dir = std::string(AGEWALK_BINARY_DIR) + "/test-output/viz";
+  std::filesystem::create_directories(dir);
+  return dir + "/" + name;
+}
+
+vtkSmartPointer<vtkImageData> read_png(const std::string& path) {
+  vtkNew<vtkPNGReader> r;
+  r->SetFileName(path.c_str());
+  r->Update();
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->DeepCopy(r->GetOutput());
+  return img;
+}
+
+// vtkImageDifference's thresholded error: summed over the pixels whose difference exceeds its per-pixel
+// threshold, after 3x3 averaging and allowing a shift of two pixels.
+double difference(vtkImageData* a, vtkImageData* b, const std::string& diff_png = "") {
+  vtkNew<vtkImageDifference> d;
+  d->SetInputData(a);
+  d->SetImageData(b);
+  d->Update();
+  if (!diff_png.empty()) {
+    vtkNew<vtkPNGWriter> w;
+    w->SetInputConnection(d->GetOutputPort());
+    w->SetFileName(diff_png.c_str());
+    w->Write();
+  }
+  return d->GetThresholdedError();
+}
+
+// Renders the case, compares it with its baseline; returns the error.
+double check(const std::string& name, const RenderOptions& o, double t) {
+  Renderer r(study(), o);
+  r.draw(t);
+  const std::string png = output(name + ".png");
+  r.save_png(png);
+  if (std::getenv("AGEWALK_UPDATE_BASELINES")) {
+    std::filesystem::copy_file(png, baseline(name), std::filesystem::copy_options::overwrite_existing);
+    return 0;
+  }
+  const auto got = read_png(png), want = read_png(baseline(name));
+  int gd[3], wd[3];
+  got->GetDimensions(gd);
+  want->GetDimensions(wd);
+  if (gd[0] != wd[0] || gd[1] != wd[1]) {
+    ADD_FAILURE() << name << ": " << gd[0] << "x" << gd[1] << " against a baseline of " << wd[0] << "x" << wd[1];
+    return 1e9;
+  }
+  const double e = difference(got, want, output(name + ".diff.png"));
+  std::printf("%s: thresholded error %.4f\n", name.c_str(), e);
+  return e;
+}
+
+// Small differences (another CPU's rasteriser, font hinting) stay well under this; a moved limb, a
+// missing curve or a shifted label do not (see DifferentPicturesFailTheComparison).
+constexpr double kThreshold = 10.0;
+
+void keep_or_clean(const std::string& name, bool passed) {
+  if (!passed) {
+    std::printf("kept %s and %s\n", output(name + ".png").c_str(), output(name + ".diff.png").c_str());
+    return;
+  }
+  std::remove(output(name + ".png").c_str());
+  std::remove(output(name + ".diff.png").c_str());
+}
+
+#define SKIP_WITHOUT_X \
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X server (run under xvfb-run)"
+
+RenderOptions side_view() {
+  RenderOptions o;
+  o.width = 640;
+  o.height = 360;
+  o.title = false;
+  o.charts.clear();
+  return o;
+}
+RenderOptions chart_panel() {
+  RenderOptions o;
+  o.width = 960;
+  o.height = 300;
+  o.title = false;
+  o.scene = false;
+  o.charts = {ChartKind::Hip, ChartKind::Knee, ChartKind::Ankle};
+  return o;
+}
+RenderOptions gait_diagram() {
+  RenderOptions o;
+  o.width = 640;
+  o.height = 240;
+  o.title = false;
+  o.scene = false;
+  o.charts = {ChartKind::GaitDiagram};
+  return o;
+}
+
+}  // namespace
+
+TEST(Baseline, SideViewOfBothWalkers) {
+  SKIP_WITHOUT_X;
+  const double e = check("side-view", side_view(), 1.8);
+  EXPECT_LT(e, kThreshold);
+  keep_or_clean("side-view", e < kThreshold);
+}
+
+TEST(Baseline, ChartPanel) {
+  SKIP_WITHOUT_X;
+  const double e = check("chart-panel", chart_panel(), 1.8);
+  EXPECT_LT(e, kThreshold);
+  keep_or_clean("chart-panel", e < kThreshold);
+}
+
+TEST(Baseline, GaitDiagram) {
+  SKIP_WITHOUT_X;
+  const double e = check("gait-diagram", gait_diagram(), 1.8);
+  EXPECT_LT(e, kThreshold);
+  keep_or_clean("gait-diagram", e < kThreshold);
+}
+
+TEST(Baseline, FullVideoFrame) {
+  SKIP_WITHOUT_X;
+  RenderOptions o;
+  o.width = 1280;
+  o.height = 720;
+  const double e = check("full-frame", o, 1.8);
+  EXPECT_LT(e, kThreshold);
+  keep_or_clean("full-frame", e < kThreshold);
+}
+
+// The comparison can fail: the same view a fifth of a second later, or without one subject's curves.
+TEST(Baseline, DifferentPicturesFailTheComparison) {
+  SKIP_WITHOUT_X;
+  if (std::getenv("AGEWALK_UPDATE_BASELINES")) GTEST_SKIP();
+  {
+    Renderer r(study(), side_view());
+    r.draw(2.0);
+    const std::string png = output("side-view-later.png");
+    r.save_png(png);
+    const double e = difference(read_png(png), read_png(baseline("side-view")));
+    std::printf("side view 0.2 s later: %.4f\n", e);
+    EXPECT_GT(e, 4 * kThreshold);
+    std::remove(png.c_str());
+  }
+  {
+    StudyResult one = study();
+    one.subjects.pop_back();
+    Renderer r(one, chart_panel());
+    r.draw(1.8);
+    const std::string png = output("chart-panel-one.png");
+    r.save_png(png);
+    const double e = difference(read_png(png), read_png(baseline("chart-panel")));
+    std::printf("chart panel without the second subject: %.4f\n", e);
+    EXPECT_GT(e, 4 * kThreshold);
+    std::remove(png.c_str());
+  }
+}

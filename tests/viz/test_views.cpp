@@ -1,0 +1,181 @@
+// The views on one clock: charts draw their image once and only move cursors; scrubbing maps a click
+// back to the clock; layouts and cameras give different pictures; names parse or fail clearly.
+#include "viz/renderer.h"
+#include "viz/views.h"
+#include "viz/x_display.h"
+
+#include <gtest/gtest.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+
+#include <cmath>
+#include <cstdlib>
+
+using namespace agewalk;
+
+namespace {
+
+const StudyResult& study() {
+  static const StudyResult r = [] {
+    Session s = Session::load(std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json");
+    StudyOptions o;
+    o.duration = 9.0;
+    return run_study(s, o);
+  }();
+  return r;
+}
+
+#define SKIP_WITHOUT_X \
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X server (run under xvfb-run)"
+
+double mean_abs_difference(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) d += std::abs(int(a[i]) - int(b[i]));
+  return d / static_cast<double>(a.size());
+}
+
+}  // namespace
+
+TEST(Views, NamesParseAndUnknownOnesListTheAllowedValues) {
+  EXPECT_EQ(parse_layout("ghost"), Layout::Ghost);
+  EXPECT_EQ(parse_camera("three-quarter"), Camera::ThreeQuarter);
+  EXPECT_EQ(parse_chart("com-top"), ChartKind::ComTop);
+  for (const char* n : kChartNames) EXPECT_STREQ(name(parse_chart(n)), n);
+  for (const char* n : kLayoutNames) EXPECT_STREQ(name(parse_layout(n)), n);
+  for (const char* n : kCameraNames) EXPECT_STREQ(name(parse_camera(n)), n);
+  try {
+    parse_chart("kne");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("knee"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'kne'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Views, PlaybackMovesCursorsWithoutRedrawingTheChartImages) {
+  SKIP_WITHOUT_X;
+  vtkNew<vtkRenderWindow> w;
+  w->SetDisplayId(x_display());
+  w->SetOffScreenRendering(1);
+  w->SetSize(800, 300);
+  Style style;
+  style.font_px = 11;
+  ChartView knee(w, {0, 0, 0.5, 1}, ChartKind::Knee, style), diagram(w, {0.5, 0, 1, 1}, ChartKind::GaitDiagram, style);
+  knee.set_study(study());
+  diagram.set_study(study());
+  for (int k = 0; k <= 60; ++k) {  // two seconds at 30 fps
+    knee.update(k / 30.0);
+    diagram.update(k / 30.0);
+    w->Render();
+  }
+  EXPECT_EQ(knee.redraws(), 1);
+  EXPECT_EQ(diagram.redraws(), 1);  // one page: [0, 4] s
+  diagram.update(3.5);
+  EXPECT_EQ(diagram.redraws(), 2);  // the page that starts at 3 s
+  knee.set_study(study());          // new data: drawn again
+  knee.update(2.0);
+  EXPECT_EQ(knee.redraws(), 2);
+  w->SetSize(900, 300);             // a new size too
+  knee.update(2.0);
+  EXPECT_EQ(knee.redraws(), 3);
+}
+
+TEST(Views, ClickingAChartScrubsTheClock) {
+  SKIP_WITHOUT_X;
+  vtkNew<vtkRenderWindow> w;
+  w->SetDisplayId(x_display());
+  w->SetOffScreenRendering(1);
+  w->SetSize(1000, 300);
+  Style style;
+  style.font_px = 11;
+  ChartView knee(w, {0, 0, 0.5, 1}, ChartKind::Knee, style), diagram(w, {0.5, 0, 1, 1}, ChartKind::GaitDiagram, style);
+  knee.set_study(study());
+  diagram.set_study(study());
+  knee.update(2.0);
+  diagram.update(2.0);
+  w->Render();
+  // Outside the plot areas: nothing.
+  EXPECT_FALSE(knee.time_at(2, 2, 2.0).has_value());
+  // The gait diagram's page is [0, 4] s across its plot: its middle is near 2 s, and later is later.
+  const auto mid = diagram.time_at(750, 150, 2.0), right = diagram.time_at(900, 150, 2.0);
+  ASSERT_TRUE(mid && right);
+  EXPECT_GT(*mid, 1.0);
+  EXPECT_LT(*mid, 3.0);
+  EXPECT_GT(*right, *mid);
+  // A gait-cycle chart: a click maps into the first subject's current cycle, and the phase there matches
+  // the click's percentage.
+  const Trial& tr = study().subjects[0].trial;
+  for (int x : {120, 250, 400}) {
+    const auto t = knee.time_at(x, 150, 2.0);
+    ASSERT_TRUE(t.has_value()) << x;
+    const double cycle = study().subjects[0].metrics.stride_time_s;
+    EXPECT_LT(std::fabs(*t - 2.0), 1.05 * cycle);
+    // The cursor placed at that time sits where the click was: the phase grows with x.
+    static double last = -1;
+    const double phase = tr.phase[frame_at(tr, *t)];
+    EXPECT_GT(phase, last);
+    last = phase;
+  }
+}
+
+TEST(Views, LayoutsAndCamerasGiveDifferentPictures) {
+  SKIP_WITHOUT_X;
+  std::vector<std::vector<unsigned char>> images;
+  const std::pair<Layout, Camera> cases[] = {{Layout::SideBySide, Camera::Side}, {Layout::Stacked, Camera::Side},
+                                             {Layout::Lanes, Camera::Side},      {Layout::Ghost, Camera::Side},
+                                             {Layout::SideBySide, Camera::Front}, {Layout::SideBySide, Camera::Top},
+                                             {Layout::SideBySide, Camera::ThreeQuarter},
+                                             {Layout::SideBySide, Camera::Follow}};
+  for (const auto& [layout, camera] : cases) {
+    RenderOptions o;
+    o.width = 480;
+    o.height = 270;
+    o.charts.clear();
+    o.layout = layout;
+    o.camera = camera;
+    Renderer r(study(), o);
+    r.draw(2.0);
+    images.push_back(r.grab_bgr());
+  }
+  for (std::size_t i = 0; i < images.size(); ++i)
+    for (std::size_t j = i + 1; j < images.size(); ++j)
+      EXPECT_GT(mean_abs_difference(images[i], images[j]), 1.0) << name(cases[i].first) << "/" << name(cases[i].second)
+                                                                << " vs " << name(cases[j].first) << "/"
+                                                                << name(cases[j].second);
+}
+
+TEST(Views, GhostDrawsTheSecondWalkerTranslucentInTheFirstOnesPlace) {
+  SKIP_WITHOUT_X;
+  RenderOptions o;
+  o.width = 480;
+  o.height = 270;
+  o.charts.clear();
+  o.title = false;
+  o.layout = Layout::Ghost;
+  StudyResult one = study();
+  one.subjects.pop_back();
+  Renderer alone(one, o);
+  alone.draw(2.0);
+  const std::vector<unsigned char> first = alone.grab_bgr();
+  // What the second walker adds near the first (the same screen region, below the labels): many pixels,
+  // changed less than by the same walker drawn opaque.
+  auto added = [&](double opacity, std::size_t& changed) {
+    RenderOptions g = o;
+    g.style.ghost_opacity = opacity;
+    Renderer r(study(), g);
+    r.draw(2.0);
+    const std::vector<unsigned char> both = r.grab_bgr();
+    changed = 0;
+    double sum = 0;
+    for (std::size_t i = 480 * 90 * 3; i + 2 < both.size(); i += 3) {
+      const int d = std::abs(both[i] - first[i]) + std::abs(both[i + 1] - first[i + 1]) + std::abs(both[i + 2] - first[i + 2]);
+      if (d > 30) ++changed, sum += d;
+    }
+    return sum / static_cast<double>(std::max<std::size_t>(changed, 1));
+  };
+  std::size_t n_ghost = 0, n_opaque = 0;
+  const double ghost = added(0.45, n_ghost), opaque = added(1.0, n_opaque);
+  std::printf("ghost: %zu pixels changed by %.0f on average; opaque: %zu by %.0f\n", n_ghost, ghost, n_opaque, opaque);
+  EXPECT_GT(n_ghost, 500u);
+  EXPECT_LT(ghost, 0.8 * opaque);
+}
