@@ -5,6 +5,9 @@ BUILD_DIR ?= build
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CLI := $(BUILD_DIR)/bin/agewalk-cli
+# A virtual X server for rendering. -noreset: an X server resets when its last client leaves and
+# refuses connections meanwhile, which the next test process could hit.
+XVFB := xvfb-run -a -s "-screen 0 1920x1080x24 -noreset"
 
 .PHONY: all deps configure build demo test test-sanitize fuzz bench format clean
 
@@ -28,12 +31,12 @@ demo: build
 	@echo
 	$(CLI) metrics sample_sessions/identity-vs-reduced-hip.agewalk.json
 	@mkdir -p out
-	xvfb-run -a $(CLI) render sample_sessions/young-vs-elderly.agewalk.json --output out/young-vs-elderly.mp4
-	xvfb-run -a $(CLI) snapshot sample_sessions/young-vs-elderly.agewalk.json --time 4 --output out/young-vs-elderly.png
+	$(XVFB) $(CLI) render sample_sessions/young-vs-elderly.agewalk.json --output out/young-vs-elderly.mp4
+	$(XVFB) $(CLI) snapshot sample_sessions/young-vs-elderly.agewalk.json --time 4 --output out/young-vs-elderly.png
 
 # Tests that render need an X server: the whole suite runs under a virtual one.
 test: build
-	cd $(BUILD_DIR) && xvfb-run -a ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD_DIR) && $(XVFB) ctest --output-on-failure -j $(JOBS)
 
 # The whole suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
 test-sanitize: deps
@@ -43,7 +46,7 @@ test-sanitize: deps
 	fi
 	cmake --build build-sanitize -j $(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	  xvfb-run -a ctest --output-on-failure -j $(JOBS)
+	  $(XVFB) ctest --output-on-failure -j $(JOBS)
 
 # libFuzzer on every parser of user files, RUNS executions each (default one million).
 fuzz: build
@@ -52,7 +55,7 @@ fuzz: build
 
 bench: build
 	$(BUILD_DIR)/bin/agewalk-bench
-	xvfb-run -a -s "-screen 0 1920x1080x24" $(BUILD_DIR)/bin/agewalk-bench-render
+	$(XVFB) $(BUILD_DIR)/bin/agewalk-bench-render
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cpp')

@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <csignal>
+#include <chrono>
 #include <cstdio>
 #include <unistd.h>
 #include <iostream>
@@ -313,10 +314,12 @@ int main(int argc, char** argv) {
         vo.duration = by_strides ? study_duration(study) : opt.duration;
         vo.playback_speed = vspeed > 0 ? vspeed : session.video.playback_speed;
         int shown = -1;
+        const auto started = std::chrono::steady_clock::now();
         const VideoReport rep = write_video(renderer, study, video_out, vo, [&](int k, int n) {
           const int pct = 100 * k / n;
           if (pct / 10 != shown / 10 || k == n) {
-            std::fprintf(stderr, "\rrendering: %3d %% (%d/%d frames)", pct, k, n);
+            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            std::fprintf(stderr, "\rrendering: %3d %% (%d/%d frames, %.1f frames/s)", pct, k, n, k / std::max(s, 1e-6));
             shown = pct;
           }
           return true;

@@ -316,8 +316,10 @@ struct ChartView::Impl {
     }
   }
 
+  // The legend beside the plot (the chart makes room for it), where no curve or cursor crosses it.
   void legend(vtkChartXY* chart) {
     chart->SetShowLegend(true);
+    chart->GetLegend()->SetInline(false);
     chart->GetLegend()->GetLabelProperties()->SetFontSize(font());
     chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
     chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
