@@ -32,10 +32,16 @@ target_compile_options(agewalk_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
   -Wno-sign-conversion)
 
 find_package(glm REQUIRED)
+# Qt before VTK: VTK's imported targets name Qt's (its Qt support module), which must exist where they
+# are imported. Only qt_ui/ uses Qt.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL Test)
 # VTK and OpenCV for viz/ and the programs above it (engine and analysis use neither).
 find_package(VTK COMPONENTS CommonCore CommonDataModel FiltersSources FiltersCore RenderingCore RenderingOpenGL2
   RenderingFreeType RenderingAnnotation InteractionStyle IOImage ChartsCore ViewsContext2D RenderingContext2D
-  RenderingContextOpenGL2 ImagingCore REQUIRED)
+  RenderingContextOpenGL2 ImagingCore GUISupportQt REQUIRED)
+# viz and everything without Qt link VTK without its Qt module.
+set(AGEWALK_VTK ${VTK_LIBRARIES})
+list(REMOVE_ITEM AGEWALK_VTK VTK::GUISupportQt)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio imgcodecs)
 find_package(nlohmann_json 3.10 REQUIRED)
 

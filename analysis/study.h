@@ -33,4 +33,9 @@ struct StudyOptions {
 
 StudyResult run_study(const Session& session, const StudyOptions& options);
 
+// One subject of a session (index i), optionally with a profile that replaces the one its age or gait
+// file gives (an edited profile): what a desktop app re-runs when one subject changes.
+SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& pattern, const SpeedLaw& law,
+                          const StudyOptions& options, const Profile* profile = nullptr);
+
 }  // namespace agewalk

@@ -8,4 +8,4 @@ target_link_libraries(agewalk-bench PRIVATE agewalk_engine benchmark::benchmark 
 add_executable(agewalk-bench-render bench_render.cpp)
 target_link_libraries(agewalk-bench-render PRIVATE agewalk_viz benchmark::benchmark agewalk_warnings)
 target_compile_definitions(agewalk-bench-render PRIVATE AGEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-vtk_module_autoinit(TARGETS agewalk-bench-render MODULES ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS agewalk-bench-render MODULES ${AGEWALK_VTK})

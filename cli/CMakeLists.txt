@@ -2,4 +2,4 @@
 find_package(CLI11 REQUIRED)
 add_executable(agewalk-cli main.cpp)
 target_link_libraries(agewalk-cli PRIVATE agewalk_viz CLI11::CLI11 agewalk_warnings)
-vtk_module_autoinit(TARGETS agewalk-cli MODULES ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS agewalk-cli MODULES ${AGEWALK_VTK})

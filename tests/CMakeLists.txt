@@ -1,4 +1,5 @@
 find_package(GTest CONFIG REQUIRED)
+find_package(X11 REQUIRED)
 include(GoogleTest)
 
 # One test executable per layer; each test case runs as its own ctest test.
@@ -27,7 +28,7 @@ agewalk_test(analysis_tests
 agewalk_test(viz_tests
   SOURCES viz/test_render.cpp viz/test_baselines.cpp viz/test_views.cpp
   LIBS agewalk_viz)
-vtk_module_autoinit(TARGETS viz_tests MODULES ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS viz_tests MODULES ${AGEWALK_VTK})
 
 agewalk_test(cli_tests
   SOURCES cli/test_cli.cpp cli/test_hardening.cpp cli/test_render_cli.cpp
@@ -39,3 +40,12 @@ add_dependencies(cli_tests agewalk-cli)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(engine/test_walker.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)
 endif()
+
+# The desktop app: widget tests (Qt Test + GoogleTest) with a main that creates the QApplication.
+add_executable(qt_ui_tests qt_ui/test_app.cpp)
+target_link_libraries(qt_ui_tests PRIVATE agewalk_qt_ui Qt5::Test GTest::gtest X11::X11 agewalk_warnings)
+target_compile_definitions(qt_ui_tests PRIVATE AGEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AGEWALK_BINARY_DIR="${PROJECT_BINARY_DIR}" AGEWALK_APP="$<TARGET_FILE:agewalk>")
+vtk_module_autoinit(TARGETS qt_ui_tests MODULES ${VTK_LIBRARIES})
+add_dependencies(qt_ui_tests agewalk)
+gtest_discover_tests(qt_ui_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)

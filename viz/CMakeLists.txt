@@ -2,7 +2,7 @@
 add_library(agewalk_viz STATIC scene_view.cpp chart_view.cpp renderer.cpp video.cpp x_display.cpp)
 find_package(X11 REQUIRED)
 find_package(Threads REQUIRED)
-target_link_libraries(agewalk_viz PUBLIC agewalk_analysis ${VTK_LIBRARIES} ${OpenCV_LIBS} Threads::Threads
+target_link_libraries(agewalk_viz PUBLIC agewalk_analysis ${AGEWALK_VTK} ${OpenCV_LIBS} Threads::Threads
   PRIVATE X11::X11 agewalk_warnings)
 target_include_directories(agewalk_viz SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-vtk_module_autoinit(TARGETS agewalk_viz MODULES ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS agewalk_viz MODULES ${AGEWALK_VTK})

@@ -195,7 +195,9 @@ struct ChartView::Impl {
     return std::min(p, d - kPage);
   }
 
+  double last_t = 0;
   void update(double t) {
+    last_t = t;
     int size[2] = {0, 0};
     const int* ws = window->GetSize();
     size[0] = static_cast<int>(std::lround((area.x1 - area.x0) * ws[0]));
@@ -316,10 +318,11 @@ struct ChartView::Impl {
     }
   }
 
-  // The legend beside the plot (the chart makes room for it), where no curve or cursor crosses it.
+  // The legend beside the plot (the chart makes room for it), where no curve or cursor crosses it; inside
+  // it on narrow charts.
   void legend(vtkChartXY* chart) {
     chart->SetShowLegend(true);
-    chart->GetLegend()->SetInline(false);
+    chart->GetLegend()->SetInline(width < 420);  // a narrow chart keeps its width for the plot
     chart->GetLegend()->GetLabelProperties()->SetFontSize(font());
     chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
     chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
@@ -617,6 +620,7 @@ void ChartView::set_style(const Style& style) {
 ChartKind ChartView::kind() const { return impl_->kind; }
 void ChartView::update(double t) { impl_->update(t); }
 int ChartView::redraws() const { return impl_->redraws; }
+double ChartView::time() const { return impl_->last_t; }
 
 std::optional<double> ChartView::time_at(int x, int y, double now) const {
   const Impl& m = *impl_;

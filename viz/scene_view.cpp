@@ -348,7 +348,9 @@ struct SceneView::Impl {
     }
   }
 
+  double last_t = 0;
   void update(double t) {
+    last_t = t;
     if (!study) return;
     const Walker* first = walkers.empty() ? nullptr : &walkers.front();
     for (Walker& w : walkers) {
@@ -499,6 +501,7 @@ void SceneView::set_area(Rect area) {
 Layout SceneView::layout() const { return impl_->layout; }
 Camera SceneView::camera() const { return impl_->camera; }
 void SceneView::update(double t) { impl_->update(t); }
+double SceneView::time() const { return impl_->last_t; }
 
 // Names ------------------------------------------------------------------------------------------------
 

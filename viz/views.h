@@ -75,6 +75,7 @@ class SceneView {
   Camera camera() const;
   // Poses every walker at time t (s) and moves the cameras. Does not render.
   void update(double t);
+  double time() const;  // of the last update
 
  private:
   struct Impl;
@@ -102,6 +103,8 @@ class ChartView {
   std::optional<double> time_at(int x, int y, double now) const;
   // How many times the chart image has been drawn (to check that playback does not redraw it).
   int redraws() const;
+  // The time of the last update (s), where the cursors stand.
+  double time() const;
 
  private:
   struct Impl;

@@ -1,0 +1,134 @@
+#include "qt_ui/document.h"
+
+#include "engine/error.h"
+#include "viz/views.h"
+
+#include <QElapsedTimer>
+
+#include <algorithm>
+
+namespace agewalk {
+
+Document::Document(QObject* parent) : QObject(parent) {}
+
+bool Document::open(const QString& path, QString* error) {
+  try {
+    Session s = Session::load(path.toStdString());
+    set_session(std::move(s));  // validates pattern and speed law before anything is replaced
+    path_ = path;
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  }
+}
+
+bool Document::save(const QString& path, QString* error) const {
+  try {
+    Session s = session_;
+    // Edited profiles go beside the session as gait files, which the session names.
+    const std::string base = path.toStdString();
+    const std::string stem = base.substr(0, base.find(".agewalk.json"));
+    for (std::size_t i = 0; i < s.subjects.size(); ++i)
+      if (overrides_[i]) {
+        const std::string gait = stem + "-" + s.subjects[i].label + ".gait.json";
+        overrides_[i]->save(gait);
+        s.subjects[i].gait = gait;
+      }
+    s.save(base);
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  }
+}
+
+void Document::set_session(Session s) {
+  Pattern p = Pattern::named_or_file(s.pattern);
+  SpeedLaw l = SpeedLaw::named_or_file(s.speed_law);
+  Session old = std::move(session_);
+  session_ = std::move(s);
+  try {
+    pattern_ = std::move(p);
+    law_ = std::move(l);
+    overrides_.assign(session_.subjects.size(), std::nullopt);
+    recompute(std::nullopt);
+  } catch (...) {
+    session_ = std::move(old);
+    throw;
+  }
+  t_ = std::min(t_, duration());
+  emit sessionReplaced();
+  emit studyChanged();
+  emit timeChanged(t_);
+}
+
+void Document::recompute(std::optional<std::size_t> only) {
+  QElapsedTimer timer;
+  timer.start();
+  StudyOptions o;
+  o.duration = session_.duration;
+  o.rate = 100;
+  if (!only) {
+    StudyResult r;
+    r.title = session_.title;
+    r.pattern = pattern_->name();
+    r.speed_law = law_->name();
+    r.speed_matched = session_.match_speed.has_value();
+    for (std::size_t i = 0; i < session_.subjects.size(); ++i)
+      r.subjects.push_back(run_subject(session_, i, *pattern_, *law_, o, overrides_[i] ? &*overrides_[i] : nullptr));
+    study_ = std::move(r);
+  } else {
+    const std::size_t i = *only;
+    study_.subjects.at(i) = run_subject(session_, i, *pattern_, *law_, o, overrides_[i] ? &*overrides_[i] : nullptr);
+  }
+  recompute_ms_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+}
+
+void Document::subject_changed(std::size_t i) {
+  recompute(i);
+  emit studyChanged();
+}
+
+void Document::session_changed() {
+  pattern_ = Pattern::named_or_file(session_.pattern);
+  law_ = SpeedLaw::named_or_file(session_.speed_law);
+  overrides_.resize(session_.subjects.size());
+  recompute(std::nullopt);
+  emit studyChanged();
+}
+
+void Document::add_subject() {
+  if (session_.subjects.size() >= 4) return;
+  Subject s = session_.subjects.empty() ? Subject{} : session_.subjects.back();
+  s.label = "subject " + std::to_string(session_.subjects.size() + 1);
+  session_.subjects.push_back(s);
+  overrides_.push_back(std::nullopt);
+  study_.subjects.push_back({});
+  recompute(session_.subjects.size() - 1);
+  emit sessionReplaced();
+  emit studyChanged();
+}
+
+void Document::remove_subject(std::size_t i) {
+  if (session_.subjects.size() <= 2 || i >= session_.subjects.size()) return;
+  session_.subjects.erase(session_.subjects.begin() + static_cast<std::ptrdiff_t>(i));
+  overrides_.erase(overrides_.begin() + static_cast<std::ptrdiff_t>(i));
+  study_.subjects.erase(study_.subjects.begin() + static_cast<std::ptrdiff_t>(i));
+  emit sessionReplaced();
+  emit studyChanged();
+}
+
+void Document::set_profile(std::size_t i, std::optional<Profile> p) {
+  overrides_.at(i) = std::move(p);
+  subject_changed(i);
+}
+
+double Document::duration() const { return study_duration(study_); }
+
+void Document::set_time(double t) {
+  t_ = std::clamp(t, 0.0, duration());
+  emit timeChanged(t_);
+}
+
+}  // namespace agewalk

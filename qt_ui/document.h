@@ -1,0 +1,65 @@
+// The open session and what the app shows of it: the study (trials, curves, metrics), edited profiles and
+// the one clock. Widgets change it through these calls and redraw on its signals; the work is done by
+// analysis (run_subject), none here.
+#pragma once
+
+#include "analysis/study.h"
+#include "engine/pattern.h"
+#include "engine/profile.h"
+#include "engine/speed_law.h"
+
+#include <QObject>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace agewalk {
+
+class Document : public QObject {
+  Q_OBJECT
+ public:
+  explicit Document(QObject* parent = nullptr);
+
+  // Loads a session file; on any error returns false with the loader's message and keeps the current state.
+  bool open(const QString& path, QString* error);
+  bool save(const QString& path, QString* error) const;
+  void set_session(Session s);  // throws LoadError for a pattern or speed law that does not load
+  const Session& session() const { return session_; }
+  const QString& path() const { return path_; }
+  const StudyResult& study() const { return study_; }
+
+  // Edits of one subject or of the session; each re-runs what it changes and emits studyChanged.
+  Subject& subject(std::size_t i) { return session_.subjects.at(i); }
+  void subject_changed(std::size_t i);
+  void session_changed();  // pattern, speed law, speed-matched, subjects added or removed
+  void add_subject();
+  void remove_subject(std::size_t i);
+  // An edited profile for subject i (replaces its age profile or gait file), or back to it (nullopt).
+  void set_profile(std::size_t i, std::optional<Profile> p);
+  const std::optional<Profile>& edited_profile(std::size_t i) const { return overrides_.at(i); }
+
+  // The one clock.
+  double time() const { return t_; }
+  double duration() const;
+  void set_time(double t);
+
+  double last_recompute_ms() const { return recompute_ms_; }
+
+ signals:
+  void studyChanged();
+  void sessionReplaced();
+  void timeChanged(double t);
+
+ private:
+  void recompute(std::optional<std::size_t> only);
+  Session session_;
+  QString path_;
+  std::vector<std::optional<Profile>> overrides_;
+  std::optional<Pattern> pattern_;
+  std::optional<SpeedLaw> law_;
+  StudyResult study_;
+  double t_ = 0, recompute_ms_ = 0;
+};
+
+}  // namespace agewalk

@@ -1,0 +1,50 @@
+// agewalk: the desktop app. `agewalk [SESSION] [--screenshot FILE.png]`.
+#include "qt_ui/main_window.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <QVTKOpenGLNativeWidget.h>
+#include <X11/Xlib.h>
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  XInitThreads();  // the video export renders on a thread of its own
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("AgeWalk");
+  QApplication::setApplicationName("agewalk");
+  QCommandLineParser cli;
+  cli.setApplicationDescription("AgeWalk: young and aged gait side by side");
+  cli.addHelpOption();
+  cli.addPositionalArgument("session", "A session file (*.agewalk.json); the default sample without one");
+  QCommandLineOption shot("screenshot", "Open the window, wait until every view has rendered, save it as PNG and exit",
+                          "FILE.png");
+  cli.addOption(shot);
+  cli.process(app);
+  agewalk::MainWindow w;
+  const QString session = cli.positionalArguments().isEmpty()
+                              ? QString(AGEWALK_SOURCE_DIR "/sample_sessions/young-vs-elderly.agewalk.json")
+                              : cli.positionalArguments().first();
+  if (!w.open_session(session)) {
+    std::fprintf(stderr, "agewalk: %s\n", w.last_error().toLocal8Bit().constData());
+    if (cli.isSet(shot)) return 2;
+  }
+  w.show();
+  if (cli.isSet(shot)) {
+    const QString out = cli.value(shot);
+    // After the window is laid out and every view has drawn at its final size.
+    QTimer::singleShot(800, &w, [&] {
+      w.document().set_time(2.0);
+      w.redraw();
+      QTimer::singleShot(400, &w, [&] {
+        const bool ok = w.save_screenshot(out);
+        std::fprintf(ok ? stdout : stderr, ok ? "wrote %s\n" : "agewalk: cannot write %s\n", out.toLocal8Bit().constData());
+        app.exit(ok ? 0 : 2);
+      });
+    });
+  }
+  return app.exec();
+}

@@ -1,0 +1,1023 @@
+#include "qt_ui/main_window.h"
+
+#include "analysis/export.h"
+#include "engine/atomic_file.h"
+#include "engine/error.h"
+#include "qt_ui/vtk_panel.h"
+#include "viz/renderer.h"
+#include "viz/video.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QColorDialog>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPainter>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QTextBrowser>
+#include <QThread>
+#include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace agewalk {
+
+namespace {
+
+// What each metric is, for the table's tooltips.
+QString metric_tip(const std::string& name) {
+  static const std::pair<const char*, const char*> tips[] = {
+      {"speed", "Mean walking speed over the recorded strides (m/s)."},
+      {"cadence", "Steps per minute (two steps per stride)."},
+      {"step length", "Forward distance from one heel strike to the next of the other foot (m)."},
+      {"stride length", "Forward distance between two heel strikes of the same foot (m)."},
+      {"stride time", "Duration of one gait cycle, heel strike to heel strike of the same foot (s)."},
+      {"stance", "Share of the gait cycle a foot is on the ground (%). Rises with age."},
+      {"double support", "Share of the cycle both feet are on the ground (%). Rises with age: a safer, slower gait."},
+      {"stride time CV", "Stride-to-stride variability of the cycle duration (% of the mean): the arrhythmia of old age."},
+      {"hip ROM", "Range of hip flexion-extension over the cycle (deg). Reduced hip extension is the seed paper's age attribute."},
+      {"knee ROM", "Range of knee flexion over the cycle (deg)."},
+      {"ankle ROM", "Range of ankle dorsi-plantarflexion (deg). Push-off weakens with age."},
+      {"pelvis rotation ROM", "Range of pelvic rotation about the vertical (deg)."},
+      {"shoulder ROM", "Arm swing: range of shoulder flexion (deg). Much smaller in old age."},
+      {"elbow ROM", "Range of elbow flexion (deg)."},
+      {"COM vertical excursion", "Rise and fall of the centre of mass per step (m)."},
+  };
+  for (const auto& [n, t] : tips)
+    if (name == n) return t;
+  return {};
+}
+
+QString dof_tip(Dof d) {
+  const QString n = QString::fromUtf8(std::string(name(d)).c_str());
+  const QString unit = is_translation(d) ? "m" : "deg";
+  return n + ": the pattern's curve is multiplied by the scale and shifted by the offset (" + unit +
+         ") at this key velocity; between keys both are interpolated linearly.";
+}
+
+const char* kAgeText = R"(<h3>What changes with age</h3>
+<p>Older adults walk <b>slower</b>, with <b>shorter steps</b> and a <b>cadence that holds up or rises</b>
+at a given speed. Hip extension, ankle push-off and arm swing shrink; stance and double support grow;
+the stride becomes less regular.</p>
+<p>The model: the walking pattern is Boulic, Magnenat-Thalmann and Thalmann's (1990), driven by the speed
+normalised by leg length. Le, Boulic and Thalmann (<i>Integrating age attributes to virtual human
+locomotion</i>) personify it with key profiles: a scale and an offset per degree of freedom at key
+speeds, and a velocity control loop that keeps the requested speed when hip flexion is reduced, which
+turns shorter steps into a higher cadence. Age stages (young, 60s, 70s-80s, beyond) interpolate those
+profiles.</p>
+<p>Calibration: Winter's normal stride (Table A.1), Fukuchi et al. 2018 (young and older adults over six
+speeds), Bohannon and Andrews 2011 (preferred speed by age and sex), Judge et al. 1996 (step length).</p>
+<p>Try it: drag a subject's age slider and watch the hip curve, the double-support shading of the gait
+diagram and the metrics table move together.</p>)";
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle("AgeWalk");
+  setAcceptDrops(true);
+  setDockNestingEnabled(true);
+  QSettings settings;
+  style_.font_px = 12;
+  if (settings.contains("colours/right")) {
+    const QColor r = settings.value("colours/right").value<QColor>(), l = settings.value("colours/left").value<QColor>();
+    style_.right = {static_cast<unsigned char>(r.red()), static_cast<unsigned char>(r.green()), static_cast<unsigned char>(r.blue())};
+    style_.left = {static_cast<unsigned char>(l.red()), static_cast<unsigned char>(l.green()), static_cast<unsigned char>(l.blue())};
+  }
+  style_.phases = settings.value("view/phases", true).toBool();
+  build_views();
+  build_subjects_panel();
+  build_profile_editor();
+  build_teaching();
+  build_transport();
+  build_menus();
+  timer_ = new QTimer(this);
+  timer_->setTimerType(Qt::PreciseTimer);
+  timer_->setInterval(0);
+  connect(timer_, &QTimer::timeout, this, &MainWindow::tick);
+  connect(&doc_, &Document::studyChanged, this, &MainWindow::refresh_after_study);
+  connect(&doc_, &Document::sessionReplaced, this, &MainWindow::rebuild_subject_rows);
+  connect(&doc_, &Document::timeChanged, this, &MainWindow::on_time);
+  resize(1600, 1000);
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+}
+
+MainWindow::~MainWindow() { cancel_ = true; }
+
+void MainWindow::build_views() {
+  scene_ = new VtkPanel(this);
+  scene_->add_scene(style_);
+  setCentralWidget(scene_);
+  auto dock = [&](const QString& title, QWidget* w, Qt::DockWidgetArea area, const char* name) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(w);
+    addDockWidget(area, d);
+    return d;
+  };
+  angles_ = new VtkPanel(this);
+  const ChartKind kinds[] = {ChartKind::Hip, ChartKind::Knee, ChartKind::Ankle};
+  for (int i = 0; i < 3; ++i) angles_->add_chart(kinds[i], {i / 3.0, 0, (i + 1) / 3.0, 1}, style_);
+  angles_->setMinimumHeight(220);
+  diagram_ = new VtkPanel(this);
+  diagram_->add_chart(ChartKind::GaitDiagram, {}, style_);
+  com_ = new VtkPanel(this);
+  com_->add_chart(ChartKind::ComVertical, {0, 0, 0.5, 1}, style_);
+  com_->add_chart(ChartKind::ComTop, {0.5, 0, 1, 1}, style_);
+  metrics_ = new QTableWidget(this);
+  metrics_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  metrics_->verticalHeader()->setVisible(false);
+  auto* a = dock("Joint angles over the gait cycle", angles_, Qt::BottomDockWidgetArea, "angles");
+  auto* g = dock("Gait diagram", diagram_, Qt::BottomDockWidgetArea, "diagram");
+  auto* c = dock("Centre of mass", com_, Qt::BottomDockWidgetArea, "com");
+  splitDockWidget(a, g, Qt::Horizontal);
+  splitDockWidget(g, c, Qt::Horizontal);
+  dock("A versus B", metrics_, Qt::RightDockWidgetArea, "metrics");
+  for (VtkPanel* p : {angles_, diagram_, com_})
+    connect(p, &VtkPanel::scrubbed, this, [this](double t) {
+      play(false);
+      doc_.set_time(t);
+    });
+}
+
+void MainWindow::build_subjects_panel() {
+  subjects_widget_ = new QWidget(this);
+  auto* v = new QVBoxLayout(subjects_widget_);
+  auto* form = new QFormLayout;
+  pattern_box_ = new QComboBox;
+  pattern_box_->addItems({"normative", "classic"});
+  pattern_box_->setToolTip("Walking pattern: normative (fitted to Winter's and Fukuchi's data) or classic (Boulic 1990)");
+  law_box_ = new QComboBox;
+  law_box_->addItems({"bohannon-andrews-2011", "imms-edholm-1981"});
+  law_box_->setToolTip("Speed law giving each subject's preferred speed from age and sex");
+  auto* matched_row = new QHBoxLayout;
+  matched_ = new QCheckBox("speed-matched at");
+  matched_->setToolTip("Walk every subject at one speed, separating the effect of age from that of speed");
+  matched_speed_ = new QDoubleSpinBox;
+  matched_speed_->setRange(0.3, 2.5);
+  matched_speed_->setSingleStep(0.05);
+  matched_speed_->setValue(1.2);
+  matched_speed_->setSuffix(" m/s");
+  matched_row->addWidget(matched_);
+  matched_row->addWidget(matched_speed_);
+  form->addRow("Pattern", pattern_box_);
+  form->addRow("Speed law", law_box_);
+  form->addRow(matched_row);
+  v->addLayout(form);
+  subject_rows_ = new QVBoxLayout;
+  v->addLayout(subject_rows_);
+  auto* buttons = new QHBoxLayout;
+  auto* add = new QPushButton("Add subject");
+  auto* remove = new QPushButton("Remove last");
+  buttons->addWidget(add);
+  buttons->addWidget(remove);
+  v->addLayout(buttons);
+  v->addStretch();
+  connect(add, &QPushButton::clicked, this, [this] { doc_.add_subject(); });
+  connect(remove, &QPushButton::clicked, this, [this] { doc_.remove_subject(doc_.session().subjects.size() - 1); });
+  auto session_edit = [this] {
+    if (updating_) return;
+    Session& s = const_cast<Session&>(doc_.session());
+    s.pattern = pattern_box_->currentText().toStdString();
+    s.speed_law = law_box_->currentText().toStdString();
+    s.match_speed = matched_->isChecked() ? std::optional<double>(matched_speed_->value()) : std::nullopt;
+    doc_.session_changed();
+  };
+  connect(pattern_box_, &QComboBox::currentTextChanged, this, session_edit);
+  connect(law_box_, &QComboBox::currentTextChanged, this, session_edit);
+  connect(matched_, &QCheckBox::toggled, this, session_edit);
+  connect(matched_speed_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, session_edit] {
+    if (matched_->isChecked()) session_edit();
+  });
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(subjects_widget_);
+  scroll->setWidgetResizable(true);
+  auto* d = new QDockWidget("Subjects", this);
+  d->setObjectName("subjects");
+  d->setWidget(scroll);
+  addDockWidget(Qt::LeftDockWidgetArea, d);
+}
+
+void MainWindow::rebuild_subject_rows() {
+  updating_ = true;
+  while (QLayoutItem* item = subject_rows_->takeAt(0)) {
+    delete item->widget();
+    delete item;
+  }
+  age_boxes_.clear();
+  const Session& s = doc_.session();
+  pattern_box_->setCurrentText(QString::fromStdString(s.pattern));
+  law_box_->setCurrentText(QString::fromStdString(s.speed_law));
+  matched_->setChecked(s.match_speed.has_value());
+  if (s.match_speed) matched_speed_->setValue(*s.match_speed);
+  for (std::size_t i = 0; i < s.subjects.size(); ++i) {
+    const Subject& sub = s.subjects[i];
+    const Colour c = style_.subjects[i % style_.subjects.size()];
+    auto* box = new QGroupBox;
+    box->setStyleSheet(QString("QGroupBox { border: 2px solid rgb(%1,%2,%3); margin-top: 4px; }").arg(c.r).arg(c.g).arg(c.b));
+    auto* f = new QFormLayout(box);
+    auto* label = new QLineEdit(QString::fromStdString(sub.label));
+    auto* age_row = new QHBoxLayout;
+    auto* slider = new QSlider(Qt::Horizontal);
+    slider->setRange(20, 100);
+    auto* age = new QSpinBox;
+    age->setRange(20, 100);
+    age->setSuffix(" years");
+    age->setToolTip("Age (20-100 years): the age model interpolates the stage profiles; the speed law gives the preferred speed");
+    slider->setValue(static_cast<int>(std::lround(sub.age)));
+    age->setValue(static_cast<int>(std::lround(sub.age)));
+    age_row->addWidget(slider);
+    age_row->addWidget(age);
+    auto* sex = new QComboBox;
+    sex->addItems({"female", "male"});
+    sex->setCurrentIndex(sub.sex == Sex::Male ? 1 : 0);
+    auto* height = new QDoubleSpinBox;
+    height->setRange(1.0, 2.3);
+    height->setSingleStep(0.01);
+    height->setSuffix(" m");
+    height->setValue(sub.height);
+    height->setToolTip("Body height (m): segment lengths follow Winter's proportions");
+    auto* speed_row = new QHBoxLayout;
+    auto* preferred = new QCheckBox("preferred");
+    preferred->setToolTip("Walk at the speed law's preferred speed for this age and sex");
+    auto* speed = new QDoubleSpinBox;
+    speed->setRange(0.1, 3.0);
+    speed->setSingleStep(0.05);
+    speed->setSuffix(" m/s");
+    preferred->setChecked(sub.speed.kind == SpeedSpec::Kind::Preferred);
+    speed->setValue(sub.speed.kind == SpeedSpec::Kind::Value ? sub.speed.value : doc_.study().subjects.size() > i
+                                                                                       ? doc_.study().subjects[i].subject.preferred_speed
+                                                                                       : 1.2);
+    speed->setEnabled(!preferred->isChecked());
+    speed_row->addWidget(preferred);
+    speed_row->addWidget(speed);
+    auto* gait_row = new QHBoxLayout;
+    auto* gait = new QLineEdit(QString::fromStdString(sub.gait));
+    gait->setPlaceholderText("age profile");
+    gait->setToolTip("A gait file or built-in profile replacing the age profile; empty for the age model");
+    auto* browse = new QToolButton;
+    browse->setText("...");
+    gait_row->addWidget(gait);
+    gait_row->addWidget(browse);
+    f->addRow("Label", label);
+    f->addRow("Age", age_row);
+    f->addRow("Sex", sex);
+    f->addRow("Height", height);
+    f->addRow("Speed", speed_row);
+    f->addRow("Gait file", gait_row);
+    subject_rows_->addWidget(box);
+    age_boxes_.push_back(age);
+    auto edited = [this, i] {
+      if (!updating_) {
+        QElapsedTimer t;
+        t.start();
+        doc_.subject_changed(i);
+        edit_ms_ = static_cast<double>(t.nsecsElapsed()) / 1e6;
+        statusBar()->showMessage(QString("replotted in %1 ms").arg(edit_ms_, 0, 'f', 1), 3000);
+      }
+    };
+    connect(slider, &QSlider::valueChanged, age, &QSpinBox::setValue);
+    connect(age, qOverload<int>(&QSpinBox::valueChanged), slider, &QSlider::setValue);
+    connect(age, qOverload<int>(&QSpinBox::valueChanged), this, [this, i, edited](int v) {
+      doc_.subject(i).age = v;
+      edited();  // the gait morphs while the slider moves
+    });
+    connect(label, &QLineEdit::editingFinished, this, [this, i, label, edited] {
+      doc_.subject(i).label = label->text().toStdString();
+      edited();
+    });
+    connect(sex, qOverload<int>(&QComboBox::currentIndexChanged), this, [this, i, edited](int k) {
+      doc_.subject(i).sex = k == 1 ? Sex::Male : Sex::Female;
+      edited();
+    });
+    connect(height, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, i, edited](double h) {
+      doc_.subject(i).height = h;
+      edited();
+    });
+    auto speed_edit = [this, i, preferred, speed, edited] {
+      speed->setEnabled(!preferred->isChecked());
+      SpeedSpec& sp = doc_.subject(i).speed;
+      sp.kind = preferred->isChecked() ? SpeedSpec::Kind::Preferred : SpeedSpec::Kind::Value;
+      sp.value = speed->value();
+      edited();
+    };
+    connect(preferred, &QCheckBox::toggled, this, speed_edit);
+    connect(speed, qOverload<double>(&QDoubleSpinBox::valueChanged), this, speed_edit);
+    auto gait_edit = [this, i, gait, edited] {
+      const std::string old = doc_.subject(i).gait;
+      doc_.subject(i).gait = gait->text().toStdString();
+      try {
+        edited();
+      } catch (const std::exception& e) {
+        doc_.subject(i).gait = old;
+        gait->setText(QString::fromStdString(old));
+        show_error("Gait file", e.what());
+      }
+    };
+    connect(gait, &QLineEdit::editingFinished, this, gait_edit);
+    connect(browse, &QToolButton::clicked, this, [this, gait, gait_edit] {
+      QSettings st;
+      const QString file = QFileDialog::getOpenFileName(this, "Gait file", st.value("files/last_folder").toString(),
+                                                     "Gait files (*.gait.json);;All files (*)");
+      if (file.isEmpty()) return;
+      st.setValue("files/last_folder", QFileInfo(file).absolutePath());
+      gait->setText(file);
+      gait_edit();
+    });
+  }
+  updating_ = false;
+  refresh_profile_editor();
+}
+
+// The speed scale of the profile editor: the key velocities marked, and each subject's speed on it.
+class SpeedScale : public QWidget {
+ public:
+  explicit SpeedScale(QWidget* parent) : QWidget(parent) { setMinimumHeight(50); }
+  std::vector<double> keys;
+  std::vector<std::pair<double, QColor>> subjects;
+  int selected = -1;
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    const double lo = 0, hi = 3, w = width() - 20;
+    auto x = [&](double rv) { return 10 + (rv - lo) / (hi - lo) * w; };
+    const int y = height() / 2;
+    p.setPen(QPen(Qt::darkGray, 2));
+    p.drawLine(QPointF(10, y), QPointF(10 + w, y));
+    for (int k = 0; k <= 3; ++k) p.drawText(QPointF(x(k) - 3, height() - 2), QString::number(k));
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      p.setPen(QPen(static_cast<int>(k) == selected ? QColor(200, 40, 40) : Qt::black, 3));
+      p.drawLine(QPointF(x(keys[k]), y - 9), QPointF(x(keys[k]), y + 9));
+    }
+    for (const auto& [rv, c] : subjects) {
+      p.setPen(Qt::NoPen);
+      p.setBrush(c);
+      p.drawEllipse(QPointF(x(rv), y + 1), 5, 5);
+    }
+    p.setPen(Qt::black);
+    p.drawText(QPointF(10, 11), "RV (speed / leg length, 1/s): key velocities | and subjects' speeds");
+  }
+};
+
+void MainWindow::build_profile_editor() {
+  auto* w = new QWidget(this);
+  auto* v = new QVBoxLayout(w);
+  auto* top = new QFormLayout;
+  profile_subject_ = new QComboBox;
+  key_box_ = new QComboBox;
+  key_box_->setToolTip("The key velocity whose personification the table shows");
+  top->addRow("Subject", profile_subject_);
+  top->addRow("Key velocity", key_box_);
+  v->addLayout(top);
+  auto* scale = new SpeedScale(w);
+  speed_scale_ = scale;
+  v->addWidget(scale);
+  profile_table_ = new QTableWidget(static_cast<int>(kDofCount), 2, w);
+  profile_table_->setHorizontalHeaderLabels({"scale", "offset"});
+  for (std::size_t d = 0; d < kDofCount; ++d) {
+    auto* h = new QTableWidgetItem(QString::fromUtf8(std::string(name(static_cast<Dof>(d))).c_str()));
+    h->setToolTip(dof_tip(static_cast<Dof>(d)));
+    profile_table_->setVerticalHeaderItem(static_cast<int>(d), h);
+  }
+  profile_table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  v->addWidget(profile_table_);
+  auto* temporal = new QFormLayout;
+  stance_offset_ = new QDoubleSpinBox;
+  stance_offset_->setRange(-ProfileLimits::kStanceOffsetMax, ProfileLimits::kStanceOffsetMax);
+  stance_offset_->setSingleStep(0.01);
+  stance_offset_->setDecimals(3);
+  stance_offset_->setToolTip("Added to the relative stance duration (fraction of the cycle)");
+  stride_cv_ = new QDoubleSpinBox;
+  stride_cv_->setRange(0, ProfileLimits::kStrideCvMax);
+  stride_cv_->setSingleStep(0.005);
+  stride_cv_->setDecimals(3);
+  stride_cv_->setToolTip("Stride-to-stride variability of the cycle duration (coefficient of variation)");
+  temporal->addRow("Stance offset", stance_offset_);
+  temporal->addRow("Stride time CV", stride_cv_);
+  v->addLayout(temporal);
+  auto* buttons = new QHBoxLayout;
+  auto* load = new QPushButton("Load...");
+  auto* save = new QPushButton("Save...");
+  auto* reset = new QPushButton("Reset to age profile");
+  buttons->addWidget(load);
+  buttons->addWidget(save);
+  buttons->addWidget(reset);
+  v->addLayout(buttons);
+  connect(profile_subject_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { refresh_profile_editor(); });
+  connect(key_box_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { refresh_profile_editor(); });
+  connect(profile_table_, &QTableWidget::cellChanged, this, &MainWindow::profile_cell_edited);
+  connect(stance_offset_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { profile_cell_edited(-1, -1); });
+  connect(stride_cv_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { profile_cell_edited(-1, -1); });
+  connect(reset, &QPushButton::clicked, this, [this] {
+    const int i = profile_subject_->currentIndex();
+    if (i >= 0) doc_.set_profile(static_cast<std::size_t>(i), std::nullopt);
+    refresh_profile_editor();
+  });
+  connect(save, &QPushButton::clicked, this, [this] {
+    const int i = profile_subject_->currentIndex();
+    if (i < 0) return;
+    QSettings st;
+    const QString f = QFileDialog::getSaveFileName(this, "Save gait file", st.value("files/last_folder").toString(),
+                                                   "Gait files (*.gait.json)");
+    if (f.isEmpty()) return;
+    try {
+      doc_.study().subjects.at(static_cast<std::size_t>(i)).subject.profile.save(f.toStdString());
+    } catch (const std::exception& e) {
+      show_error("Save gait file", e.what());
+    }
+  });
+  connect(load, &QPushButton::clicked, this, [this] {
+    const int i = profile_subject_->currentIndex();
+    if (i < 0) return;
+    QSettings st;
+    const QString f = QFileDialog::getOpenFileName(this, "Load gait file", st.value("files/last_folder").toString(),
+                                                   "Gait files (*.gait.json)");
+    if (f.isEmpty()) return;
+    try {
+      doc_.set_profile(static_cast<std::size_t>(i), Profile::load(f.toStdString()));
+      refresh_profile_editor();
+    } catch (const std::exception& e) {
+      show_error("Load gait file", e.what());
+    }
+  });
+  auto* d = new QDockWidget("Profile editor", this);
+  d->setObjectName("profile");
+  d->setWidget(w);
+  addDockWidget(Qt::LeftDockWidgetArea, d);
+}
+
+void MainWindow::refresh_profile_editor() {
+  if (!profile_subject_) return;
+  const bool was = updating_;
+  updating_ = true;
+  const QSignalBlocker b1(profile_subject_), b2(key_box_), b3(profile_table_), b4(stance_offset_), b5(stride_cv_);
+  const StudyResult& st = doc_.study();
+  const int si = std::max(0, profile_subject_->currentIndex());
+  profile_subject_->clear();
+  for (const SubjectResult& s : st.subjects) profile_subject_->addItem(QString::fromStdString(s.subject.subject.label));
+  profile_subject_->setCurrentIndex(std::min(si, profile_subject_->count() - 1));
+  const int i = profile_subject_->currentIndex();
+  if (i >= 0 && static_cast<std::size_t>(i) < st.subjects.size()) {
+    const ResolvedSubject& r = st.subjects[static_cast<std::size_t>(i)].subject;
+    const auto& keys = r.profile.keys();
+    const int ki = std::max(0, key_box_->currentIndex());
+    key_box_->clear();
+    const double leg = r.body.dims().leg_length;
+    for (const ProfileKey& k : keys)
+      key_box_->addItem(QString("RV %1 (%2 m/s for this body)").arg(k.rv, 0, 'f', 2).arg(k.rv * leg, 0, 'f', 2));
+    key_box_->setCurrentIndex(std::min(ki, key_box_->count() - 1));
+    const int k = key_box_->currentIndex();
+    if (k >= 0) {
+      const Personification& p = keys[static_cast<std::size_t>(k)].values;
+      for (std::size_t d = 0; d < kDofCount; ++d) {
+        auto* sc = new QTableWidgetItem(QString::number(p.scale[d], 'f', 3));
+        auto* of = new QTableWidgetItem(QString::number(p.offset[d], 'f', is_translation(static_cast<Dof>(d)) ? 4 : 2));
+        sc->setToolTip(dof_tip(static_cast<Dof>(d)));
+        of->setToolTip(dof_tip(static_cast<Dof>(d)));
+        profile_table_->setItem(static_cast<int>(d), 0, sc);
+        profile_table_->setItem(static_cast<int>(d), 1, of);
+      }
+      stance_offset_->setValue(p.stance_offset);
+      stride_cv_->setValue(p.stride_time_cv);
+    }
+    auto* scale = static_cast<SpeedScale*>(speed_scale_);
+    scale->keys.clear();
+    for (const ProfileKey& kk : keys) scale->keys.push_back(kk.rv);
+    scale->selected = k;
+    scale->subjects.clear();
+    for (std::size_t j = 0; j < st.subjects.size(); ++j) {
+      const Colour c = style_.subjects[j % style_.subjects.size()];
+      const double l = st.subjects[j].subject.body.dims().leg_length;
+      scale->subjects.push_back({st.subjects[j].metrics.speed_mps / l, QColor(c.r, c.g, c.b)});
+    }
+    scale->update();
+  }
+  updating_ = was;
+}
+
+void MainWindow::profile_cell_edited(int, int) {
+  if (updating_) return;
+  const int i = profile_subject_->currentIndex(), k = key_box_->currentIndex();
+  if (i < 0 || k < 0) return;
+  QElapsedTimer timer;
+  timer.start();
+  Profile p = doc_.study().subjects.at(static_cast<std::size_t>(i)).subject.profile;
+  std::vector<ProfileKey> keys = p.keys();
+  Personification& v = keys.at(static_cast<std::size_t>(k)).values;
+  for (std::size_t d = 0; d < kDofCount; ++d) {
+    bool ok1 = false, ok2 = false;
+    const double sc = profile_table_->item(static_cast<int>(d), 0)->text().toDouble(&ok1);
+    const double of = profile_table_->item(static_cast<int>(d), 1)->text().toDouble(&ok2);
+    const double omax = is_translation(static_cast<Dof>(d)) ? ProfileLimits::kTranslationOffsetMax : ProfileLimits::kAngleOffsetMax;
+    if (!ok1 || !ok2 || !(sc > 0) || sc > ProfileLimits::kScaleMax || std::fabs(of) > omax) {
+      show_error("Profile editor", QString("%1: scale must be in (0, %2] and offset in [-%3, %3]")
+                                       .arg(QString::fromUtf8(std::string(name(static_cast<Dof>(d))).c_str()))
+                                       .arg(ProfileLimits::kScaleMax)
+                                       .arg(omax));
+      refresh_profile_editor();
+      return;
+    }
+    v.scale[d] = sc;
+    v.offset[d] = of;
+  }
+  v.stance_offset = stance_offset_->value();
+  v.stride_time_cv = stride_cv_->value();
+  p.set_keys(keys);
+  p.set_name(p.name() + (p.name().find("edited") == std::string::npos ? " (edited)" : ""));
+  doc_.set_profile(static_cast<std::size_t>(i), p);
+  edit_ms_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+  statusBar()->showMessage(QString("edit to replot: %1 ms").arg(edit_ms_, 0, 'f', 1), 4000);
+}
+
+void MainWindow::build_teaching() {
+  auto* text = new QTextBrowser(this);
+  text->setHtml(kAgeText);
+  auto* d = new QDockWidget("What changes with age", this);
+  d->setObjectName("age");
+  d->setWidget(text);
+  addDockWidget(Qt::RightDockWidgetArea, d);
+}
+
+void MainWindow::build_transport() {
+  auto* bar = addToolBar("Transport");
+  bar->setObjectName("transport");
+  auto* play_action = bar->addAction("Play/Pause");
+  play_action->setShortcut(Qt::Key_Space);
+  play_action->setToolTip("Play or pause (space)");
+  play_action->setShortcutContext(Qt::ApplicationShortcut);  // text fields still claim their keys
+  connect(play_action, &QAction::triggered, this, [this] { play(!playing()); });
+  auto* back = bar->addAction("<");
+  back->setShortcut(Qt::Key_Left);
+  back->setToolTip("Step back one frame (left arrow)");
+  back->setShortcutContext(Qt::ApplicationShortcut);  // text fields still claim their keys
+  connect(back, &QAction::triggered, this, [this] { step_frames(-1); });
+  auto* fwd = bar->addAction(">");
+  fwd->setShortcut(Qt::Key_Right);
+  fwd->setToolTip("Step forward one frame (right arrow)");
+  fwd->setShortcutContext(Qt::ApplicationShortcut);  // text fields still claim their keys
+  connect(fwd, &QAction::triggered, this, [this] { step_frames(1); });
+  auto* sback = bar->addAction("<< stride");
+  sback->setShortcut(Qt::SHIFT | Qt::Key_Left);
+  sback->setShortcutContext(Qt::ApplicationShortcut);  // text fields still claim their keys
+  connect(sback, &QAction::triggered, this, [this] { step_stride(-1); });
+  auto* sfwd = bar->addAction("stride >>");
+  sfwd->setShortcut(Qt::SHIFT | Qt::Key_Right);
+  sfwd->setShortcutContext(Qt::ApplicationShortcut);  // text fields still claim their keys
+  connect(sfwd, &QAction::triggered, this, [this] { step_stride(1); });
+  loop_ = new QCheckBox("loop");
+  loop_->setChecked(true);
+  bar->addWidget(loop_);
+  speed_box_ = new QComboBox;
+  for (double x : {0.1, 0.25, 0.5, 1.0, 1.5, 2.0}) speed_box_->addItem(QString("%1x").arg(x), x);
+  speed_box_->setCurrentIndex(3);
+  speed_box_->setToolTip("Playback speed (slow motion below 1x)");
+  connect(speed_box_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { playback_speed_ = speed_box_->currentData().toDouble(); });
+  bar->addWidget(speed_box_);
+  time_slider_ = new QSlider(Qt::Horizontal);
+  time_slider_->setRange(0, 10000);
+  time_slider_->setMinimumWidth(300);
+  connect(time_slider_, &QSlider::sliderMoved, this, [this](int v) { doc_.set_time(v / 10000.0 * doc_.duration()); });
+  bar->addWidget(time_slider_);
+  time_label_ = new QLabel("0.00 s");
+  time_label_->setMinimumWidth(120);
+  bar->addWidget(time_label_);
+  bar->addSeparator();
+  camera_box_ = new QComboBox;
+  for (const char* n : kCameraNames) camera_box_->addItem(n);
+  camera_box_->setToolTip("Camera preset");
+  connect(camera_box_, &QComboBox::currentTextChanged, this, [this](const QString& n) {
+    scene_->scene()->set_camera(parse_camera(n.toStdString()));
+    redraw();
+  });
+  layout_box_ = new QComboBox;
+  for (const char* n : kLayoutNames) layout_box_->addItem(n);
+  layout_box_->setToolTip("How the subjects share the 3D view");
+  connect(layout_box_, &QComboBox::currentTextChanged, this, [this](const QString& n) {
+    scene_->scene()->set_layout(parse_layout(n.toStdString()));
+    redraw();
+  });
+  bar->addWidget(camera_box_);
+  bar->addWidget(layout_box_);
+  auto* phases = bar->addAction("Gait phases");
+  phases->setCheckable(true);
+  phases->setChecked(style_.phases);
+  phases->setToolTip("Label the gait phases (loading response ... terminal swing) behind the gait-cycle charts");
+  connect(phases, &QAction::toggled, this, [this](bool on) {
+    style_.phases = on;
+    QSettings().setValue("view/phases", on);
+    apply_style();
+  });
+}
+
+void MainWindow::build_menus() {
+  QMenu* file = menuBar()->addMenu("&File");
+  file->addAction("&Open session...", this, [this] {
+    QSettings st;
+    const QString f = QFileDialog::getOpenFileName(this, "Open session", st.value("files/last_folder").toString(),
+                                                   "Sessions (*.agewalk.json);;All files (*)");
+    if (!f.isEmpty()) open_session(f);
+  }, QKeySequence::Open);
+  file->addAction("&Save session as...", this, [this] {
+    QSettings st;
+    QString f = QFileDialog::getSaveFileName(this, "Save session", st.value("files/last_folder").toString(),
+                                             "Sessions (*.agewalk.json)");
+    if (f.isEmpty()) return;
+    if (!f.endsWith(".agewalk.json")) f += ".agewalk.json";
+    QString err;
+    if (!doc_.save(f, &err)) show_error("Save session", err);
+    else add_recent(f);
+  }, QKeySequence::SaveAs);
+  recent_menu_ = file->addMenu("Recent sessions");
+  add_recent({});
+  file->addSeparator();
+  file->addAction("Export &video...", this, &MainWindow::export_video_dialog);
+  file->addAction("Export screens&hot...", this, [this] {
+    QSettings st;
+    const QString f = QFileDialog::getSaveFileName(this, "Screenshot", st.value("files/last_folder").toString(), "PNG (*.png)");
+    if (!f.isEmpty() && !save_screenshot(f)) show_error("Screenshot", "Could not write " + f);
+  });
+  file->addAction("Export &data...", this, &MainWindow::export_data_dialog);
+  file->addSeparator();
+  file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
+  QMenu* view = menuBar()->addMenu("&View");
+  view->addAction("Side colours...", this, [this] {
+    const QColor r = QColorDialog::getColor(QColor(style_.right.r, style_.right.g, style_.right.b), this, "Right side");
+    if (!r.isValid()) return;
+    const QColor l = QColorDialog::getColor(QColor(style_.left.r, style_.left.g, style_.left.b), this, "Left side");
+    if (!l.isValid()) return;
+    style_.right = {static_cast<unsigned char>(r.red()), static_cast<unsigned char>(r.green()), static_cast<unsigned char>(r.blue())};
+    style_.left = {static_cast<unsigned char>(l.red()), static_cast<unsigned char>(l.green()), static_cast<unsigned char>(l.blue())};
+    QSettings st;
+    st.setValue("colours/right", r);
+    st.setValue("colours/left", l);
+    apply_style();
+  });
+  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+}
+
+void MainWindow::apply_style() {
+  scene_->scene()->set_layout(scene_->scene()->layout());
+  for (VtkPanel* p : {angles_, diagram_, com_}) p->set_style(style_);
+  // The scene's colours are built with its walkers: rebuild it.
+  const Layout l = scene_->scene()->layout();
+  const Camera c = scene_->scene()->camera();
+  scene_->add_scene(style_);
+  scene_->scene()->set_layout(l);
+  scene_->scene()->set_camera(c);
+  scene_->scene()->set_study(doc_.study());
+  redraw();
+}
+
+void MainWindow::add_recent(const QString& path) {
+  QSettings st;
+  QStringList recent = st.value("files/recent").toStringList();
+  if (!path.isEmpty()) {
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > 8) recent.removeLast();
+    st.setValue("files/recent", recent);
+    st.setValue("files/last_folder", QFileInfo(path).absolutePath());
+  }
+  recent_menu_->clear();
+  for (const QString& f : recent) recent_menu_->addAction(f, this, [this, f] { open_session(f); });
+}
+
+bool MainWindow::open_session(const QString& path) {
+  QString err;
+  if (!doc_.open(path, &err)) {
+    show_error("Cannot open the session", err);
+    return false;
+  }
+  setWindowTitle("AgeWalk - " + QString::fromStdString(doc_.session().title));
+  layout_box_->setCurrentText(QString::fromStdString(doc_.session().video.layout));
+  camera_box_->setCurrentText(QString::fromStdString(doc_.session().video.camera));
+  add_recent(path);
+  return true;
+}
+
+void MainWindow::show_error(const QString& title, const QString& message) {
+  last_error_ = message;
+  auto* box = new QMessageBox(QMessageBox::Warning, title, message, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();  // not blocking: the current state stays as it was
+}
+
+void MainWindow::refresh_after_study() {
+  for (VtkPanel* p : {scene_, angles_, diagram_, com_}) p->set_study(doc_.study());
+  refresh_metrics();
+  refresh_profile_editor();
+  redraw();
+}
+
+void MainWindow::refresh_metrics() {
+  const auto& s = doc_.study().subjects;
+  if (s.size() < 2) return;
+  const std::vector<MetricDifference> rows = compare(s[0].metrics, s[1].metrics);
+  metrics_->clear();
+  metrics_->setColumnCount(5);
+  metrics_->setRowCount(static_cast<int>(rows.size()));
+  metrics_->setHorizontalHeaderLabels({"metric", QString::fromStdString(s[0].subject.subject.label),
+                                       QString::fromStdString(s[1].subject.subject.label), "B - A", "%"});
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const MetricDifference& m = rows[r];
+    const QString tip = metric_tip(m.name);
+    auto set = [&](int c, const QString& text) {
+      auto* item = new QTableWidgetItem(text);
+      item->setToolTip(tip);
+      if (c > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      metrics_->setItem(static_cast<int>(r), c, item);
+    };
+    set(0, QString::fromStdString(m.name + " (" + m.unit + ")"));
+    set(1, QString::number(m.a, 'f', 3));
+    set(2, QString::number(m.b, 'f', 3));
+    set(3, QString::number(m.difference, 'f', 3));
+    set(4, QString::number(m.percent, 'f', 1));
+  }
+  metrics_->resizeColumnsToContents();
+}
+
+std::vector<VtkPanel*> MainWindow::panels() const { return {scene_, angles_, diagram_, com_}; }
+
+QSpinBox* MainWindow::age_box(std::size_t i) const { return i < age_boxes_.size() ? age_boxes_[i] : nullptr; }
+
+void MainWindow::redraw() { on_time(doc_.time()); }
+
+void MainWindow::on_time(double t) {
+  for (VtkPanel* p : {scene_, angles_, diagram_, com_}) p->show_time(t);
+  const double d = doc_.duration();
+  time_slider_->blockSignals(true);
+  time_slider_->setValue(d > 0 ? static_cast<int>(std::lround(t / d * 10000)) : 0);
+  time_slider_->blockSignals(false);
+  time_label_->setText(QString("%1 / %2 s").arg(t, 0, 'f', 2).arg(d, 0, 'f', 1));
+}
+
+void MainWindow::play(bool on) {
+  if (on == playing()) return;
+  if (on) {
+    last_tick_ns_ = 0;
+    fps_frames_ = 0;
+    fps_since_ns_ = 0;
+    timer_->start();
+  } else {
+    timer_->stop();
+  }
+}
+
+bool MainWindow::playing() const { return timer_->isActive(); }
+
+void MainWindow::tick() {
+  static QElapsedTimer clock;
+  if (!clock.isValid()) clock.start();
+  const qint64 now = clock.nsecsElapsed();
+  if (last_tick_ns_ == 0) {
+    last_tick_ns_ = now;
+    fps_since_ns_ = now;
+  }
+  const double dt = static_cast<double>(now - last_tick_ns_) / 1e9;
+  last_tick_ns_ = now;
+  double t = doc_.time() + dt * playback_speed_;
+  if (t > doc_.duration()) {
+    if (loop_->isChecked()) {
+      t = 0;
+    } else {
+      t = doc_.duration();
+      play(false);
+    }
+  }
+  doc_.set_time(t);
+  ++fps_frames_;
+  if (now - fps_since_ns_ > 1000000000LL) {
+    fps_ = fps_frames_ / (static_cast<double>(now - fps_since_ns_) / 1e9);
+    fps_frames_ = 0;
+    fps_since_ns_ = now;
+    statusBar()->showMessage(QString("playback %1 frames/s").arg(fps_, 0, 'f', 1));
+  }
+}
+
+void MainWindow::set_playback_speed(double x) {
+  playback_speed_ = x;
+  for (int i = 0; i < speed_box_->count(); ++i)
+    if (std::fabs(speed_box_->itemData(i).toDouble() - x) < 1e-9) speed_box_->setCurrentIndex(i);
+}
+
+void MainWindow::step_frames(int n) {
+  play(false);
+  doc_.set_time(doc_.time() + n / 100.0);  // the trials' frames, 100 Hz
+}
+
+void MainWindow::step_stride(int n) {
+  play(false);
+  const auto& s = doc_.study().subjects;
+  const double stride = s.empty() ? 1.0 : s[0].metrics.stride_time_s;
+  doc_.set_time(doc_.time() + n * stride);
+}
+
+bool MainWindow::save_screenshot(const QString& path) {
+  redraw();
+  QApplication::processEvents();
+  const QImage img = grab().toImage();
+  QSaveFile f(path);  // a temporary file, renamed on commit
+  if (!f.open(QIODevice::WriteOnly) || !img.save(&f, "PNG")) return false;
+  return f.commit();
+}
+
+// A worker thread renders the video with its own offscreen renderer (its own X connection and GL
+// context), so the window stays responsive; it owns a copy of the study.
+class ExportThread : public QThread {
+ public:
+  ExportThread(StudyResult study, VideoExportSettings s, std::atomic<bool>& cancel)
+      : study_(std::move(study)), s_(std::move(s)), cancel_(cancel) {}
+  std::function<void(int, int, double)> progress;
+  bool ok = false;
+  QString message;
+
+ protected:
+  void run() override {
+    try {
+      RenderOptions o;
+      o.width = s_.width;
+      o.height = s_.height;
+      o.layout = s_.layout;
+      Renderer r(study_, o);
+      VideoOptions v;
+      v.fps = s_.fps;
+      v.playback_speed = s_.playback_speed;
+      QElapsedTimer timer;
+      timer.start();
+      const VideoReport rep = write_video(r, study_, s_.path.toStdString(), v, [&](int k, int n) {
+        if (progress) progress(k, n, k / std::max(1e-9, static_cast<double>(timer.nsecsElapsed()) / 1e9));
+        return !cancel_.load();
+      });
+      ok = true;
+      message = QString("wrote %1: %2 frames, %3x%4, %5 frames/s")
+                    .arg(QString::fromStdString(rep.path)).arg(rep.frames).arg(rep.width).arg(rep.height)
+                    .arg(rep.render_fps, 0, 'f', 1);
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+  }
+
+ private:
+  StudyResult study_;
+  VideoExportSettings s_;
+  std::atomic<bool>& cancel_;
+};
+
+void MainWindow::export_video(const VideoExportSettings& s, std::function<void(int, int, double)> progress,
+                              std::function<void(bool, QString)> done) {
+  if (exporting_) return;
+  exporting_ = true;
+  cancel_ = false;
+  auto* th = new ExportThread(doc_.study(), s, cancel_);
+  th->progress = [this, progress](int k, int n, double fps) {
+    QMetaObject::invokeMethod(this, [progress, k, n, fps] { if (progress) progress(k, n, fps); }, Qt::QueuedConnection);
+  };
+  connect(th, &QThread::finished, this, [this, th, done] {
+    exporting_ = false;
+    if (done) done(th->ok, th->message);
+    th->deleteLater();
+  });
+  th->start();
+}
+
+void MainWindow::export_video_dialog() {
+  QDialog dlg(this);
+  dlg.setWindowTitle("Export video");
+  auto* f = new QFormLayout(&dlg);
+  auto* size = new QComboBox;
+  size->addItems({"1280x720", "1920x1080", "854x480"});
+  auto* fps = new QSpinBox;
+  fps->setRange(5, 60);
+  fps->setValue(30);
+  auto* layout = new QComboBox;
+  for (const char* n : kLayoutNames) layout->addItem(n);
+  layout->setCurrentText(layout_box_->currentText());
+  auto* speed = new QComboBox;
+  for (double x : {0.25, 0.5, 1.0, 2.0}) speed->addItem(QString("%1x").arg(x), x);
+  speed->setCurrentIndex(2);
+  f->addRow("Size", size);
+  f->addRow("Frames per second", fps);
+  f->addRow("Layout", layout);
+  f->addRow("Playback speed", speed);
+  auto* bb = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+  f->addRow(bb);
+  connect(bb, &QDialogButtonBox::accepted, &dlg, &QDialog::accept);
+  connect(bb, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
+  if (dlg.exec() != QDialog::Accepted) return;
+  QSettings st;
+  QString path = QFileDialog::getSaveFileName(this, "Export video", st.value("files/last_folder").toString(), "MP4 video (*.mp4)");
+  if (path.isEmpty()) return;
+  if (!path.endsWith(".mp4")) path += ".mp4";
+  VideoExportSettings s;
+  s.path = path;
+  const QStringList wh = size->currentText().split('x');
+  s.width = wh[0].toInt();
+  s.height = wh[1].toInt();
+  s.fps = fps->value();
+  s.layout = parse_layout(layout->currentText().toStdString());
+  s.playback_speed = speed->currentData().toDouble();
+  auto* bar = new QProgressDialog("Rendering the video...", "Cancel", 0, 100, this);
+  bar->setWindowModality(Qt::WindowModal);
+  bar->setAttribute(Qt::WA_DeleteOnClose);
+  bar->show();
+  connect(bar, &QProgressDialog::canceled, this, [this] { cancel_export(); });
+  export_video(
+      s, [bar](int k, int n, double rate) {
+        bar->setMaximum(n);
+        bar->setValue(k);
+        bar->setLabelText(QString("Rendering the video: frame %1 of %2, %3 frames/s").arg(k).arg(n).arg(rate, 0, 'f', 1));
+      },
+      [this, bar](bool ok, QString msg) {
+        bar->close();
+        if (ok) statusBar()->showMessage(msg, 8000);
+        else if (!cancel_) show_error("Export video", msg);
+      });
+}
+
+void MainWindow::export_data_dialog() {
+  QSettings st;
+  QString filter;
+  const QString path = QFileDialog::getSaveFileName(this, "Export data", st.value("files/last_folder").toString(),
+                                                    "Metrics JSON (*.json);;Time series CSV (*.csv);;BVH motion (*.bvh);;"
+                                                    "OpenSim motion (*.mot);;C3D (*.c3d)", &filter);
+  if (path.isEmpty()) return;
+  const std::string p = path.toStdString();
+  const std::string ext = p.substr(p.find_last_of('.') + 1);
+  try {
+    const StudyResult& study = doc_.study();
+    if (ext == "json") {
+      write_file_atomic(p, metrics_json(study));
+      return;
+    }
+    const std::string stem = p.substr(0, p.find_last_of('.'));
+    for (const SubjectResult& s : study.subjects) {
+      const std::string out = stem + "-" + s.subject.subject.label + "." + ext;
+      write_file_atomic(out, ext == "csv" ? timeseries_csv(s) : ext == "bvh" ? bvh(s) : ext == "mot" ? mot(s) : c3d(s));
+    }
+    statusBar()->showMessage("exported " + path, 5000);
+  } catch (const std::exception& e) {
+    show_error("Export data", e.what());
+  }
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+  if (e->mimeData()->hasUrls()) e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+  for (const QUrl& u : e->mimeData()->urls()) {
+    const QString f = u.toLocalFile();
+    if (f.endsWith(".agewalk.json")) {
+      open_session(f);
+    } else if (f.endsWith(".gait.json")) {
+      const int i = std::max(0, profile_subject_->currentIndex());
+      try {
+        doc_.set_profile(static_cast<std::size_t>(i), Profile::load(f.toStdString()));
+      } catch (const std::exception& ex) {
+        show_error("Gait file", ex.what());
+      }
+    }
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+  QSettings st;
+  st.setValue("window/geometry", saveGeometry());
+  st.setValue("window/state", saveState());
+  cancel_ = true;
+  QMainWindow::closeEvent(e);
+}
+
+}  // namespace agewalk

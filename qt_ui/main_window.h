@@ -1,0 +1,136 @@
+// The desktop app's window: the 3D view in the middle; dockable charts, gait diagram, centre of mass and
+// metrics; subjects and the profile editor; transport on the one clock; file menu and settings.
+#pragma once
+
+#include "qt_ui/document.h"
+#include "viz/views.h"
+
+#include <QMainWindow>
+
+#include <atomic>
+#include <functional>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QMenu;
+class QSlider;
+class QSpinBox;
+class QTableWidget;
+class QTimer;
+class QVBoxLayout;
+
+namespace agewalk {
+
+class VtkPanel;
+
+struct VideoExportSettings {
+  QString path;
+  int width = 1280, height = 720;
+  double fps = 30, playback_speed = 1;
+  Layout layout = Layout::SideBySide;
+};
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  Document& document() { return doc_; }
+  // Opens a session; a bad file shows the loader's message and keeps the current session.
+  bool open_session(const QString& path);
+  QString last_error() const { return last_error_; }
+
+  // Transport.
+  void play(bool on);
+  bool playing() const;
+  void step_frames(int n);
+  void step_stride(int n);
+  void set_playback_speed(double x);
+  double measured_fps() const { return fps_; }
+  double last_edit_to_replot_ms() const { return edit_ms_; }
+
+  // The views, for tests and screenshots.
+  std::vector<VtkPanel*> panels() const;
+  QTableWidget* metrics_table() const { return metrics_; }
+  QSpinBox* age_box(std::size_t subject) const;
+  QTableWidget* profile_table() const { return profile_table_; }
+  QComboBox* profile_key_box() const { return key_box_; }
+  QComboBox* profile_subject_box() const { return profile_subject_; }
+  QCheckBox* matched_box() const { return matched_; }
+
+  // Renders every view now (the first frame, or after a change).
+  void redraw();
+  // Exports on a worker thread; progress(frame, frames, fps) on the UI thread; done(ok, message).
+  void export_video(const VideoExportSettings& s, std::function<void(int, int, double)> progress,
+                    std::function<void(bool, QString)> done);
+  void cancel_export() { cancel_ = true; }
+  bool save_screenshot(const QString& path);
+
+ protected:
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+  void closeEvent(QCloseEvent* e) override;
+
+ private:
+  void build_views();
+  void build_subjects_panel();
+  void build_profile_editor();
+  void build_transport();
+  void build_menus();
+  void build_teaching();
+  void rebuild_subject_rows();
+  void refresh_after_study();
+  void refresh_metrics();
+  void refresh_profile_editor();
+  void profile_cell_edited(int row, int column);
+  void on_time(double t);
+  void tick();
+  void show_error(const QString& title, const QString& message);
+  void add_recent(const QString& path);
+  void apply_style();
+  void export_video_dialog();
+  void export_data_dialog();
+
+  Document doc_;
+  Style style_;
+  VtkPanel* scene_ = nullptr;
+  VtkPanel* angles_ = nullptr;
+  VtkPanel* diagram_ = nullptr;
+  VtkPanel* com_ = nullptr;
+  QTableWidget* metrics_ = nullptr;
+  QWidget* subjects_widget_ = nullptr;
+  QVBoxLayout* subject_rows_ = nullptr;
+  std::vector<QSpinBox*> age_boxes_;
+  QComboBox* pattern_box_ = nullptr;
+  QComboBox* law_box_ = nullptr;
+  QCheckBox* matched_ = nullptr;
+  QDoubleSpinBox* matched_speed_ = nullptr;
+  QComboBox* profile_subject_ = nullptr;
+  QComboBox* key_box_ = nullptr;
+  QTableWidget* profile_table_ = nullptr;
+  QDoubleSpinBox* stance_offset_ = nullptr;
+  QDoubleSpinBox* stride_cv_ = nullptr;
+  QWidget* speed_scale_ = nullptr;
+  QSlider* time_slider_ = nullptr;
+  QLabel* time_label_ = nullptr;
+  QComboBox* speed_box_ = nullptr;
+  QCheckBox* loop_ = nullptr;
+  QComboBox* camera_box_ = nullptr;
+  QComboBox* layout_box_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QTimer* timer_ = nullptr;
+  QString last_error_;
+  double playback_speed_ = 1;
+  qint64 last_tick_ns_ = 0;
+  double fps_ = 0, edit_ms_ = 0;
+  int fps_frames_ = 0;
+  qint64 fps_since_ns_ = 0;
+  bool updating_ = false;
+  std::atomic<bool> cancel_{false};
+  bool exporting_ = false;
+};
+
+}  // namespace agewalk

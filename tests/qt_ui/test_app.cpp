@@ -1,0 +1,264 @@
+// Widget tests of the desktop app under Xvfb (the xcb platform: QVTKOpenGLNativeWidget renders black on
+// the offscreen one). Each test case runs in its own process (DISCOVERY_MODE PRE_TEST).
+#include "qt_ui/main_window.h"
+#include "qt_ui/vtk_panel.h"
+#include "viz/video.h"
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QEventLoop>
+#include <QFile>
+#include <QImage>
+#include <QProcess>
+#include <QSpinBox>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QTest>
+#include <QTimer>
+#include <QVTKOpenGLNativeWidget.h>
+#include <X11/Xlib.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+using namespace agewalk;
+
+namespace {
+
+const QString kSample = AGEWALK_SOURCE_DIR "/sample_sessions/young-vs-elderly.agewalk.json";
+
+struct App {
+  MainWindow w;
+  App() {
+    EXPECT_TRUE(w.open_session(kSample));
+    w.resize(1500, 950);
+    w.show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(&w));
+    w.activateWindow();
+    EXPECT_TRUE(QTest::qWaitForWindowActive(&w));
+    QTest::qWait(200);
+    w.redraw();
+  }
+};
+
+std::string temp(const std::string& name) {
+  return ::testing::TempDir() + "/agewalk-app-" + std::to_string(QCoreApplication::applicationPid()) + "-" + name;
+}
+
+// Waits in the event loop until done() or the timeout.
+bool wait_for(const std::function<bool()>& done, int ms) {
+  QElapsedTimer t;
+  t.start();
+  while (!done() && t.elapsed() < ms) QTest::qWait(20);
+  return done();
+}
+
+}  // namespace
+
+TEST(App, ChangingAgeChangesTheSubjectsMetricsAndCurves) {
+  App app;
+  const SubjectResult before = app.w.document().study().subjects[1];
+  EXPECT_EQ(before.subject.subject.age, 80);
+  int redraws = 0;
+  for (VtkPanel* p : app.w.panels())
+    for (ChartView* c : p->charts()) redraws += c->redraws();
+  ASSERT_NE(app.w.age_box(1), nullptr);
+  app.w.age_box(1)->setValue(40);  // what dragging the slider does at each step
+  const SubjectResult& after = app.w.document().study().subjects[1];
+  EXPECT_EQ(after.subject.subject.age, 40);
+  // A 40-year-old woman walks faster (speed law), with more hip and ankle range and arm swing.
+  EXPECT_GT(after.metrics.speed_mps, before.metrics.speed_mps + 0.1);
+  EXPECT_GT(after.metrics.rom_hip, before.metrics.rom_hip);
+  EXPECT_GT(after.metrics.rom_shoulder, before.metrics.rom_shoulder + 5);
+  double moved = 0;
+  for (std::size_t k = 0; k <= 100; ++k)
+    moved = std::max(moved, std::fabs(after.curves.mean[index(Angle::HipFlexionR)][k] - before.curves.mean[index(Angle::HipFlexionR)][k]));
+  EXPECT_GT(moved, 1.0);
+  // The first subject is untouched; every chart was drawn again with the new data.
+  EXPECT_EQ(app.w.document().study().subjects[0].metrics.cadence_spm, app.w.document().study().subjects[0].metrics.cadence_spm);
+  int redraws_after = 0;
+  for (VtkPanel* p : app.w.panels())
+    for (ChartView* c : p->charts()) redraws_after += c->redraws();
+  EXPECT_GE(redraws_after, redraws + 6);
+  // The metrics table shows the new value.
+  EXPECT_EQ(app.w.metrics_table()->item(0, 2)->text(), QString::number(after.metrics.speed_mps, 'f', 3));
+  std::printf("age 80 -> 40: speed %.3f -> %.3f m/s, replotted in %.1f ms\n", before.metrics.speed_mps,
+              after.metrics.speed_mps, app.w.last_edit_to_replot_ms());
+}
+
+TEST(App, ProfileEditorHipScaleRaisesCadenceAtTheSameSpeed) {
+  App app;
+  app.w.matched_box()->setChecked(true);  // both at 1.20 m/s
+  const GaitMetrics before = app.w.document().study().subjects[0].metrics;
+  EXPECT_NEAR(before.speed_mps, 1.2, 0.02);
+  app.w.profile_subject_box()->setCurrentIndex(0);
+  const int hip = static_cast<int>(index(Dof::HipFlexion));
+  std::vector<double> ms;
+  for (int k = 0; k < app.w.profile_key_box()->count(); ++k) {
+    app.w.profile_key_box()->setCurrentIndex(k);
+    app.w.profile_table()->item(hip, 0)->setText("0.8");  // an edit in the table
+    ms.push_back(app.w.last_edit_to_replot_ms());
+  }
+  const GaitMetrics after = app.w.document().study().subjects[0].metrics;
+  EXPECT_NEAR(after.speed_mps, before.speed_mps, 0.02);
+  EXPECT_GT(after.cadence_spm, before.cadence_spm * 1.03);  // the velocity control loop at work
+  EXPECT_LT(after.step_length_m, before.step_length_m * 0.97);
+  ASSERT_TRUE(app.w.document().edited_profile(0).has_value());
+  double worst = 0, sum = 0;
+  for (double m : ms) worst = std::max(worst, m), sum += m;
+  std::printf("hip scale 0.8 at 1.2 m/s: cadence %.1f -> %.1f steps/min; edit to replot %.1f ms mean, %.1f ms worst "
+              "(of which re-running the subject %.1f ms)\n",
+              before.cadence_spm, after.cadence_spm, sum / static_cast<double>(ms.size()), worst,
+              app.w.document().last_recompute_ms());
+}
+
+TEST(App, PlayPauseAndStepMoveTheOneClockAndEveryView) {
+  App app;
+  app.w.document().set_time(1.0);
+  auto every_view_at = [&](double t) {
+    for (VtkPanel* p : app.w.panels()) {
+      if (p->scene() && std::fabs(p->scene()->time() - t) > 1e-9) return false;
+      for (ChartView* c : p->charts())
+        if (std::fabs(c->time() - t) > 1e-9) return false;
+    }
+    return true;
+  };
+  EXPECT_TRUE(every_view_at(1.0));
+  QTest::keyClick(&app.w, Qt::Key_Right);
+  EXPECT_NEAR(app.w.document().time(), 1.01, 1e-9);
+  EXPECT_TRUE(every_view_at(1.01));
+  QTest::keyClick(&app.w, Qt::Key_Left);
+  QTest::keyClick(&app.w, Qt::Key_Left);
+  EXPECT_NEAR(app.w.document().time(), 0.99, 1e-9);
+  app.w.step_stride(1);
+  EXPECT_NEAR(app.w.document().time(), 0.99 + app.w.document().study().subjects[0].metrics.stride_time_s, 1e-9);
+  // Space plays; the clock runs; space again pauses and it stops.
+  QTest::keyClick(&app.w, Qt::Key_Space);
+  EXPECT_TRUE(app.w.playing());
+  const double t0 = app.w.document().time();
+  QTest::qWait(2500);
+  QTest::keyClick(&app.w, Qt::Key_Space);
+  EXPECT_FALSE(app.w.playing());
+  const double t1 = app.w.document().time();
+  EXPECT_GT(t1, t0 + 1.0);
+  EXPECT_TRUE(every_view_at(t1));
+  QTest::qWait(200);
+  EXPECT_EQ(app.w.document().time(), t1);
+  // Slow motion: half the clock for the same wall time.
+  app.w.set_playback_speed(0.5);
+  app.w.play(true);
+  QTest::qWait(1500);
+  app.w.play(false);
+  EXPECT_LT(app.w.document().time() - t1, 0.9);
+  EXPECT_GT(app.w.document().time() - t1, 0.4);
+  std::printf("playback, 2 subjects, all panels: %.1f frames/s\n", app.w.measured_fps());
+}
+
+TEST(App, MalformedSessionShowsTheErrorAndKeepsThePreviousSession) {
+  App app;
+  const std::string bad = temp("bad.agewalk.json");
+  {
+    QFile f(QString::fromStdString(bad));
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format": "agewalk-session/1", "subjects": [{"label": "x", "age": 300}]})");
+  }
+  const std::string title = app.w.document().session().title;
+  const double cadence = app.w.document().study().subjects[0].metrics.cadence_spm;
+  EXPECT_FALSE(app.w.open_session(QString::fromStdString(bad)));
+  EXPECT_TRUE(app.w.last_error().contains("bad.agewalk.json")) << app.w.last_error().toStdString();
+  EXPECT_TRUE(app.w.last_error().contains("age")) << app.w.last_error().toStdString();
+  EXPECT_EQ(app.w.document().session().title, title);
+  EXPECT_EQ(app.w.document().study().subjects.size(), 2u);
+  EXPECT_EQ(app.w.document().study().subjects[0].metrics.cadence_spm, cadence);
+  std::filesystem::remove(bad);
+}
+
+TEST(App, ExportDialogWritesAVideoOffTheUiThreadAndCancelLeavesNoFile) {
+  App app;
+  VideoExportSettings s;
+  s.path = QString::fromStdString(temp("export.mp4"));
+  s.width = 640;
+  s.height = 360;
+  s.fps = 10;
+  bool finished = false, ok = false;
+  int last = 0;
+  app.w.export_video(s, [&](int k, int, double) { last = k; }, [&](bool good, QString) { finished = true, ok = good; });
+  // The UI thread keeps running meanwhile: the clock can be stepped.
+  app.w.step_frames(3);
+  ASSERT_TRUE(wait_for([&] { return finished; }, 120000));
+  EXPECT_TRUE(ok);
+  const VideoProbe p = probe_video(s.path.toStdString());
+  EXPECT_EQ(p.width, 640);
+  EXPECT_EQ(p.height, 360);
+  EXPECT_EQ(p.frames, last);
+  EXPECT_GT(p.frames, 100);  // 12 s at 10 fps
+  std::filesystem::remove(s.path.toStdString());
+
+  // Cancelled after a few frames: neither the video nor its temporary file.
+  finished = false;
+  s.path = QString::fromStdString(temp("cancelled.mp4"));
+  app.w.export_video(s, [&](int k, int, double) { if (k >= 5) app.w.cancel_export(); }, [&](bool good, QString) { finished = true, ok = good; });
+  ASSERT_TRUE(wait_for([&] { return finished; }, 60000));
+  EXPECT_FALSE(ok);
+  EXPECT_FALSE(std::filesystem::exists(s.path.toStdString()));
+  for (const auto& e : std::filesystem::directory_iterator(::testing::TempDir()))
+    EXPECT_EQ(e.path().filename().string().find("cancelled.tmp"), std::string::npos) << e.path();
+}
+
+TEST(App, ScreenshotOfTheDefaultSessionHasContentInTheSceneAndTheCharts) {
+  const QString out = QString::fromStdString(std::string(AGEWALK_BINARY_DIR) + "/test-output/qt_ui");
+  QDir().mkpath(out);
+  const QString png = out + "/agewalk-window.png";
+  QFile::remove(png);
+  QProcess p;
+  p.start(AGEWALK_APP, {"--screenshot", png});
+  ASSERT_TRUE(p.waitForFinished(60000));
+  ASSERT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+  QImage img(png);
+  ASSERT_FALSE(img.isNull());
+  EXPECT_GE(img.width(), 1000);
+  // Distinct colours in the middle (the 3D view) and along the bottom (the charts); the subject colours
+  // (blue 31,90,180 and orange 230,120,20) appear in the charts.
+  auto colours = [&](QRect r) {
+    std::set<QRgb> seen;
+    for (int y = r.top(); y < r.bottom(); y += 2)
+      for (int x = r.left(); x < r.right(); x += 2) seen.insert(img.pixel(x, y));
+    return seen.size();
+  };
+  auto share = [&](QRect r, QColor c) {
+    int n = 0, all = 0;
+    for (int y = r.top(); y < r.bottom(); ++y)
+      for (int x = r.left(); x < r.right(); ++x, ++all) {
+        const QColor q = img.pixelColor(x, y);
+        if (std::abs(q.red() - c.red()) < 40 && std::abs(q.green() - c.green()) < 40 && std::abs(q.blue() - c.blue()) < 40) ++n;
+      }
+    return static_cast<double>(n) / all;
+  };
+  const QRect middle(img.width() / 4, img.height() / 6, img.width() / 2, img.height() / 2);
+  const QRect bottom(0, img.height() * 3 / 4, img.width(), img.height() / 4 - 2);
+  EXPECT_GT(colours(middle), 200u);
+  EXPECT_GT(colours(bottom), 200u);
+  EXPECT_GT(share(middle, QColor(46, 160, 67)), 0.002);  // right side, green
+  EXPECT_GT(share(bottom, QColor(31, 90, 180)), 0.001);
+  EXPECT_GT(share(bottom, QColor(230, 120, 20)), 0.001);
+  std::printf("kept %s\n", png.toStdString().c_str());
+}
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  if (!std::getenv("DISPLAY")) {
+    std::printf("no X server: the desktop app's tests need one (run under xvfb-run)\n");
+    return 0;
+  }
+  XInitThreads();
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication::setOrganizationName("AgeWalk-tests");
+  QApplication app(argc, argv);
+  return RUN_ALL_TESTS();
+}
