@@ -48,4 +48,5 @@ target_compile_definitions(qt_ui_tests PRIVATE AGEWALK_SOURCE_DIR="${PROJECT_SOU
   AGEWALK_BINARY_DIR="${PROJECT_BINARY_DIR}" AGEWALK_APP="$<TARGET_FILE:agewalk>")
 vtk_module_autoinit(TARGETS qt_ui_tests MODULES ${VTK_LIBRARIES})
 add_dependencies(qt_ui_tests agewalk)
-gtest_discover_tests(qt_ui_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
+# One at a time: windows of two test processes on one X server would take each other's keyboard focus.
+gtest_discover_tests(qt_ui_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_keyboard_focus)

@@ -10,6 +10,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFile>
 #include <QImage>
@@ -150,13 +151,15 @@ TEST(App, PlayPauseAndStepMoveTheOneClockAndEveryView) {
   EXPECT_TRUE(every_view_at(t1));
   QTest::qWait(200);
   EXPECT_EQ(app.w.document().time(), t1);
-  // Slow motion: half the clock for the same wall time.
+  // Slow motion: the clock runs at half the wall time.
   app.w.set_playback_speed(0.5);
+  QElapsedTimer wall;
+  wall.start();
   app.w.play(true);
   QTest::qWait(1500);
   app.w.play(false);
-  EXPECT_LT(app.w.document().time() - t1, 0.9);
-  EXPECT_GT(app.w.document().time() - t1, 0.4);
+  const double ran = static_cast<double>(wall.elapsed()) / 1000.0;
+  EXPECT_NEAR(app.w.document().time() - t1, 0.5 * ran, 0.15 * ran);
   std::printf("playback, 2 subjects, all panels: %.1f frames/s\n", app.w.measured_fps());
 }
 
