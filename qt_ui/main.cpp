@@ -36,10 +36,10 @@ int main(int argc, char** argv) {
   if (cli.isSet(shot)) {
     const QString out = cli.value(shot);
     // After the window is laid out and every view has drawn at its final size.
-    QTimer::singleShot(800, &w, [&] {
+    QTimer::singleShot(800, &w, [&w, &app, out] {
       w.document().set_time(2.0);
       w.redraw();
-      QTimer::singleShot(400, &w, [&] {
+      QTimer::singleShot(400, &w, [&w, &app, out] {
         const bool ok = w.save_screenshot(out);
         std::fprintf(ok ? stdout : stderr, ok ? "wrote %s\n" : "agewalk: cannot write %s\n", out.toLocal8Bit().constData());
         app.exit(ok ? 0 : 2);
