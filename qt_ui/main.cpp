@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
   QCommandLineOption shot("screenshot", "Open the window, wait until every view has rendered, save it as PNG and exit",
                           "FILE.png");
   cli.addOption(shot);
+  QCommandLineOption bench("benchmark-playback", "Play for SECONDS with every panel, print the frame rate and exit",
+                           "SECONDS");
+  cli.addOption(bench);
   cli.process(app);
   agewalk::MainWindow w;
   const QString session = cli.positionalArguments().isEmpty()
@@ -31,6 +34,10 @@ int main(int argc, char** argv) {
   if (!w.open_session(session)) {
     std::fprintf(stderr, "agewalk: %s\n", w.last_error().toLocal8Bit().constData());
     if (cli.isSet(shot)) return 2;
+  }
+  if (qEnvironmentVariableIsSet("AGEWALK_SIZE")) {
+    const QStringList wh = qEnvironmentVariable("AGEWALK_SIZE").split('x');
+    w.resize(wh[0].toInt(), wh[1].toInt());
   }
   w.show();
   if (cli.isSet(shot)) {
@@ -43,6 +50,17 @@ int main(int argc, char** argv) {
         const bool ok = w.save_screenshot(out);
         std::fprintf(ok ? stdout : stderr, ok ? "wrote %s\n" : "agewalk: cannot write %s\n", out.toLocal8Bit().constData());
         app.exit(ok ? 0 : 2);
+      });
+    });
+  }
+  if (cli.isSet(bench)) {
+    const int ms = static_cast<int>(1000 * cli.value(bench).toDouble());
+    QTimer::singleShot(1000, &w, [&w, &app, ms] {
+      w.play(true);
+      QTimer::singleShot(ms, &w, [&w, &app] {
+        w.play(false);
+        std::printf("playback: %.1f frames/s (%dx%d window, every panel)\n", w.measured_fps(), w.width(), w.height());
+        app.exit(0);
       });
     });
   }

@@ -113,7 +113,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     style_.right = {static_cast<unsigned char>(r.red()), static_cast<unsigned char>(r.green()), static_cast<unsigned char>(r.blue())};
     style_.left = {static_cast<unsigned char>(l.red()), static_cast<unsigned char>(l.green()), static_cast<unsigned char>(l.blue())};
   }
-  style_.phases = settings.value("view/phases", true).toBool();
+  style_.phases = settings.value("view/phases", false).toBool();
   build_views();
   build_subjects_panel();
   build_profile_editor();
@@ -777,6 +777,10 @@ void MainWindow::redraw() { on_time(doc_.time()); }
 void MainWindow::on_time(double t) {
   for (VtkPanel* p : {scene_, angles_, diagram_, com_}) p->show_time(t);
   const double d = doc_.duration();
+  // While playing, the slider and the label follow at 10 Hz.
+  static QElapsedTimer since;
+  if (playing() && since.isValid() && since.elapsed() < 100) return;
+  since.start();
   time_slider_->blockSignals(true);
   time_slider_->setValue(d > 0 ? static_cast<int>(std::lround(t / d * 10000)) : 0);
   time_slider_->blockSignals(false);
@@ -817,13 +821,10 @@ void MainWindow::tick() {
     }
   }
   doc_.set_time(t);
+  // Frames per second since playback started.
   ++fps_frames_;
-  if (now - fps_since_ns_ > 1000000000LL) {
-    fps_ = fps_frames_ / (static_cast<double>(now - fps_since_ns_) / 1e9);
-    fps_frames_ = 0;
-    fps_since_ns_ = now;
-    statusBar()->showMessage(QString("playback %1 frames/s").arg(fps_, 0, 'f', 1));
-  }
+  if (now > fps_since_ns_) fps_ = fps_frames_ / (static_cast<double>(now - fps_since_ns_) / 1e9);
+  if (fps_frames_ % 60 == 0) statusBar()->showMessage(QString("playback %1 frames/s").arg(fps_, 0, 'f', 1));
 }
 
 void MainWindow::set_playback_speed(double x) {

@@ -134,6 +134,7 @@ struct ChartView::Impl {
   vtkNew<vtkRenderer> canvas_renderer;
   vtkNew<vtkWindowToImageFilter> grabber;
   vtkSmartPointer<vtkContextActor> canvas_actor;
+  vtkSmartPointer<vtkContextScene> canvas_scene;
 
   int width = 0, height = 0;  // of the image, in pixels
   double page = -1;           // first second of a time chart's page
@@ -262,24 +263,28 @@ struct ChartView::Impl {
     dp->Modified();
   }
 
-  // Draws the chart into the canvas and copies it into the texture.
+  // Draws the chart into the canvas and copies it into the texture. The context actor (and with it the
+  // device's cache of rendered text) lives as long as the view; only the chart item is new.
   void draw_image() {
     ++redraws;
     canvas->SetSize(width, height);
     canvas_renderer->RemoveAllViewProps();
-    canvas_actor = nullptr;
     if (kind == ChartKind::Metrics) {
       draw_metrics();
+      canvas->Render();
     } else {
-      vtkNew<vtkChartXY> chart;
-      vtkNew<vtkContextScene> scene;
-      canvas_actor = vtkSmartPointer<vtkContextActor>::New();
-      scene->AddItem(chart);
-      canvas_actor->SetScene(scene);
+      if (!canvas_actor) {
+        canvas_actor = vtkSmartPointer<vtkContextActor>::New();
+        canvas_scene = vtkSmartPointer<vtkContextScene>::New();
+        canvas_actor->SetScene(canvas_scene);
+        canvas_scene->SetRenderer(canvas_renderer);
+      }
       canvas_renderer->AddActor(canvas_actor);
-      scene->SetRenderer(canvas_renderer);
+      canvas_scene->ClearItems();
+      vtkNew<vtkChartXY> chart;
+      canvas_scene->AddItem(chart);
       fill(chart);
-      canvas->Render();  // lays the axes out
+      canvas->Render();  // lays the axes out and draws
       vtkAxis* bx = chart->GetAxis(vtkAxis::BOTTOM);
       vtkAxis* ly = chart->GetAxis(vtkAxis::LEFT);
       px0 = bx->GetPoint1()[0];
@@ -290,9 +295,11 @@ struct ChartView::Impl {
       xmax = bx->GetMaximum();
       ymin = ly->GetMinimum();
       ymax = ly->GetMaximum();
-      if (style.phases && (over_gait_cycle(kind))) label_phases();
+      if (style.phases && over_gait_cycle(kind)) {
+        label_phases();  // placed from the axes just laid out: a second pass
+        canvas->Render();
+      }
     }
-    canvas->Render();
     grabber->Modified();
     grabber->Update();
     vtkNew<vtkImageData> image;
@@ -322,7 +329,7 @@ struct ChartView::Impl {
   // it on narrow charts.
   void legend(vtkChartXY* chart) {
     chart->SetShowLegend(true);
-    chart->GetLegend()->SetInline(width < 420);  // a narrow chart keeps its width for the plot
+    chart->GetLegend()->SetInline(width < 300);  // a narrow chart keeps its width for the plot
     chart->GetLegend()->GetLabelProperties()->SetFontSize(font());
     chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
     chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);

@@ -108,6 +108,9 @@ struct SceneView::Impl {
     vtkSmartPointer<vtkPolyData> bones, joints, prints, trail, trail_shadow;
     std::vector<vtkSmartPointer<vtkActor>> body;  // tubes, joints, head: moved together
     vtkSmartPointer<vtkActor> head, prints_actor, trail_actor, shadow_actor;
+    vtkSmartPointer<vtkTubeFilter> tubes;
+    vtkSmartPointer<vtkSphereSource> ball, skull;
+    vtkSmartPointer<vtkTextActor> label;
   };
   struct View {
     vtkSmartPointer<vtkRenderer> renderer;
@@ -116,6 +119,7 @@ struct SceneView::Impl {
   };
   std::vector<View> views;
   std::vector<Walker> walkers;
+  double built_reach = 0;
 
   Impl(vtkRenderWindow* w, Rect a, const Style& s) : window(w), area(a), style(s) {}
   ~Impl() { clear(); }
@@ -135,18 +139,14 @@ struct SceneView::Impl {
     for (std::size_t v = 0; v < nv; ++v) {
       View view;
       view.renderer = vtkSmartPointer<vtkRenderer>::New();
-      view.renderer->SetBackground(0.97, 0.97, 0.98);
-      view.renderer->SetBackground2(0.80, 0.86, 0.93);
-      view.renderer->GradientBackgroundOn();
+      // A plain sky: a gradient is one more full-viewport pass, which costs a tenth of the frame rate
+      // in software rendering.
+      view.renderer->SetBackground(0.88, 0.92, 0.96);
       views.push_back(view);
       window->AddRenderer(view.renderer);
     }
     set_viewports();
-    double reach = 10;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Trial& tr = study->subjects[i].trial;
-      if (!tr.joints.empty()) reach = std::max(reach, tr.joints.back()[0].x + 15);
-    }
+    const double reach = reach_of(*study);
     for (std::size_t i = 0; i < n; ++i) {
       Walker w;
       w.subject = i;
@@ -159,7 +159,40 @@ struct SceneView::Impl {
       walkers.push_back(std::move(w));
     }
     for (View& v : views) make_ground(v, reach);
+    built_reach = reach;
     make_labels();
+  }
+
+  static double reach_of(const StudyResult& st) {
+    double reach = 10;
+    for (const SubjectResult& s : st.subjects)
+      if (!s.trial.joints.empty()) reach = std::max(reach, s.trial.joints.back()[0].x + 15);
+    return reach;
+  }
+
+  // A new study with the same subjects' count: new data in the pipelines that exist (an age slider
+  // moving, a profile edited), rebuilding only when the walkway must grow.
+  void refresh() {
+    if (!study || walkers.size() != study->subjects.size() || views.empty() || reach_of(*study) > built_reach) {
+      rebuild();
+      return;
+    }
+    for (Walker& w : walkers) {
+      const SubjectResult& s = study->subjects[w.subject];
+      const double scale = s.subject.body.dims().height / 1.75;
+      w.tubes->SetRadius(0.022 * scale);
+      w.ball->SetRadius(0.032 * scale);
+      w.skull->SetRadius(0.5 * s.subject.body.dims().head * 0.72);
+      set_progression(w, s);
+      if (w.label) w.label->SetInput(label_text(w.subject).c_str());
+    }
+  }
+
+  static void set_progression(Walker& w, const SubjectResult& s) {
+    const Trial& tr = s.trial;
+    const ComPath path = com_path(tr, s.metrics.stride_time_s > 0 ? s.metrics.stride_time_s : 1.0);
+    w.progression.resize(tr.frames());
+    for (std::size_t k = 0; k < tr.frames(); ++k) w.progression[k] = tr.com[k].x - path.forward[k];
   }
 
   void set_viewports() {
@@ -222,10 +255,7 @@ struct SceneView::Impl {
     const SubjectResult& s = study->subjects[w.subject];
     const double scale = s.subject.body.dims().height / 1.75;
     const double opacity = w.ghost ? style.ghost_opacity : 1.0;
-    const Trial& tr = s.trial;
-    const ComPath path = com_path(tr, s.metrics.stride_time_s > 0 ? s.metrics.stride_time_s : 1.0);
-    w.progression.resize(tr.frames());
-    for (std::size_t k = 0; k < tr.frames(); ++k) w.progression[k] = tr.com[k].x - path.forward[k];
+    set_progression(w, s);
 
     // Skeleton: bones as tubes coloured by side, joints as spheres.
     w.bones = vtkSmartPointer<vtkPolyData>::New();
@@ -245,7 +275,8 @@ struct SceneView::Impl {
     w.bones->SetPoints(bp);
     w.bones->SetLines(bl);
     w.bones->GetCellData()->SetScalars(colours);
-    vtkNew<vtkTubeFilter> tubes;
+    auto tubes = vtkSmartPointer<vtkTubeFilter>::New();
+    w.tubes = tubes;
     tubes->SetInputData(w.bones);
     tubes->SetRadius(0.022 * scale);
     tubes->SetNumberOfSides(10);
@@ -259,7 +290,8 @@ struct SceneView::Impl {
     vtkNew<vtkPoints> jp;
     jp->SetNumberOfPoints(kJointCount);
     w.joints->SetPoints(jp);
-    vtkNew<vtkSphereSource> ball;
+    auto ball = vtkSmartPointer<vtkSphereSource>::New();
+    w.ball = ball;
     ball->SetRadius(0.032 * scale);
     ball->SetThetaResolution(12);
     ball->SetPhiResolution(8);
@@ -273,7 +305,8 @@ struct SceneView::Impl {
     ja->SetMapper(jm);
     ja->GetProperty()->SetColor(0.25, 0.28, 0.34);
     // A head: a sphere over the skull base.
-    vtkNew<vtkSphereSource> skull;
+    auto skull = vtkSmartPointer<vtkSphereSource>::New();
+    w.skull = skull;
     skull->SetRadius(0.5 * s.subject.body.dims().head * 0.72);
     skull->SetThetaResolution(20);
     skull->SetPhiResolution(14);
@@ -334,7 +367,8 @@ struct SceneView::Impl {
       const std::size_t k = v.walkers.size();
       for (std::size_t j = 0; j < k; ++j) {
         const std::size_t i = v.walkers[j];
-        vtkNew<vtkTextActor> label;
+        auto label = vtkSmartPointer<vtkTextActor>::New();
+        walkers[i].label = label;
         label->SetInput(label_text(i).c_str());
         label->GetTextProperty()->SetFontSize(std::max(11, style.font_px * 3 / 2));
         const Colour c = style.subjects[i % style.subjects.size()];
@@ -486,7 +520,7 @@ SceneView::~SceneView() = default;
 
 void SceneView::set_study(const StudyResult& study) {
   impl_->study = &study;
-  impl_->rebuild();
+  impl_->refresh();
 }
 void SceneView::set_layout(Layout layout) {
   if (layout == impl_->layout) return;

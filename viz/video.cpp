@@ -40,7 +40,7 @@ std::string gstreamer_pipeline(const std::string& file) {
     if (c == '"' || c == '\\') quoted += '\\';
     quoted += c;
   }
-  return "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc speed-preset=ultrafast pass=qual quantizer=21 "
+  return "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc speed-preset=ultrafast pass=qual quantizer=21 threads=1 "
          "key-int-max=60 ! video/x-h264,profile=high ! mp4mux ! filesink location=\"" + quoted + "\"";
 }
 
