@@ -222,7 +222,9 @@ int main(int argc, char** argv) {
   render->add_option("--speed", vspeed, "Playback speed: 0.5 writes slow motion")->check(CLI::Range(0.05, 4.0));
   // Views: the session's video settings unless given here.
   std::string layout, camera, charts;
+  bool phases = false;
   auto add_views = [&](CLI::App* c) {
+    c->add_flag("--phases", phases, "Label the gait phases (LR, MSt, TSt, PSw, ISw, MSw, TSw) on the charts");
     c->add_option("--layout", layout, "side-by-side, stacked, lanes (one scene) or ghost (B over A)")
         ->check(CLI::IsMember({"side-by-side", "stacked", "lanes", "ghost"}));
     c->add_option("--camera", camera, "Camera preset")->check(CLI::IsMember({"side", "front", "top", "three-quarter", "follow"}));
@@ -302,6 +304,7 @@ int main(int argc, char** argv) {
       ropt.height = *render ? (vh > 0 ? vh : session.video.height) : sh;
       if (!layout.empty()) ropt.layout = parse_layout(layout);
       if (!camera.empty()) ropt.camera = parse_camera(camera);
+      ropt.style.phases = phases;
       if (!charts.empty()) ropt.charts = charts == "none" ? std::vector<ChartKind>{} : parse_charts(split_list(charts));
       Renderer renderer(study, ropt);
       if (*snapshot) {

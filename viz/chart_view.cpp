@@ -39,6 +39,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace agewalk {
 
@@ -295,8 +296,8 @@ struct ChartView::Impl {
       xmax = bx->GetMaximum();
       ymin = ly->GetMinimum();
       ymax = ly->GetMaximum();
-      if (style.phases && over_gait_cycle(kind)) {
-        label_phases();  // placed from the axes just laid out: a second pass
+      if (style.phases && (over_gait_cycle(kind) || kind == ChartKind::GaitDiagram)) {
+        if (kind == ChartKind::GaitDiagram) label_diagram_phases(); else label_phases();  // from the axes just laid out
         canvas->Render();
       }
     }
@@ -378,7 +379,8 @@ struct ChartView::Impl {
           xs->SetName("x");
           y0->SetName("lo");
           y1->SetName("hi");
-          for (double x : {phases[p].begin_pct, phases[p].end_pct}) {
+          const double mid = 0.5 * (phases[p].begin_pct + phases[p].end_pct);
+          for (double x : {phases[p].begin_pct, mid, phases[p].end_pct}) {
             xs->InsertNextValue(x);
             y0->InsertNextValue(lo);
             y1->InsertNextValue(hi);
@@ -391,7 +393,7 @@ struct ChartView::Impl {
           area_plot->SetInputArray(0, "x");
           area_plot->SetInputArray(1, "lo");
           area_plot->SetInputArray(2, "hi");
-          area_plot->SetColor(0.91, 0.92, 0.94);
+          area_plot->SetColor(static_cast<unsigned char>(230), 234, 242, 255);
           area_plot->SetLegendVisibility(false);
         }
       }
@@ -539,6 +541,35 @@ struct ChartView::Impl {
       a->GetPositionCoordinate()->SetCoordinateSystemToViewport();
       a->SetPosition(to_px(0.5 * (p.begin_pct + p.end_pct)), py1 - 2);
       canvas_renderer->AddActor2D(a);
+    }
+  }
+
+  // The phases of the first subject's right strides over its top row, where there is room for the names.
+  void label_diagram_phases() {
+    if (study->subjects.empty()) return;
+    const SubjectResult& s = study->subjects[0];
+    const auto phases = gait_phases(s.metrics.stance_pct);
+    const int fs = std::max(8, font() * 2 / 3);
+    const double top_row = static_cast<double>(2 * study->subjects.size()) - 1;
+    std::vector<double> strikes;
+    for (const GaitEventRecord& e : s.trial.events)
+      if (e.heel_strike && e.side == Side::Right) strikes.push_back(e.time);
+    for (std::size_t k = 0; k + 1 < strikes.size(); ++k) {
+      const double t0 = strikes[k], T = strikes[k + 1] - strikes[k];
+      for (const GaitPhase& p : phases) {
+        const double a = to_px(t0 + p.begin_pct / 100 * T), b = to_px(t0 + p.end_pct / 100 * T);
+        const double need = 0.5 * fs * static_cast<double>(std::strlen(p.abbreviation)) + 2;
+        if (b - a < need || a < px0 || b > px1) continue;
+        vtkNew<vtkTextActor> text;
+        text->SetInput(p.abbreviation);
+        text->GetTextProperty()->SetFontSize(fs);
+        text->GetTextProperty()->SetColor(0.3, 0.32, 0.38);
+        text->GetTextProperty()->SetJustificationToCentered();
+        text->GetTextProperty()->SetVerticalJustificationToBottom();
+        text->GetPositionCoordinate()->SetCoordinateSystemToViewport();
+        text->SetPosition(0.5 * (a + b), to_py(top_row + 0.33));
+        canvas_renderer->AddActor2D(text);
+      }
     }
   }
 

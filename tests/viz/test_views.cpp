@@ -179,3 +179,28 @@ TEST(Views, GhostDrawsTheSecondWalkerTranslucentInTheFirstOnesPlace) {
   EXPECT_GT(n_ghost, 500u);
   EXPECT_LT(ghost, 0.8 * opaque);
 }
+
+TEST(Views, GaitPhasesShadeTheCycleChartsAndNameTheDiagramsStancePhases) {
+  SKIP_WITHOUT_X;
+  auto render = [&](bool phases, ChartKind kind) {
+    RenderOptions o;
+    o.width = 700;
+    o.height = 300;
+    o.title = false;
+    o.scene = false;
+    o.charts = {kind};
+    o.style.phases = phases;
+    Renderer r(study(), o);
+    r.draw(2.0);
+    return r.grab_bgr();
+  };
+  for (ChartKind k : {ChartKind::Knee, ChartKind::GaitDiagram}) {
+    const auto off = render(false, k), on = render(true, k);
+    // Shaded bands (knee) or phase names (diagram) change a share of the picture.
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i + 2 < on.size(); i += 3)
+      if (std::abs(on[i] - off[i]) + std::abs(on[i + 1] - off[i + 1]) + std::abs(on[i + 2] - off[i + 2]) > 30) ++changed;
+    const double share = static_cast<double>(changed) / static_cast<double>(on.size() / 3);
+    EXPECT_GT(share, k == ChartKind::Knee ? 0.10 : 0.002) << name(k);
+  }
+}
