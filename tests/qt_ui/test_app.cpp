@@ -14,6 +14,9 @@
 #include <QEventLoop>
 #include <QFile>
 #include <QImage>
+#include <QMimeData>
+#include <QMouseEvent>
+#include <QUrl>
 #include <QProcess>
 #include <QSpinBox>
 #include <QSurfaceFormat>
@@ -251,6 +254,41 @@ TEST(App, ScreenshotOfTheDefaultSessionHasContentInTheSceneAndTheCharts) {
   EXPECT_GT(share(bottom, QColor(31, 90, 180)), 0.001);
   EXPECT_GT(share(bottom, QColor(230, 120, 20)), 0.001);
   std::printf("kept %s\n", png.toStdString().c_str());
+}
+
+TEST(App, ClickingOrDraggingInAChartScrubsTheClock) {
+  App app;
+  app.w.document().set_time(1.0);
+  VtkPanel* diagram = app.w.panels()[2];
+  ASSERT_FALSE(diagram->charts().empty());
+  EXPECT_EQ(diagram->charts()[0]->kind(), ChartKind::GaitDiagram);
+  // The middle of the gait diagram's plot is near the middle of its 4 s page.
+  const QPoint mid(diagram->width() / 2, diagram->height() / 2);
+  QTest::mousePress(diagram, Qt::LeftButton, Qt::NoModifier, mid);
+  const double t_mid = app.w.document().time();
+  EXPECT_GT(t_mid, 1.2);
+  EXPECT_LT(t_mid, 3.2);
+  // Dragging to the right moves the clock later; every view follows.
+  QMouseEvent move(QEvent::MouseMove, QPointF(mid.x() + 60, mid.y()), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(diagram, &move);
+  QTest::mouseRelease(diagram, Qt::LeftButton, Qt::NoModifier, QPoint(mid.x() + 60, mid.y()));
+  EXPECT_GT(app.w.document().time(), t_mid);
+  for (VtkPanel* p : app.w.panels())
+    for (ChartView* c : p->charts()) EXPECT_DOUBLE_EQ(c->time(), app.w.document().time());
+}
+
+TEST(App, DroppingASessionFileOpensIt) {
+  App app;
+  QMimeData data;
+  data.setUrls({QUrl::fromLocalFile(AGEWALK_SOURCE_DIR "/sample_sessions/four-ages.agewalk.json")});
+  // Enter first: Qt sends a drop to the widget that accepted the drag.
+  QDragEnterEvent enter(QPoint(200, 200), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&app.w, &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(QPointF(200, 200), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&app.w, &drop);
+  EXPECT_EQ(app.w.document().study().subjects.size(), 4u) << app.w.last_error().toStdString();
+  EXPECT_NE(app.w.age_box(3), nullptr);
 }
 
 int main(int argc, char** argv) {
