@@ -3,6 +3,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
@@ -28,10 +29,23 @@ int main(int argc, char** argv) {
   cli.addOption(bench);
   cli.process(app);
   agewalk::MainWindow w;
-  const QString session = cli.positionalArguments().isEmpty()
-                              ? QString(AGEWALK_SOURCE_DIR "/sample_sessions/young-vs-elderly.agewalk.json")
-                              : cli.positionalArguments().first();
-  if (!w.open_session(session)) {
+  // Without a session: the default sample, from the source tree the program was built from, or beside
+  // the program (an installed copy).
+  QString session;
+  if (!cli.positionalArguments().isEmpty()) {
+    session = cli.positionalArguments().first();
+  } else {
+    const QString name = "sample_sessions/young-vs-elderly.agewalk.json";
+    for (const QString& dir : {QString(AGEWALK_SOURCE_DIR), QCoreApplication::applicationDirPath() + "/../share/agewalk",
+                               QCoreApplication::applicationDirPath() + "/../.."})
+      if (QFileInfo::exists(dir + "/" + name)) {
+        session = dir + "/" + name;
+        break;
+      }
+  }
+  if (session.isEmpty()) {
+    std::fprintf(stderr, "agewalk: the default sample session is not here; open one with File > Open\n");
+  } else if (!w.open_session(session)) {
     std::fprintf(stderr, "agewalk: %s\n", w.last_error().toLocal8Bit().constData());
     if (cli.isSet(shot)) return 2;
   }
