@@ -19,6 +19,11 @@ struct SubjectResult {
   GaitMetrics metrics;
 };
 
+// The model's normalised velocity RV = V / leg length (1/s) of a subject's measured speed, and the speed
+// in m/s that a normalised velocity (a profile's key) means for the subject's body.
+inline double relative_velocity(const SubjectResult& s) { return s.metrics.speed_mps / s.subject.body.leg_length(); }
+inline double speed_at_relative_velocity(const SubjectResult& s, double rv) { return rv * s.subject.body.leg_length(); }
+
 struct StudyResult {
   std::string title, pattern, speed_law;
   bool speed_matched = false;

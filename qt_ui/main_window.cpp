@@ -494,9 +494,9 @@ void MainWindow::refresh_profile_editor() {
     const auto& keys = r.profile.keys();
     const int ki = std::max(0, key_box_->currentIndex());
     key_box_->clear();
-    const double leg = r.body.dims().leg_length;
+    const SubjectResult& sr = st.subjects[static_cast<std::size_t>(i)];
     for (const ProfileKey& k : keys)
-      key_box_->addItem(QString("RV %1 (%2 m/s for this body)").arg(k.rv, 0, 'f', 2).arg(k.rv * leg, 0, 'f', 2));
+      key_box_->addItem(QString("RV %1 (%2 m/s for this body)").arg(k.rv, 0, 'f', 2).arg(speed_at_relative_velocity(sr, k.rv), 0, 'f', 2));
     key_box_->setCurrentIndex(std::min(ki, key_box_->count() - 1));
     const int k = key_box_->currentIndex();
     if (k >= 0) {
@@ -519,8 +519,7 @@ void MainWindow::refresh_profile_editor() {
     scale->subjects.clear();
     for (std::size_t j = 0; j < st.subjects.size(); ++j) {
       const Colour c = style_.subjects[j % style_.subjects.size()];
-      const double l = st.subjects[j].subject.body.dims().leg_length;
-      scale->subjects.push_back({st.subjects[j].metrics.speed_mps / l, QColor(c.r, c.g, c.b)});
+      scale->subjects.push_back({relative_velocity(st.subjects[j]), QColor(c.r, c.g, c.b)});
     }
     scale->update();
   }
@@ -835,7 +834,8 @@ void MainWindow::set_playback_speed(double x) {
 
 void MainWindow::step_frames(int n) {
   play(false);
-  doc_.set_time(doc_.time() + n / 100.0);  // the trials' frames, 100 Hz
+  const auto& s = doc_.study().subjects;
+  doc_.set_time(doc_.time() + n / (s.empty() ? 100.0 : s[0].trial.rate));  // a frame of the trials
 }
 
 void MainWindow::step_stride(int n) {
