@@ -65,4 +65,11 @@ BENCHMARK(BM_Export)->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kSe
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // As agewalk-cli render does (the RenderFrame numbers are then with the same rasteriser threads).
+  prefer_rendering_beside_encoding();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

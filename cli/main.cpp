@@ -299,6 +299,7 @@ int main(int argc, char** argv) {
       const bool by_strides = *render && render->count("--strides") > 0 && vdur <= 0;
       opt.duration = by_strides ? 0.0 : *render ? (vdur > 0 ? vdur : session.duration) : snap_t + 0.5;
       const StudyResult study = run_study(session, opt);
+      if (*render) prefer_rendering_beside_encoding();
       RenderOptions ropt = render_options(session);
       ropt.width = *render ? (vw > 0 ? vw : session.video.width) : sw;
       ropt.height = *render ? (vh > 0 ? vh : session.video.height) : sh;

@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -45,6 +46,11 @@ std::string gstreamer_pipeline(const std::string& file) {
 }
 
 }  // namespace
+
+void prefer_rendering_beside_encoding() {
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  ::setenv("LP_NUM_THREADS", std::to_string(std::min(16u, cores + 2)).c_str(), 0);  // 0: the user's value stays
+}
 
 VideoProbe probe_video(const std::string& path) {
   VideoProbe p;
