@@ -32,7 +32,7 @@ demo: build
 	$(CLI) metrics sample_sessions/identity-vs-reduced-hip.agewalk.json
 	@mkdir -p out
 	$(XVFB) $(CLI) render sample_sessions/young-vs-elderly.agewalk.json --output out/young-vs-elderly.mp4
-	$(XVFB) $(CLI) snapshot sample_sessions/young-vs-elderly.agewalk.json --time 4 --output out/young-vs-elderly.png
+	$(XVFB) $(CLI) snapshot sample_sessions/young-vs-elderly.agewalk.json --time 4 --width 1920 --height 1080 --output out/young-vs-elderly.png
 
 # Tests that render need an X server: the whole suite runs under a virtual one.
 test: build

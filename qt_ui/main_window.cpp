@@ -162,6 +162,7 @@ void MainWindow::build_views() {
   auto* c = dock("Centre of mass", com_, Qt::BottomDockWidgetArea, "com");
   splitDockWidget(a, g, Qt::Horizontal);
   splitDockWidget(g, c, Qt::Horizontal);
+  resizeDocks({a, g, c}, {5, 3, 3}, Qt::Horizontal);  // three gait-cycle charts side by side need the room
   dock("A versus B", metrics_, Qt::RightDockWidgetArea, "metrics");
   for (VtkPanel* p : {angles_, diagram_, com_})
     connect(p, &VtkPanel::scrubbed, this, [this](double t) {
@@ -387,7 +388,7 @@ class SpeedScale : public QWidget {
       p.drawEllipse(QPointF(x(rv), y + 1), 5, 5);
     }
     p.setPen(Qt::black);
-    p.drawText(QPointF(10, 11), "RV (speed / leg length, 1/s): key velocities | and subjects' speeds");
+    p.drawText(QPointF(10, 11), "RV (1/s): | keys, dots subjects");
   }
 };
 
@@ -398,6 +399,7 @@ void MainWindow::build_profile_editor() {
   profile_subject_ = new QComboBox;
   key_box_ = new QComboBox;
   key_box_->setToolTip("The key velocity whose personification the table shows");
+  // (The speed scale below: RV is the speed divided by the leg length, the model's normalised velocity.)
   top->addRow("Subject", profile_subject_);
   top->addRow("Key velocity", key_box_);
   v->addLayout(top);

@@ -326,11 +326,12 @@ struct ChartView::Impl {
     }
   }
 
-  // The legend beside the plot (the chart makes room for it), where no curve or cursor crosses it; inside
-  // it on narrow charts.
+  // The legend beside the plot (the chart makes room for it), where no curve or cursor crosses it. A
+  // narrow chart keeps its width for the plot and shows none: the subjects' colours are keyed by their
+  // labels in the 3D view.
   void legend(vtkChartXY* chart) {
-    chart->SetShowLegend(true);
-    chart->GetLegend()->SetInline(width < 300);  // a narrow chart keeps its width for the plot
+    chart->SetShowLegend(width >= 300);
+    chart->GetLegend()->SetInline(false);
     chart->GetLegend()->GetLabelProperties()->SetFontSize(font());
     chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
     chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
@@ -451,7 +452,7 @@ struct ChartView::Impl {
       chart->GetAxis(vtkAxis::LEFT)->SetRange(lo - pad, hi + 2 * pad);
       legend(chart);
     } else if (kind == ChartKind::ComTop) {
-      style_chart(chart, "forward, about the progression (cm)", "lateral (cm)");
+      style_chart(chart, "forward about the progression (cm)", "lateral (cm)");
       double ext = 1;
       for (std::size_t i = 0; i < subjects.size(); ++i) {
         const SubjectResult& s = subjects[i];

@@ -548,7 +548,7 @@ constexpr const char* kTitles[] = {"Hip flexion (deg)", "Knee flexion (deg)", "A
                                    "Pelvic tilt, anterior (deg)", "Pelvic obliquity, up (deg)",
                                    "Pelvic rotation, forward (deg)", "Shoulder flexion (deg)",
                                    "Elbow flexion (deg)", "Stance bars, double support shaded",
-                                   "Vertical centre of mass (cm)", "Centre of mass, top view (cm)",
+                                   "Centre of mass, vertical (cm)", "COM, top view (cm)",
                                    "A versus B"};
 
 template <typename E, std::size_t N>
