@@ -2,6 +2,10 @@
 // `make bench` runs them under xvfb-run. Not tests.
 #include "viz/renderer.h"
 #include "viz/video.h"
+#include "viz/x_display.h"
+
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
 
 #include <benchmark/benchmark.h>
 
@@ -45,6 +49,24 @@ void BM_RenderFrame(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderFrame)->Args({1280, 720, 1})->Args({1280, 720, 0})->Args({1920, 1080, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Redrawing one chart's image after its data change (what an edit in the desktop app costs per chart).
+void BM_ChartRedraw(benchmark::State& state) {
+  vtkNew<vtkRenderWindow> w;
+  w->SetDisplayId(x_display());
+  w->SetOffScreenRendering(1);
+  w->SetSize(static_cast<int>(state.range(1)), 240);
+  Style style;
+  style.font_px = 12;
+  ChartView chart(w, {0, 0, 1, 1}, static_cast<ChartKind>(state.range(0)), style);
+  for (auto _ : state) {
+    chart.set_study(study());
+    chart.update(2.0);
+  }
+  state.SetLabel(name(static_cast<ChartKind>(state.range(0))));
+}
+BENCHMARK(BM_ChartRedraw)->Args({int(ChartKind::Knee), 460})->Args({int(ChartKind::GaitDiagram), 500})
+    ->Args({int(ChartKind::ComTop), 300})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // A fixed export: 10 s of the clock at 30 fps (300 frames), H.264, the default layout.
 void BM_Export(benchmark::State& state) {

@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   QCommandLineOption bench("benchmark-playback", "Play for SECONDS with every panel, print the frame rate and exit",
                            "SECONDS");
   cli.addOption(bench);
+  QCommandLineOption size("size", "Window size, e.g. 1280x800", "WxH");
+  cli.addOption(size);
   cli.process(app);
   agewalk::MainWindow w;
   // Without a session: the default sample, from the source tree the program was built from, or beside
@@ -49,9 +51,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "agewalk: %s\n", w.last_error().toLocal8Bit().constData());
     if (cli.isSet(shot)) return 2;
   }
-  if (qEnvironmentVariableIsSet("AGEWALK_SIZE")) {
-    const QStringList wh = qEnvironmentVariable("AGEWALK_SIZE").split('x');
-    w.resize(wh[0].toInt(), wh[1].toInt());
+  if (cli.isSet(size)) {
+    const QStringList wh = cli.value(size).split('x');
+    if (wh.size() == 2 && wh[0].toInt() >= 640 && wh[1].toInt() >= 400) w.resize(wh[0].toInt(), wh[1].toInt());
   }
   w.show();
   if (cli.isSet(shot)) {
