@@ -41,8 +41,13 @@ std::string gstreamer_pipeline(const std::string& file) {
     if (c == '"' || c == '\\') quoted += '\\';
     quoted += c;
   }
-  return "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc speed-preset=ultrafast pass=qual quantizer=21 threads=1 "
-         "key-int-max=60 ! video/x-h264,profile=high ! mp4mux ! filesink location=\"" + quoted + "\"";
+  // ultrafast, with adaptive quantisation and deblocking back on (without them the flat sky and ground and
+  // the thin grid lines block up); quality from the constant-quality factor 20, the bitrate only a ceiling
+  // (x264enc's default of 2 Mbit/s would blur the charts' text at 1080p). One encoder thread: the
+  // renderer needs the other core.
+  return "appsrc ! videoconvert ! video/x-raw,format=I420 ! x264enc speed-preset=ultrafast pass=qual quantizer=20 "
+         "threads=1 bitrate=40000 option-string=aq-mode=1:deblock=0,0 key-int-max=60 ! video/x-h264,profile=high ! mp4mux ! filesink "
+         "location=\"" + quoted + "\"";
 }
 
 }  // namespace
