@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <unistd.h>
@@ -103,5 +104,37 @@ TEST(Video, DecodesWithTheRequestedSizeFramesAndRateAndHoldsTheRenderedFrames) {
   double moved = 0;
   for (std::size_t i = 0; i < later.size(); ++i) moved += std::abs(static_cast<int>(frame.data[i]) - static_cast<int>(later[i]));
   EXPECT_GT(moved / static_cast<double>(later.size()), diff);
+  std::remove(rep.path.c_str());
+}
+
+// At 1920x1080, the size of the default video, the encoded frame keeps the rendered one's detail: a gross
+// loss (text, dashes and grid lines dropped, a shifted or recoloured frame) fails. Here about 1 % of the
+// chart row's pixels differ by more than 60; a bitrate-capped encoder reached 1.2 % within this one
+// second and much more over a longer video.
+TEST(Video, EncodedFramesKeepTheChartsLegible) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X server (run under xvfb-run)";
+  Renderer r = small_renderer(1920, 1080);
+  VideoOptions v;
+  v.fps = 30;
+  v.duration = 1.0;
+  const std::string path = ::testing::TempDir() + "/agewalk-quality-" + std::to_string(::getpid()) + ".mp4";
+  const VideoReport rep = write_video(r, study(), path, v);
+  cv::VideoCapture cap(rep.path);
+  cv::Mat frame;
+  for (int k = 0; k <= 20; ++k) ASSERT_TRUE(cap.read(frame));
+  r.draw(20 / 30.0);
+  const std::vector<unsigned char>& want = r.grab_bgr();
+  // The chart row (the bottom third): the share of pixels off by more than 60 in some channel. Lost
+  // text strokes, dashes and grid lines show up there; the codec's usual softening does not.
+  const std::size_t from = static_cast<std::size_t>(1080 - 360) * 1920 * 3;
+  std::size_t off = 0, n = 0;
+  for (std::size_t i = from; i + 2 < want.size(); i += 3, ++n) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(static_cast<int>(frame.data[i + c]) - static_cast<int>(want[i + c])));
+    if (worst > 60) ++off;
+  }
+  const double share = static_cast<double>(off) / static_cast<double>(n);
+  std::printf("%s: %.3f %% of the chart row's pixels off by more than 60\n", rep.codec.c_str(), 100 * share);
+  EXPECT_LT(share, 0.02);
   std::remove(rep.path.c_str());
 }
