@@ -1,6 +1,7 @@
 // Rendering and video export benchmarks (Google Benchmark). They render, so they need an X server:
 // `make bench` runs them under xvfb-run. Not tests.
 #include "viz/renderer.h"
+#include "tests/support/sample_study.h"
 #include "viz/video.h"
 #include "viz/x_display.h"
 
@@ -17,15 +18,7 @@ using namespace agewalk;
 
 namespace {
 
-const StudyResult& study() {
-  static const StudyResult r = [] {
-    Session s = Session::load(std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json");
-    StudyOptions o;
-    o.duration = 12.0;
-    return run_study(s, o);
-  }();
-  return r;
-}
+const StudyResult& study() { return test::sample_study(12.0); }
 
 RenderOptions options(int w, int h, bool charts) {
   RenderOptions o;

@@ -1,5 +1,6 @@
 // What the charts plot besides the angles: the centre of mass about its progression and the gait phases.
 #include "analysis/study.h"
+#include "tests/support/sample_study.h"
 #include "engine/error.h"
 #include "engine/json_reader.h"
 
@@ -13,15 +14,7 @@ using namespace agewalk;
 
 namespace {
 
-const StudyResult& study() {
-  static const StudyResult r = [] {
-    Session s = Session::load(std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json");
-    StudyOptions o;
-    o.duration = 8.0;
-    return run_study(s, o);
-  }();
-  return r;
-}
+const StudyResult& study() { return test::sample_study(8.0); }
 
 double range(const std::vector<double>& v, std::size_t from, std::size_t to) {
   const auto [lo, hi] = std::minmax_element(v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(to));

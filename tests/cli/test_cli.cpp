@@ -1,4 +1,6 @@
 // End-to-end: the agewalk-cli binary as a user runs it.
+#include "tests/support/shell.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -10,23 +12,8 @@
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out;
-};
-
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(AGEWALK_CLI) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using CliRun = agewalk::test::ShellRun;
+CliRun run(const std::string& args) { return agewalk::test::cli(args); }
 
 const std::string kSrc = AGEWALK_SOURCE_DIR;
 

@@ -1,5 +1,7 @@
 // Bad input, interrupted writes and determinism, end to end through agewalk-cli: every bad input gets
 // one clear message and exit code 2, nothing crashes, and no truncated file is ever left under its name.
+#include "tests/support/shell.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,24 +23,8 @@
 
 namespace {
 
-struct Result {
-  int code = -1;
-  bool signalled = false;
-  std::string out;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(AGEWALK_CLI) + " " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.signalled = WIFSIGNALED(status);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = agewalk::test::ShellRun;
+Result run(const std::string& args) { return agewalk::test::cli(args); }
 
 std::string dir() {
   static const std::string d = [] {

@@ -1,4 +1,6 @@
 // End to end: agewalk-cli render and snapshot, read back by ffprobe and OpenCV-independent checks.
+#include "tests/support/shell.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -12,24 +14,9 @@
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out;
-};
-
-Result sh(const std::string& cmd) {
-  Result r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-Result cli(const std::string& args) { return sh(std::string(AGEWALK_CLI) + " " + args); }
+using Result = agewalk::test::ShellRun;
+using agewalk::test::cli;
+Result sh(const std::string& cmd) { return agewalk::test::shell(cmd); }
 
 const std::string kSession = std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json";
 

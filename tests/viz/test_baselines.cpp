@@ -3,6 +3,7 @@
 // image and the difference under the build's test-output folder. AGEWALK_UPDATE_BASELINES=1 rewrites
 // the baselines instead (then look at them before committing).
 #include "viz/renderer.h"
+#include "tests/support/sample_study.h"
 
 #include <gtest/gtest.h>
 #include <vtkImageData.h>
@@ -20,15 +21,7 @@ using namespace agewalk;
 
 namespace {
 
-const StudyResult& study() {
-  static const StudyResult r = [] {
-    Session s = Session::load(std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json");
-    StudyOptions o;
-    o.duration = 3.0;
-    return run_study(s, o);
-  }();
-  return r;
-}
+const StudyResult& study() { return test::sample_study(3.0); }
 
 std::string baseline(const std::string& name) { return std::string(AGEWALK_SOURCE_DIR) + "/tests/viz/baselines/" + name + ".png"; }
 std::string output(const std::string& name) {

@@ -1,5 +1,6 @@
 // Offscreen rendering under Xvfb: the frame has content, and the video holds what the renderer drew.
 #include "viz/renderer.h"
+#include "tests/support/sample_study.h"
 #include "viz/video.h"
 
 #include <gtest/gtest.h>
@@ -15,15 +16,7 @@ using namespace agewalk;
 
 namespace {
 
-const StudyResult& study() {
-  static const StudyResult r = [] {
-    Session s = Session::load(std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json");
-    StudyOptions o;
-    o.duration = 2.0;
-    return run_study(s, o);
-  }();
-  return r;
-}
+const StudyResult& study() { return test::sample_study(2.0); }
 
 // Pixels near a colour (BGR), as a fraction of the image.
 double share(const std::vector<unsigned char>& bgr, int b, int g, int r) {

@@ -1,6 +1,7 @@
 // The views on one clock: charts draw their image once and only move cursors; scrubbing maps a click
 // back to the clock; layouts and cameras give different pictures; names parse or fail clearly.
 #include "viz/renderer.h"
+#include "tests/support/sample_study.h"
 #include "viz/views.h"
 #include "viz/x_display.h"
 
@@ -15,15 +16,7 @@ using namespace agewalk;
 
 namespace {
 
-const StudyResult& study() {
-  static const StudyResult r = [] {
-    Session s = Session::load(std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json");
-    StudyOptions o;
-    o.duration = 9.0;
-    return run_study(s, o);
-  }();
-  return r;
-}
+const StudyResult& study() { return test::sample_study(9.0); }
 
 #define SKIP_WITHOUT_X \
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X server (run under xvfb-run)"
