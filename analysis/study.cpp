@@ -22,7 +22,7 @@ SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& 
     s.speed.kind = SpeedSpec::Kind::Value;
     s.speed.value = *session.match_speed;
   }
-  SubjectResult r{resolve(s, law), {}, {}, {}};
+  SubjectResult r{resolve(s, law), {}, {}, {}, {}};
   if (profile) {
     r.subject.profile = *profile;
     r.subject.profile_source = "edited (" + profile->name() + ")";
@@ -36,6 +36,7 @@ SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& 
                               : record_trial(r.subject, Pattern::named_or_file(s.pattern), ro);
   r.curves = normalise(r.trial);
   r.metrics = compute_metrics(r.trial, r.curves);
+  r.com = com_path(r.trial, r.metrics.stride_time_s > 0 ? r.metrics.stride_time_s : 1.0);
   return r;
 }
 

@@ -17,6 +17,7 @@ struct SubjectResult {
   Trial trial;
   CycleCurves curves;
   GaitMetrics metrics;
+  ComPath com;  // the centre of mass about its progression, per frame
 };
 
 // The model's normalised velocity RV = V / leg length (1/s) of a subject's measured speed, and the speed

@@ -143,7 +143,6 @@ struct ChartView::Impl {
   int redraws = 0;
   // Plot area in image pixels and its data range.
   double px0 = 0, px1 = 1, py0 = 0, py1 = 1, xmin = 0, xmax = 1, ymin = 0, ymax = 1;
-  std::vector<ComPath> com;
 
   Impl(vtkRenderWindow* w, Rect a, ChartKind k, const Style& s) : window(w), area(a), kind(k), style(s) {
     overlay->SetViewport(area.x0, area.y0, area.x1, area.y1);
@@ -251,9 +250,11 @@ struct ChartView::Impl {
       const std::size_t f = frame_at(tr, t);
       const Colour c = style.subjects[i % style.subjects.size()];
       if (over_gait_cycle(kind)) vline(to_px(100.0 * tr.phase[f]), c);
-      if (kind == ChartKind::ComVertical && i < com.size()) dot(to_px(t), to_py(100.0 * com[i].vertical[f]), c);
-      if (kind == ChartKind::ComTop && i < com.size())
-        dot(to_px(100.0 * com[i].forward[f]), to_py(100.0 * com[i].lateral[f]), c);
+      const ComPath& com = study->subjects[i].com;
+      if (f < com.vertical.size()) {
+        if (kind == ChartKind::ComVertical) dot(to_px(t), to_py(100.0 * com.vertical[f]), c);
+        if (kind == ChartKind::ComTop) dot(to_px(100.0 * com.forward[f]), to_py(100.0 * com.lateral[f]), c);
+      }
     }
     if (time_chart()) vline(to_px(t), black);
     lines->SetLines(lc);
@@ -440,7 +441,7 @@ struct ChartView::Impl {
         for (std::size_t k = 0; k < s.trial.frames(); ++k) {
           const double tt = s.trial.time[k];
           if (tt < page - 0.05 || tt > page + kPage + 0.05) continue;
-          const double v = 100.0 * com[i].vertical[k];
+          const double v = 100.0 * s.com.vertical[k];
           add_row(t, tt, v);
           lo = std::min(lo, v);
           hi = std::max(hi, v);
@@ -460,8 +461,8 @@ struct ChartView::Impl {
         // Away from the trial's ends, where the moving average is one-sided.
         const auto skip = static_cast<std::size_t>(s.metrics.stride_time_s * s.trial.rate);
         for (std::size_t k = skip; k + skip < s.trial.frames(); ++k) {
-          add_row(t, 100.0 * com[i].forward[k], 100.0 * com[i].lateral[k]);
-          ext = std::max({ext, std::fabs(100.0 * com[i].forward[k]), std::fabs(100.0 * com[i].lateral[k])});
+          add_row(t, 100.0 * s.com.forward[k], 100.0 * s.com.lateral[k]);
+          ext = std::max({ext, std::fabs(100.0 * s.com.forward[k]), std::fabs(100.0 * s.com.lateral[k])});
         }
         line(chart, t, style.subjects[i % style.subjects.size()], 200, 1.5f);
       }
@@ -643,9 +644,6 @@ ChartView::~ChartView() = default;
 
 void ChartView::set_study(const StudyResult& study) {
   impl_->study = &study;
-  impl_->com.clear();
-  for (const SubjectResult& s : study.subjects)
-    impl_->com.push_back(com_path(s.trial, s.metrics.stride_time_s > 0 ? s.metrics.stride_time_s : 1.0));
   impl_->dirty = true;
 }
 void ChartView::set_area(Rect area) {

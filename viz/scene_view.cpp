@@ -190,9 +190,8 @@ struct SceneView::Impl {
 
   static void set_progression(Walker& w, const SubjectResult& s) {
     const Trial& tr = s.trial;
-    const ComPath path = com_path(tr, s.metrics.stride_time_s > 0 ? s.metrics.stride_time_s : 1.0);
     w.progression.resize(tr.frames());
-    for (std::size_t k = 0; k < tr.frames(); ++k) w.progression[k] = tr.com[k].x - path.forward[k];
+    for (std::size_t k = 0; k < tr.frames() && k < s.com.forward.size(); ++k) w.progression[k] = tr.com[k].x - s.com.forward[k];
   }
 
   void set_viewports() {
