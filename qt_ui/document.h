@@ -31,6 +31,7 @@ class Document : public QObject {
 
   // Edits of one subject or of the session; each re-runs what it changes and emits studyChanged.
   Subject& subject(std::size_t i) { return session_.subjects.at(i); }
+  Session& edit_session() { return session_; }  // then session_changed()
   void subject_changed(std::size_t i);
   void session_changed();  // pattern, speed law, speed-matched, subjects added or removed
   void add_subject();

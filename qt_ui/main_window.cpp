@@ -208,7 +208,7 @@ void MainWindow::build_subjects_panel() {
   connect(remove, &QPushButton::clicked, this, [this] { doc_.remove_subject(doc_.session().subjects.size() - 1); });
   auto session_edit = [this] {
     if (updating_) return;
-    Session& s = const_cast<Session&>(doc_.session());
+    Session& s = doc_.edit_session();
     s.pattern = pattern_box_->currentText().toStdString();
     s.speed_law = law_box_->currentText().toStdString();
     s.match_speed = matched_->isChecked() ? std::optional<double>(matched_speed_->value()) : std::nullopt;
@@ -689,7 +689,6 @@ void MainWindow::build_menus() {
 }
 
 void MainWindow::apply_style() {
-  scene_->scene()->set_layout(scene_->scene()->layout());
   for (VtkPanel* p : {angles_, diagram_, com_}) p->set_style(style_);
   // The scene's colours are built with its walkers: rebuild it.
   const Layout l = scene_->scene()->layout();
