@@ -38,7 +38,7 @@ struct Renderer::Impl {
   vtkNew<vtkTextActor> title;
   std::unique_ptr<SceneView> scene;
   std::vector<std::unique_ptr<ChartView>> charts;
-  std::vector<unsigned char> bgr;
+  std::vector<unsigned char> bgr, rgb;
   // Reads the frame just rendered; made once, and told not to render the window again.
   vtkNew<vtkWindowToImageFilter> grabber;
 
@@ -102,22 +102,30 @@ void Renderer::draw(double t) {
   impl_->window->Render();
 }
 
-const std::vector<unsigned char>& Renderer::grab_bgr() {
+const std::vector<unsigned char>& Renderer::grab_rgb() {
   vtkWindowToImageFilter* grab = impl_->grabber;
   grab->Modified();
   grab->Update();
   vtkImageData* img = grab->GetOutput();
   int dims[3];
   img->GetDimensions(dims);
-  const int w = dims[0], h = dims[1];
-  auto* src = static_cast<unsigned char*>(img->GetScalarPointer());
-  std::vector<unsigned char>& out = impl_->bgr;
-  out.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
+  const auto* src = static_cast<const unsigned char*>(img->GetScalarPointer());
+  impl_->rgb.assign(src, src + static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) * 3);
+  return impl_->rgb;
+}
+
+const std::vector<unsigned char>& Renderer::grab_bgr() {
+  rgb_to_bgr(grab_rgb(), impl_->options.width, impl_->options.height, impl_->bgr);
+  return impl_->bgr;
+}
+
+void rgb_to_bgr(const std::vector<unsigned char>& rgb, int w, int h, std::vector<unsigned char>& out) {
+  out.resize(rgb.size());
+  if (rgb.size() != static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3) return;
   // VTK's image is RGB, bottom row first.
-  cv::Mat rgb(h, w, CV_8UC3, src), bgr(h, w, CV_8UC3, out.data());
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::Mat in(h, w, CV_8UC3, const_cast<unsigned char*>(rgb.data())), bgr(h, w, CV_8UC3, out.data());
+  cv::cvtColor(in, bgr, cv::COLOR_RGB2BGR);
   cv::flip(bgr, bgr, 0);
-  return out;
 }
 
 void Renderer::save_png(const std::string& path) {

@@ -21,6 +21,9 @@ struct RenderOptions {
   Style style;
 };
 
+// Bottom-up RGB (grab_rgb) to top-down BGR (grab_bgr), in place of out.
+void rgb_to_bgr(const std::vector<unsigned char>& rgb, int width, int height, std::vector<unsigned char>& out);
+
 // Reads a session's video settings and charts into render options (throws std::invalid_argument on
 // names viz does not know).
 RenderOptions render_options(const Session& session);
@@ -37,6 +40,9 @@ class Renderer {
   void draw(double t);
   // The last drawn frame, top row first, 3 bytes per pixel in BGR order (OpenCV's).
   const std::vector<unsigned char>& grab_bgr();
+  // The last drawn frame as the window holds it: bottom row first, RGB (to convert on another thread:
+  // rgb_to_bgr below).
+  const std::vector<unsigned char>& grab_rgb();
   // Writes the last drawn frame as PNG (temporary file, then rename).
   void save_png(const std::string& path);
   int width() const;

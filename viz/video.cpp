@@ -111,15 +111,16 @@ VideoReport write_video(Renderer& r, const StudyResult& study, const std::string
   bool done = false;
   std::thread encoder([&] {
     for (;;) {
-      std::vector<unsigned char> bgr;
+      std::vector<unsigned char> rgb, bgr;
       {
         std::unique_lock<std::mutex> lock(m);
         changed.wait(lock, [&] { return !queue.empty() || done; });
         if (queue.empty()) return;
-        bgr = std::move(queue.front());
+        rgb = std::move(queue.front());
         queue.pop_front();
       }
       changed.notify_all();
+      rgb_to_bgr(rgb, rep.width, rep.height, bgr);  // here, off the rendering thread
       writer.write(cv::Mat(rep.height, rep.width, CV_8UC3, bgr.data()));
     }
   });
@@ -134,8 +135,8 @@ VideoReport write_video(Renderer& r, const StudyResult& study, const std::string
   };
   for (int k = 0; k < frames; ++k) {
     r.draw(k / o.fps * speed);
-    const std::vector<unsigned char>& bgr = r.grab_bgr();
-    if (bgr.size() != static_cast<std::size_t>(rep.width) * static_cast<std::size_t>(rep.height) * 3) {
+    const std::vector<unsigned char>& rgb = r.grab_rgb();
+    if (rgb.size() != static_cast<std::size_t>(rep.width) * static_cast<std::size_t>(rep.height) * 3) {
       finish();
       ::unlink(tmp.c_str());
       throw WriteError(path + ": a frame came out at the wrong size; nothing was written");
@@ -143,7 +144,7 @@ VideoReport write_video(Renderer& r, const StudyResult& study, const std::string
     {
       std::unique_lock<std::mutex> lock(m);
       changed.wait(lock, [&] { return queue.size() < 3; });
-      queue.push_back(bgr);
+      queue.push_back(rgb);
     }
     changed.notify_all();
     if (progress && !progress(k + 1, frames)) {
