@@ -121,27 +121,28 @@ RenderOptions gait_diagram() {
   return o;
 }
 
+// Renders the case at t = 1.8 s and expects it to match its baseline; keeps the images when it does not.
+void expect_matches_baseline(const std::string& name, const RenderOptions& o) {
+  const double e = check(name, o, 1.8);
+  EXPECT_LT(e, kThreshold) << name;
+  keep_or_clean(name, e < kThreshold);
+}
+
 }  // namespace
 
 TEST(Baseline, SideViewOfBothWalkers) {
   SKIP_WITHOUT_X;
-  const double e = check("side-view", side_view(), 1.8);
-  EXPECT_LT(e, kThreshold);
-  keep_or_clean("side-view", e < kThreshold);
+  expect_matches_baseline("side-view", side_view());
 }
 
 TEST(Baseline, ChartPanel) {
   SKIP_WITHOUT_X;
-  const double e = check("chart-panel", chart_panel(), 1.8);
-  EXPECT_LT(e, kThreshold);
-  keep_or_clean("chart-panel", e < kThreshold);
+  expect_matches_baseline("chart-panel", chart_panel());
 }
 
 TEST(Baseline, GaitDiagram) {
   SKIP_WITHOUT_X;
-  const double e = check("gait-diagram", gait_diagram(), 1.8);
-  EXPECT_LT(e, kThreshold);
-  keep_or_clean("gait-diagram", e < kThreshold);
+  expect_matches_baseline("gait-diagram", gait_diagram());
 }
 
 TEST(Baseline, FullVideoFrame) {
@@ -149,9 +150,7 @@ TEST(Baseline, FullVideoFrame) {
   RenderOptions o;
   o.width = 1280;
   o.height = 720;
-  const double e = check("full-frame", o, 1.8);
-  EXPECT_LT(e, kThreshold);
-  keep_or_clean("full-frame", e < kThreshold);
+  expect_matches_baseline("full-frame", o);
 }
 
 // The comparison can fail: the same view a fifth of a second later, or without one subject's curves.

@@ -27,6 +27,31 @@ double mean_abs_difference(const std::vector<unsigned char>& a, const std::vecto
   return d / static_cast<double>(a.size());
 }
 
+// An offscreen window 300 px high with the knee chart on its left half and the gait diagram on its right.
+struct KneeAndDiagram {
+  vtkNew<vtkRenderWindow> window;
+  Style style;
+  ChartView knee, diagram;
+  explicit KneeAndDiagram(int width)
+      : style(with_font(11)),
+        knee(prepared(window, width), {0, 0, 0.5, 1}, ChartKind::Knee, style),
+        diagram(window, {0.5, 0, 1, 1}, ChartKind::GaitDiagram, style) {
+    knee.set_study(study());
+    diagram.set_study(study());
+  }
+  static Style with_font(int px) {
+    Style s;
+    s.font_px = px;
+    return s;
+  }
+  static vtkRenderWindow* prepared(vtkRenderWindow* w, int width) {
+    w->SetDisplayId(x_display());
+    w->SetOffScreenRendering(1);
+    w->SetSize(width, 300);
+    return w;
+  }
+};
+
 }  // namespace
 
 TEST(Views, NamesParseAndUnknownOnesListTheAllowedValues) {
@@ -47,15 +72,10 @@ TEST(Views, NamesParseAndUnknownOnesListTheAllowedValues) {
 
 TEST(Views, PlaybackMovesCursorsWithoutRedrawingTheChartImages) {
   SKIP_WITHOUT_X;
-  vtkNew<vtkRenderWindow> w;
-  w->SetDisplayId(x_display());
-  w->SetOffScreenRendering(1);
-  w->SetSize(800, 300);
-  Style style;
-  style.font_px = 11;
-  ChartView knee(w, {0, 0, 0.5, 1}, ChartKind::Knee, style), diagram(w, {0.5, 0, 1, 1}, ChartKind::GaitDiagram, style);
-  knee.set_study(study());
-  diagram.set_study(study());
+  KneeAndDiagram views(800);
+  ChartView& knee = views.knee;
+  ChartView& diagram = views.diagram;
+  vtkRenderWindow* w = views.window;
   for (int k = 0; k <= 60; ++k) {  // two seconds at 30 fps
     knee.update(k / 30.0);
     diagram.update(k / 30.0);
@@ -75,15 +95,10 @@ TEST(Views, PlaybackMovesCursorsWithoutRedrawingTheChartImages) {
 
 TEST(Views, ClickingAChartScrubsTheClock) {
   SKIP_WITHOUT_X;
-  vtkNew<vtkRenderWindow> w;
-  w->SetDisplayId(x_display());
-  w->SetOffScreenRendering(1);
-  w->SetSize(1000, 300);
-  Style style;
-  style.font_px = 11;
-  ChartView knee(w, {0, 0, 0.5, 1}, ChartKind::Knee, style), diagram(w, {0.5, 0, 1, 1}, ChartKind::GaitDiagram, style);
-  knee.set_study(study());
-  diagram.set_study(study());
+  KneeAndDiagram views(1000);
+  ChartView& knee = views.knee;
+  ChartView& diagram = views.diagram;
+  vtkRenderWindow* w = views.window;
   knee.update(2.0);
   diagram.update(2.0);
   w->Render();
