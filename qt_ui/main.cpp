@@ -1,5 +1,6 @@
 // agewalk: the desktop app. `agewalk [SESSION] [--screenshot FILE.png]`.
 #include "qt_ui/main_window.h"
+#include "qt_ui/vtk_panel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -29,7 +30,19 @@ int main(int argc, char** argv) {
   cli.addOption(bench);
   QCommandLineOption size("size", "Window size, e.g. 1280x800", "WxH");
   cli.addOption(size);
+  QCommandLineOption views("views",
+                           "How the 3D view and the charts reach the screen: pictures (VTK renders offscreen, the "
+                           "panels paint the pictures), opengl (QVTKOpenGLNativeWidget panels) or auto (pictures "
+                           "under software OpenGL, OpenGL widgets with a GPU)",
+                           "MODE", "auto");
+  cli.addOption(views);
   cli.process(app);
+  const QString mode = cli.value(views);
+  if (mode != "auto" && mode != "pictures" && mode != "opengl") {
+    std::fprintf(stderr, "agewalk: --views is %s; allowed: auto, pictures, opengl\n", mode.toLocal8Bit().constData());
+    return 2;
+  }
+  agewalk::VtkPanel::set_backend(agewalk::choose_backend(mode.toStdString()));
   agewalk::MainWindow w;
   // Without a session: the default sample, from the source tree the program was built from, or beside
   // the program (an installed copy).
@@ -75,7 +88,8 @@ int main(int argc, char** argv) {
       w.play(true);
       QTimer::singleShot(ms, &w, [&w, &app] {
         w.play(false);
-        std::printf("playback: %.1f frames/s (%dx%d window, every panel)\n", w.measured_fps(), w.width(), w.height());
+        std::printf("playback: %.1f frames/s (%dx%d window, every panel, %s)\n", w.measured_fps(), w.width(), w.height(),
+                    agewalk::VtkPanel::backend() == agewalk::VtkPanel::Backend::Pictures ? "pictures" : "OpenGL widgets");
         app.exit(0);
       });
     });

@@ -791,7 +791,8 @@ void MainWindow::play(bool on) {
   if (on == playing()) return;
   if (on) {
     last_tick_ns_ = 0;
-    fps_frames_ = 0;
+    fps_frames_ = scene_->frames_rendered();
+    fps_ticks_ = 0;
     fps_since_ns_ = 0;
     timer_->start();
   } else {
@@ -821,10 +822,10 @@ void MainWindow::tick() {
     }
   }
   doc_.set_time(t);
-  // Frames per second since playback started.
-  ++fps_frames_;
-  if (now > fps_since_ns_) fps_ = fps_frames_ / (static_cast<double>(now - fps_since_ns_) / 1e9);
-  if (fps_frames_ % 60 == 0) statusBar()->showMessage(QString("playback %1 frames/s").arg(fps_, 0, 'f', 1));
+  // Frames per second since playback started: pictures of the 3D view shown, not ticks.
+  const int shown = scene_->frames_rendered() - fps_frames_;
+  if (now > fps_since_ns_) fps_ = shown / (static_cast<double>(now - fps_since_ns_) / 1e9);
+  if (++fps_ticks_ % 60 == 0) statusBar()->showMessage(QString("playback %1 frames/s").arg(fps_, 0, 'f', 1));
 }
 
 void MainWindow::set_playback_speed(double x) {

@@ -126,7 +126,7 @@ class MainWindow : public QMainWindow {
   double playback_speed_ = 1;
   qint64 last_tick_ns_ = 0;
   double fps_ = 0, edit_ms_ = 0;
-  int fps_frames_ = 0;
+  int fps_frames_ = 0, fps_ticks_ = 0;  // the 3D view's frames when playback started; ticks since
   qint64 fps_since_ns_ = 0;
   bool updating_ = false;
   std::atomic<bool> cancel_{false};

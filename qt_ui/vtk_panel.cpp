@@ -1,16 +1,50 @@
 #include "qt_ui/vtk_panel.h"
 
+#include "viz/canvas.h"
+
 #include <QMouseEvent>
+#include <QPainter>
+#include <QVBoxLayout>
+#include <QVTKOpenGLNativeWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 
+#include <cmath>
+
 namespace agewalk {
 
-VtkPanel::VtkPanel(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
-  vtkNew<vtkGenericOpenGLRenderWindow> w;
-  w->SetMultiSamples(0);
-  setRenderWindow(w);
+namespace {
+VtkPanel::Backend g_backend = VtkPanel::Backend::Pictures;
+}
+
+VtkPanel::Backend choose_backend(const std::string& mode) {
+  if (mode == "pictures") return VtkPanel::Backend::Pictures;
+  if (mode == "opengl") return VtkPanel::Backend::OpenGLWidgets;
+  return software_opengl(opengl_renderer()) ? VtkPanel::Backend::Pictures : VtkPanel::Backend::OpenGLWidgets;
+}
+
+void VtkPanel::set_backend(Backend b) { g_backend = b; }
+VtkPanel::Backend VtkPanel::backend() { return g_backend; }
+
+VtkPanel::VtkPanel(QWidget* parent) : QWidget(parent) {
   setMinimumSize(160, 120);
+  if (g_backend == Backend::OpenGLWidgets) {
+    gl_ = new QVTKOpenGLNativeWidget(this);
+    vtkNew<vtkGenericOpenGLRenderWindow> w;
+    w->SetMultiSamples(0);
+    gl_->setRenderWindow(w);
+    gl_->installEventFilter(this);
+    auto* l = new QVBoxLayout(this);
+    l->setContentsMargins(0, 0, 0, 0);
+    l->addWidget(gl_);
+    connect(gl_, &QOpenGLWidget::frameSwapped, this, [this] {
+      ++frames_;
+      emit frameShown();
+    });
+  } else {
+    canvas_ = std::make_unique<Canvas>(width(), height());
+    setAttribute(Qt::WA_OpaquePaintEvent);  // the picture covers the whole panel
+  }
 }
 
 VtkPanel::~VtkPanel() {
@@ -18,31 +52,40 @@ VtkPanel::~VtkPanel() {
   scene_.reset();
 }
 
+vtkRenderWindow* VtkPanel::window() const { return gl_ ? gl_->renderWindow() : canvas_->window(); }
+
 SceneView* VtkPanel::add_scene(const Style& style) {
-  scene_ = std::make_unique<SceneView>(renderWindow(), Rect{}, style);
+  scene_.reset();
+  scene_ = std::make_unique<SceneView>(window(), Rect{}, style);
   return scene_.get();
 }
 
 ChartView* VtkPanel::add_chart(ChartKind kind, Rect area, const Style& style) {
-  charts_.push_back(std::make_unique<ChartView>(renderWindow(), area, kind, style));
+  charts_.push_back(std::make_unique<ChartView>(window(), area, kind, style));
   return charts_.back().get();
 }
 
 void VtkPanel::set_study(const StudyResult& study) {
   if (scene_) scene_->set_study(study);
   for (auto& c : charts_) c->set_study(study);
+  stale_ = true;
 }
 
 void VtkPanel::set_style(const Style& style) {
   for (auto& c : charts_) c->set_style(style);
+  stale_ = true;
 }
 
 void VtkPanel::show_time(double t) {
   t_ = t;
   if (scene_) scene_->update(t);
   for (auto& c : charts_) c->update(t);
-  renderWindow()->Render();
-  ++frames_;
+  if (gl_) {
+    gl_->renderWindow()->Render();
+  } else {
+    stale_ = true;
+    update();
+  }
 }
 
 std::vector<ChartView*> VtkPanel::charts() const {
@@ -51,9 +94,40 @@ std::vector<ChartView*> VtkPanel::charts() const {
   return out;
 }
 
-bool VtkPanel::scrub(QMouseEvent* e) {
+void VtkPanel::fit_canvas() {
   const double dpr = devicePixelRatioF();
-  const int x = static_cast<int>(e->pos().x() * dpr), y = static_cast<int>((height() - e->pos().y()) * dpr);
+  const int w = static_cast<int>(std::lround(width() * dpr)), h = static_cast<int>(std::lround(height() * dpr));
+  if (w != canvas_->width() || h != canvas_->height()) {
+    canvas_->resize(w, h);
+    stale_ = true;
+  }
+}
+
+void VtkPanel::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  if (canvas_) fit_canvas();
+}
+
+void VtkPanel::paintEvent(QPaintEvent*) {
+  if (gl_) return;
+  fit_canvas();
+  if (stale_ || picture_.isNull()) {
+    const std::uint8_t* px = canvas_->render();
+    // The canvas keeps the pixels until its next render, and the picture is only painted before then.
+    picture_ = QImage(px, canvas_->width(), canvas_->height(), canvas_->width() * 4, QImage::Format_RGB32);
+    picture_.setDevicePixelRatio(devicePixelRatioF());
+    stale_ = false;
+    ++frames_;
+    emit frameShown();
+  }
+  QPainter p(this);
+  p.drawImage(0, 0, picture_);
+}
+
+bool VtkPanel::scrub(const QMouseEvent* e) {
+  const QWidget* on = gl_ ? static_cast<const QWidget*>(gl_) : this;
+  const double dpr = on->devicePixelRatioF();
+  const int x = static_cast<int>(e->pos().x() * dpr), y = static_cast<int>((on->height() - e->pos().y()) * dpr);
   for (auto& c : charts_)
     if (const auto t = c->time_at(x, y, t_)) {
       emit scrubbed(*t);
@@ -63,11 +137,21 @@ bool VtkPanel::scrub(QMouseEvent* e) {
 }
 
 void VtkPanel::mousePressEvent(QMouseEvent* e) {
-  if (scene_ || !scrub(e)) QVTKOpenGLNativeWidget::mousePressEvent(e);
+  if (!scrub(e)) QWidget::mousePressEvent(e);
 }
 
 void VtkPanel::mouseMoveEvent(QMouseEvent* e) {
-  if (scene_ || !(e->buttons() & Qt::LeftButton) || !scrub(e)) QVTKOpenGLNativeWidget::mouseMoveEvent(e);
+  if (!(e->buttons() & Qt::LeftButton) || !scrub(e)) QWidget::mouseMoveEvent(e);
+}
+
+bool VtkPanel::eventFilter(QObject* watched, QEvent* e) {
+  // The OpenGL widget's clicks on a chart scrub; the rest go to VTK's interactor.
+  if (watched == gl_ && !charts_.empty()) {
+    const auto* m = static_cast<QMouseEvent*>(e);
+    if (e->type() == QEvent::MouseButtonPress) return scrub(m);
+    if (e->type() == QEvent::MouseMove) return (m->buttons() & Qt::LeftButton) && scrub(m);
+  }
+  return QWidget::eventFilter(watched, e);
 }
 
 }  // namespace agewalk

@@ -49,4 +49,7 @@ target_compile_definitions(qt_ui_tests PRIVATE AGEWALK_SOURCE_DIR="${PROJECT_SOU
 vtk_module_autoinit(TARGETS qt_ui_tests MODULES ${VTK_LIBRARIES})
 add_dependencies(qt_ui_tests agewalk)
 # One at a time: windows of two test processes on one X server would take each other's keyboard focus.
+# The panels as pictures (the default under software OpenGL), then as QVTKOpenGLNativeWidgets (with a GPU).
 gtest_discover_tests(qt_ui_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_keyboard_focus)
+gtest_discover_tests(qt_ui_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "OpenGLWidgets." EXTRA_ARGS --views=opengl
+  PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_keyboard_focus)

@@ -36,6 +36,8 @@ using namespace agewalk;
 namespace {
 
 const QString kSample = AGEWALK_SOURCE_DIR "/sample_sessions/young-vs-elderly.agewalk.json";
+// The panels' way to the screen in this run (main: --views=opengl or pictures).
+QString g_views = "pictures";
 
 struct App {
   MainWindow w;
@@ -48,6 +50,8 @@ struct App {
     EXPECT_TRUE(QTest::qWaitForWindowActive(&w));
     QTest::qWait(200);
     w.redraw();
+    for (VtkPanel* p : w.panels())
+      EXPECT_EQ(p->panel_backend() == VtkPanel::Backend::OpenGLWidgets, g_views == "opengl");
   }
 };
 
@@ -220,10 +224,10 @@ TEST(App, ExportDialogWritesAVideoOffTheUiThreadAndCancelLeavesNoFile) {
 TEST(App, ScreenshotOfTheDefaultSessionHasContentInTheSceneAndTheCharts) {
   const QString out = QString::fromStdString(std::string(AGEWALK_BINARY_DIR) + "/test-output/qt_ui");
   QDir().mkpath(out);
-  const QString png = out + "/agewalk-window.png";
+  const QString png = out + (g_views == "opengl" ? "/agewalk-window-opengl.png" : "/agewalk-window.png");
   QFile::remove(png);
   QProcess p;
-  p.start(AGEWALK_APP, {"--screenshot", png});
+  p.start(AGEWALK_APP, {"--screenshot", png, "--views", g_views});
   ASSERT_TRUE(p.waitForFinished(60000));
   ASSERT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
   QImage img(png);
@@ -301,5 +305,11 @@ int main(int argc, char** argv) {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication::setOrganizationName("AgeWalk-tests");
   QApplication app(argc, argv);
+  // The panels' way to the screen: --views=pictures (default here, as under software OpenGL) or opengl.
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--views=opengl") {
+      g_views = "opengl";
+      VtkPanel::set_backend(VtkPanel::Backend::OpenGLWidgets);
+    }
   return RUN_ALL_TESTS();
 }

@@ -1,5 +1,6 @@
 // The views on one clock: charts draw their image once and only move cursors; scrubbing maps a click
-// back to the clock; layouts and cameras give different pictures; names parse or fail clearly.
+// back to the clock; a canvas hands its picture over top row first; layouts and cameras give different pictures; names parse or fail clearly.
+#include "viz/canvas.h"
 #include "viz/renderer.h"
 #include "tests/support/sample_study.h"
 #include "viz/views.h"
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -211,4 +213,39 @@ TEST(Views, GaitPhasesShadeTheCycleChartsAndNameTheDiagramsStancePhases) {
     const double share = static_cast<double>(changed) / static_cast<double>(on.size() / 3);
     EXPECT_GT(share, k == ChartKind::Knee ? 0.10 : 0.002) << name(k);
   }
+}
+
+TEST(Views, CanvasPicturesAreTopRowFirstInQtsPixelOrder) {
+  SKIP_WITHOUT_X;
+  Canvas canvas(64, 40);
+  vtkNew<vtkRenderer> top, bottom;
+  top->SetViewport(0, 0.5, 1, 1);
+  top->SetBackground(1, 0, 0);  // red above
+  bottom->SetViewport(0, 0, 1, 0.5);
+  bottom->SetBackground(0, 0, 1);  // blue below
+  canvas.window()->AddRenderer(top);
+  canvas.window()->AddRenderer(bottom);
+  const std::uint8_t* px = canvas.render();
+  // B, G, R, A: the first row is red, the last blue.
+  EXPECT_EQ(px[0], 0);
+  EXPECT_EQ(px[2], 255);
+  const std::uint8_t* last = px + (40 - 1) * 64 * 4;
+  EXPECT_EQ(last[0], 255);
+  EXPECT_EQ(last[2], 0);
+  canvas.resize(32, 20);
+  EXPECT_EQ(canvas.width(), 32);
+  EXPECT_EQ(canvas.render()[2], 255);
+  EXPECT_EQ(canvas.renders(), 2);
+}
+
+TEST(Views, SoftwareOpenGLIsToldFromTheRendererName) {
+  EXPECT_TRUE(software_opengl("llvmpipe (LLVM 15.0.6, 256 bits)"));
+  EXPECT_TRUE(software_opengl("softpipe"));
+  EXPECT_FALSE(software_opengl("NVIDIA GeForce RTX 3060/PCIe/SSE2"));
+  EXPECT_FALSE(software_opengl("AMD Radeon RX 6600 (navi23, LLVM 15.0.6, DRM 3.49)"));
+  SKIP_WITHOUT_X;
+  // This machine renders in software (no GPU): the app then paints pictures.
+  const std::string here = opengl_renderer();
+  EXPECT_FALSE(here.empty());
+  std::printf("OpenGL renderer: %s\n", here.c_str());
 }
