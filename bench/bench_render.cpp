@@ -1,5 +1,6 @@
 // Rendering and video export benchmarks (Google Benchmark). They render, so they need an X server:
 // `make bench` runs them under xvfb-run. Not tests.
+#include "viz/canvas.h"
 #include "viz/renderer.h"
 #include "tests/support/sample_study.h"
 #include "viz/video.h"
@@ -10,7 +11,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <cstdio>
+#include <memory>
+#include <vector>
 #include <string>
 #include <unistd.h>
 
@@ -42,6 +46,56 @@ void BM_RenderFrame(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_RenderFrame)->Args({1280, 720, 1})->Args({1280, 720, 0})->Args({1920, 1080, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One picture of a desktop-app panel (a canvas: render offscreen, read back top row first for Qt):
+// 0 the 3D view, 1 the three joint-angle charts, 2 the gait diagram, 3 the two COM charts; at the sizes
+// they have in a 1600 x 1000 window.
+void BM_PanelPicture(benchmark::State& state) {
+  const int panel = static_cast<int>(state.range(0));
+  Canvas canvas(static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  Style style;
+  style.font_px = 12;
+  std::unique_ptr<SceneView> scene;
+  std::vector<std::unique_ptr<ChartView>> charts;
+  auto chart = [&](ChartKind k, Rect r) {
+    charts.push_back(std::make_unique<ChartView>(canvas.window(), r, k, style));
+    charts.back()->set_study(study());
+  };
+  const char* label = "";
+  switch (panel) {
+    case 0:
+      scene = std::make_unique<SceneView>(canvas.window(), Rect{}, style);
+      scene->set_study(study());
+      label = "3D view";
+      break;
+    case 1:
+      for (int i = 0; i < 3; ++i) chart(std::array{ChartKind::Hip, ChartKind::Knee, ChartKind::Ankle}[i], {i / 3.0, 0, (i + 1) / 3.0, 1});
+      label = "joint angles";
+      break;
+    case 2:
+      chart(ChartKind::GaitDiagram, {});
+      label = "gait diagram";
+      break;
+    default:
+      chart(ChartKind::ComVertical, {0, 0, 0.5, 1});
+      chart(ChartKind::ComTop, {0.5, 0, 1, 1});
+      label = "centre of mass";
+  }
+  double t = 0;
+  auto frame = [&] {
+    t += 1.0 / 60;
+    if (t > 11.5) t = 0.5;
+    if (scene) scene->update(t);
+    for (auto& c : charts) c->update(t);
+    benchmark::DoNotOptimize(canvas.render());
+  };
+  for (int i = 0; i < 30; ++i) frame();  // warm up
+  for (auto _ : state) frame();
+  state.SetLabel(label);
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PanelPicture)->Args({0, 1011, 703})->Args({1, 725, 220})->Args({2, 435, 220})->Args({3, 435, 220})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Redrawing one chart's image after its data change (what an edit in the desktop app costs per chart).
 void BM_ChartRedraw(benchmark::State& state) {

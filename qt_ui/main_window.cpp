@@ -164,6 +164,7 @@ void MainWindow::build_views() {
   splitDockWidget(g, c, Qt::Horizontal);
   resizeDocks({a, g, c}, {5, 3, 3}, Qt::Horizontal);  // three gait-cycle charts side by side need the room
   dock("A versus B", metrics_, Qt::RightDockWidgetArea, "metrics");
+  for (VtkPanel* p : panels()) connect(p, &VtkPanel::frameShown, this, [this, p] { panel_shown(p); });
   for (VtkPanel* p : {angles_, diagram_, com_})
     connect(p, &VtkPanel::scrubbed, this, [this](double t) {
       play(false);
@@ -300,11 +301,8 @@ void MainWindow::rebuild_subject_rows() {
     age_boxes_.push_back(age);
     auto edited = [this, i] {
       if (!updating_) {
-        QElapsedTimer t;
-        t.start();
+        start_replot_timing();
         doc_.subject_changed(i);
-        edit_ms_ = static_cast<double>(t.nsecsElapsed()) / 1e6;
-        statusBar()->showMessage(QString("replotted in %1 ms").arg(edit_ms_, 0, 'f', 1), 3000);
       }
     };
     connect(slider, &QSlider::valueChanged, age, &QSpinBox::setValue);
@@ -532,8 +530,7 @@ void MainWindow::profile_cell_edited(int, int) {
   if (updating_) return;
   const int i = profile_subject_->currentIndex(), k = key_box_->currentIndex();
   if (i < 0 || k < 0) return;
-  QElapsedTimer timer;
-  timer.start();
+  start_replot_timing();
   Profile p = doc_.study().subjects.at(static_cast<std::size_t>(i)).subject.profile;
   std::vector<ProfileKey> keys = p.keys();
   Personification& v = keys.at(static_cast<std::size_t>(k)).values;
@@ -558,7 +555,19 @@ void MainWindow::profile_cell_edited(int, int) {
   p.set_keys(keys);
   p.set_name(p.name() + (p.name().find("edited") == std::string::npos ? " (edited)" : ""));
   doc_.set_profile(static_cast<std::size_t>(i), p);
-  edit_ms_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+}
+
+void MainWindow::start_replot_timing() {
+  replot_clock_.start();
+  replot_waiting_.clear();
+  for (VtkPanel* p : panels())
+    if (p->isVisible()) replot_waiting_.insert(p);
+}
+
+void MainWindow::panel_shown(VtkPanel* panel) {
+  if (replot_waiting_.erase(panel) == 0 || !replot_waiting_.empty()) return;
+  // Every visible panel has shown the edit.
+  edit_ms_ = static_cast<double>(replot_clock_.nsecsElapsed()) / 1e6;
   statusBar()->showMessage(QString("edit to replot: %1 ms").arg(edit_ms_, 0, 'f', 1), 4000);
 }
 

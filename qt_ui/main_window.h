@@ -5,10 +5,12 @@
 #include "qt_ui/document.h"
 #include "viz/views.h"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 
 #include <atomic>
 #include <functional>
+#include <set>
 
 class QCheckBox;
 class QComboBox;
@@ -50,7 +52,9 @@ class MainWindow : public QMainWindow {
   void step_stride(int n);
   void set_playback_speed(double x);
   double measured_fps() const { return fps_; }
+  // From the last edit of a subject or profile until every visible panel showed it (rendered and painted).
   double last_edit_to_replot_ms() const { return edit_ms_; }
+  bool replot_pending() const { return !replot_waiting_.empty(); }
 
   // The views, for tests and screenshots.
   std::vector<VtkPanel*> panels() const;
@@ -75,6 +79,8 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* e) override;
 
  private:
+  void start_replot_timing();
+  void panel_shown(VtkPanel* panel);
   void build_views();
   void build_subjects_panel();
   void build_profile_editor();
@@ -126,6 +132,8 @@ class MainWindow : public QMainWindow {
   double playback_speed_ = 1;
   qint64 last_tick_ns_ = 0;
   double fps_ = 0, edit_ms_ = 0;
+  QElapsedTimer replot_clock_;
+  std::set<VtkPanel*> replot_waiting_;
   int fps_frames_ = 0, fps_ticks_ = 0;  // the 3D view's frames when playback started; ticks since
   qint64 fps_since_ns_ = 0;
   bool updating_ = false;

@@ -62,7 +62,15 @@ SceneView* VtkPanel::add_scene(const Style& style) {
 
 ChartView* VtkPanel::add_chart(ChartKind kind, Rect area, const Style& style) {
   charts_.push_back(std::make_unique<ChartView>(window(), area, kind, style));
+  // As pictures, the panel paints each chart's picture and its cursors (nothing to render per frame).
+  if (canvas_) charts_.back()->set_painted_by_host(true);
   return charts_.back().get();
+}
+
+int VtkPanel::chart_redraws() const {
+  int n = 0;
+  for (const auto& c : charts_) n += c->redraws();
+  return n;
 }
 
 void VtkPanel::set_study(const StudyResult& study) {
@@ -83,7 +91,9 @@ void VtkPanel::show_time(double t) {
   if (gl_) {
     gl_->renderWindow()->Render();
   } else {
-    stale_ = true;
+    // The 3D view changes with every move; a chart panel's picture only when a chart image was redrawn
+    // (new data, size or page), else only its cursors move, which paintEvent draws.
+    if (scene_ || chart_redraws() != redraws_shown_) stale_ = true;
     update();
   }
 }
@@ -100,6 +110,8 @@ void VtkPanel::fit_canvas() {
   if (w != canvas_->width() || h != canvas_->height()) {
     canvas_->resize(w, h);
     stale_ = true;
+    // Charts lay themselves out at update(), for their window's size.
+    for (auto& c : charts_) c->update(t_);
   }
 }
 
@@ -111,17 +123,43 @@ void VtkPanel::resizeEvent(QResizeEvent* e) {
 void VtkPanel::paintEvent(QPaintEvent*) {
   if (gl_) return;
   fit_canvas();
-  if (stale_ || picture_.isNull()) {
-    const std::uint8_t* px = canvas_->render();
-    // The canvas keeps the pixels until its next render, and the picture is only painted before then.
-    picture_ = QImage(px, canvas_->width(), canvas_->height(), canvas_->width() * 4, QImage::Format_RGB32);
-    picture_.setDevicePixelRatio(devicePixelRatioF());
+  QPainter p(this);
+  const double dpr = devicePixelRatioF(), h = canvas_->height();
+  if (scene_) {
+    if (stale_ || picture_.isNull()) {
+      const std::uint8_t* px = canvas_->render();
+      // The canvas keeps the pixels until its next render, and the picture is only painted before then.
+      picture_ = QImage(px, canvas_->width(), canvas_->height(), canvas_->width() * 4, QImage::Format_RGB32);
+      picture_.setDevicePixelRatio(dpr);
+    }
+    p.drawImage(0, 0, picture_);
+  } else {
+    p.fillRect(rect(), Qt::white);
+    const double w = canvas_->width();
+    for (const auto& c : charts_) {
+      if (c->picture_width() == 0) continue;
+      const QImage img(c->picture().data(), c->picture_width(), c->picture_height(), c->picture_width() * 4, QImage::Format_RGB32);
+      const Rect a = c->area();
+      p.drawImage(QPointF(std::floor(a.x0 * w + 0.5) / dpr, (h - std::floor(a.y1 * h + 0.5)) / dpr), img);
+    }
+  }
+  if (stale_) {
     stale_ = false;
+    redraws_shown_ = chart_redraws();
     ++frames_;
     emit frameShown();
   }
-  QPainter p(this);
-  p.drawImage(0, 0, picture_);
+  // The charts' cursors, from window pixels with the origin bottom left.
+  p.setRenderHint(QPainter::Antialiasing, false);
+  for (const auto& c : charts_)
+    for (const CursorMark& m : c->cursors()) {
+      const QColor colour(m.colour.r, m.colour.g, m.colour.b);
+      if (m.kind == CursorMark::Line) {
+        p.fillRect(QRectF((m.x0 - m.size / 2) / dpr, (h - m.y1) / dpr, m.size / dpr, (m.y1 - m.y0) / dpr), colour);
+      } else {
+        p.fillRect(QRectF((m.x0 - m.size / 2) / dpr, (h - m.y0 - m.size / 2) / dpr, m.size / dpr, m.size / dpr), colour);
+      }
+    }
 }
 
 bool VtkPanel::scrub(const QMouseEvent* e) {

@@ -61,10 +61,12 @@ class VtkPanel : public QWidget {
   vtkRenderWindow* window() const;
   bool scrub(const QMouseEvent* e);
   void fit_canvas();
+  int chart_redraws() const;
   std::unique_ptr<Canvas> canvas_;        // pictures
   QVTKOpenGLNativeWidget* gl_ = nullptr;  // OpenGL widgets
   QImage picture_;
-  bool stale_ = true;  // the views moved since the last picture
+  bool stale_ = true;  // the picture no longer shows the views
+  int redraws_shown_ = -1;  // the charts' image redraws when the picture was rendered
   std::unique_ptr<SceneView> scene_;
   std::vector<std::unique_ptr<ChartView>> charts_;
   double t_ = 0;

@@ -2,8 +2,6 @@
 
 #include "viz/x_display.h"
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -44,10 +42,19 @@ const std::uint8_t* Canvas::render() {
   const int width = Canvas::width(), height = Canvas::height();
   w->GetRGBACharPixelData(0, 0, width - 1, height - 1, 0, impl_->rgba);
   impl_->bgra.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-  const cv::Mat in(height, width, CV_8UC4, impl_->rgba->GetPointer(0));
-  cv::Mat out(height, width, CV_8UC4, impl_->bgra.data());
-  cv::flip(in, out, 0);
-  cv::cvtColor(out, out, cv::COLOR_RGBA2BGRA);
+  // Bottom row first, R G B A -> top row first, B G R A: one pass on this thread (OpenCV's would wake a
+  // thread pool that competes with the software rasteriser's threads).
+  const auto* in = reinterpret_cast<const std::uint32_t*>(impl_->rgba->GetPointer(0));
+  auto* out = reinterpret_cast<std::uint32_t*>(impl_->bgra.data());
+  const auto row = static_cast<std::size_t>(width);
+  for (int y = 0; y < height; ++y) {
+    const std::uint32_t* src = in + static_cast<std::size_t>(height - 1 - y) * row;
+    std::uint32_t* dst = out + static_cast<std::size_t>(y) * row;
+    for (std::size_t x = 0; x < row; ++x) {
+      const std::uint32_t p = src[x];  // bytes R G B A: 0xAABBGGRR on little-endian machines
+      dst[x] = (p & 0xFF00FF00u) | ((p & 0xFFu) << 16) | ((p >> 16) & 0xFFu);
+    }
+  }
   ++impl_->renders;
   return impl_->bgra.data();
 }

@@ -117,6 +117,8 @@ std::vector<Interval> intersect(const std::vector<Interval>& a, const std::vecto
 
 }  // namespace
 
+constexpr double kLineWidth = 2, kDotSize = 10;  // the cursors, pixels
+
 struct ChartView::Impl {
   vtkRenderWindow* window;
   Rect area;
@@ -137,6 +139,9 @@ struct ChartView::Impl {
   vtkSmartPointer<vtkContextActor> canvas_actor;
   vtkSmartPointer<vtkContextScene> canvas_scene;
 
+  std::vector<CursorMark> marks;  // the cursors in window pixels
+  bool host = false;              // painted by the host: picture instead of the overlay
+  std::vector<std::uint8_t> picture;
   int width = 0, height = 0;  // of the image, in pixels
   double page = -1;           // first second of a time chart's page
   bool dirty = true;
@@ -170,8 +175,8 @@ struct ChartView::Impl {
       actor->SetMapper(m);
       overlay->AddActor2D(actor);
     }
-    lines_actor->GetProperty()->SetLineWidth(2.0f);
-    dots_actor->GetProperty()->SetPointSize(10.0f);
+    lines_actor->GetProperty()->SetLineWidth(static_cast<float>(kLineWidth));
+    dots_actor->GetProperty()->SetPointSize(static_cast<float>(kDotSize));
     window->AddRenderer(overlay);
 
     canvas->SetDisplayId(x_display());
@@ -184,7 +189,9 @@ struct ChartView::Impl {
     grabber->ReadFrontBufferOff();
     grabber->ShouldRerenderOff();
   }
-  ~Impl() { window->RemoveRenderer(overlay); }
+  ~Impl() {
+    if (!host) window->RemoveRenderer(overlay);
+  }
 
   bool time_chart() const { return kind == ChartKind::GaitDiagram || kind == ChartKind::ComVertical; }
 
@@ -224,6 +231,10 @@ struct ChartView::Impl {
     vtkPoints* dp = dots->GetPoints();
     lp->Reset();
     dp->Reset();
+    marks.clear();
+    // The overlay's origin in the window, as VTK places a viewport.
+    const int* ws = window->GetSize();
+    const double ox = std::floor(area.x0 * ws[0] + 0.5), oy = std::floor(area.y0 * ws[1] + 0.5);
     vtkNew<vtkCellArray> lc, dc;
     vtkNew<vtkUnsignedCharArray> lcol, dcol;
     lcol->SetNumberOfComponents(4);
@@ -235,6 +246,7 @@ struct ChartView::Impl {
       lc->InsertNextCell(2, ids);
       const unsigned char rgba[4] = {c.r, c.g, c.b, 255};
       lcol->InsertNextTypedTuple(rgba);
+      marks.push_back({CursorMark::Line, ox + x, oy + py0, ox + x, oy + py1, kLineWidth, c});
     };
     auto dot = [&](double x, double y, Colour c) {
       if (x < px0 || x > px1 || y < py0 || y > py1) return;
@@ -242,6 +254,7 @@ struct ChartView::Impl {
       dc->InsertNextCell(1, &id);
       const unsigned char rgba[4] = {c.r, c.g, c.b, 255};
       dcol->InsertNextTypedTuple(rgba);
+      marks.push_back({CursorMark::Dot, ox + x, oy + y, ox + x, oy + y, kDotSize, c});
     };
     const Colour black{30, 30, 30};
     for (std::size_t i = 0; i < study->subjects.size(); ++i) {
@@ -304,11 +317,34 @@ struct ChartView::Impl {
     }
     grabber->Modified();
     grabber->Update();
+    if (host) {
+      keep_picture(grabber->GetOutput());
+      return;
+    }
     vtkNew<vtkImageData> image;
     image->DeepCopy(grabber->GetOutput());
     texture->SetInputData(image);
     texture->Modified();
     overlay->TexturedBackgroundOn();
+  }
+
+  // The grabbed RGB image (bottom row first) as the host's picture (top row first, B G R A).
+  void keep_picture(vtkImageData* image) {
+    int dims[3];
+    image->GetDimensions(dims);
+    const auto w = static_cast<std::size_t>(dims[0]), h = static_cast<std::size_t>(dims[1]);
+    const auto* rgb = static_cast<const std::uint8_t*>(image->GetScalarPointer());
+    picture.resize(w * h * 4);
+    for (std::size_t y = 0; y < h; ++y) {
+      const std::uint8_t* src = rgb + (h - 1 - y) * w * 3;
+      std::uint8_t* dst = picture.data() + y * w * 4;
+      for (std::size_t x = 0; x < w; ++x, src += 3, dst += 4) {
+        dst[0] = src[2];
+        dst[1] = src[1];
+        dst[2] = src[0];
+        dst[3] = 255;
+      }
+    }
   }
 
   int font() const { return std::max(9, style.font_px); }
@@ -657,6 +693,17 @@ void ChartView::set_style(const Style& style) {
 ChartKind ChartView::kind() const { return impl_->kind; }
 void ChartView::update(double t) { impl_->update(t); }
 int ChartView::redraws() const { return impl_->redraws; }
+Rect ChartView::area() const { return impl_->area; }
+const std::vector<CursorMark>& ChartView::cursors() const { return impl_->marks; }
+void ChartView::set_painted_by_host(bool host) {
+  if (host == impl_->host) return;
+  impl_->host = host;
+  if (host) impl_->window->RemoveRenderer(impl_->overlay); else impl_->window->AddRenderer(impl_->overlay);
+  impl_->dirty = true;  // the picture or the texture, at the next update
+}
+const std::vector<std::uint8_t>& ChartView::picture() const { return impl_->picture; }
+int ChartView::picture_width() const { return impl_->picture.empty() ? 0 : impl_->width; }
+int ChartView::picture_height() const { return impl_->picture.empty() ? 0 : impl_->height; }
 double ChartView::time() const { return impl_->last_t; }
 
 std::optional<double> ChartView::time_at(int x, int y, double now) const {

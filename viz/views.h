@@ -7,6 +7,7 @@
 #include "analysis/study.h"
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -82,6 +83,15 @@ class SceneView {
   std::unique_ptr<Impl> impl_;
 };
 
+// A cursor as a host draws it over a chart's picture: a vertical line from (x0, y0) to (x1, y1) or a square
+// dot of side `size` centred on (x0, y0); window pixels, origin bottom left.
+struct CursorMark {
+  enum Kind { Line, Dot } kind = Line;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  double size = 2;  // line width or dot side, pixels
+  Colour colour{0, 0, 0};
+};
+
 class ChartView {
  public:
   // The chart is drawn once into an image (data, axes, legend), shown as the background of its region;
@@ -94,6 +104,7 @@ class ChartView {
 
   void set_study(const StudyResult& study);
   void set_area(Rect area);
+  Rect area() const;
   void set_style(const Style& style);
   ChartKind kind() const;
   // Moves the cursors to time t (s). Does not render the window.
@@ -103,6 +114,17 @@ class ChartView {
   std::optional<double> time_at(int x, int y, double now) const;
   // How many times the chart image has been drawn (to check that playback does not redraw it).
   int redraws() const;
+  // The cursors of the last update().
+  const std::vector<CursorMark>& cursors() const;
+  // Painted by the host: the view no longer draws into its window (which still gives its size); the host
+  // paints picture() at the view's area and the cursors over it. The desktop app does so: playback then
+  // renders nothing for the charts, and an edit renders each chart once.
+  void set_painted_by_host(bool host);
+  // The chart's picture (with painted_by_host): top row first, 4 bytes per pixel B, G, R, A in memory (as
+  // viz Canvas); empty before the first update() with data.
+  const std::vector<std::uint8_t>& picture() const;
+  int picture_width() const;
+  int picture_height() const;
   // The time of the last update (s), where the cursors stand.
   double time() const;
 

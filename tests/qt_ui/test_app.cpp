@@ -78,6 +78,7 @@ TEST(App, ChangingAgeChangesTheSubjectsMetricsAndCurves) {
     for (ChartView* c : p->charts()) redraws += c->redraws();
   ASSERT_NE(app.w.age_box(1), nullptr);
   app.w.age_box(1)->setValue(40);  // what dragging the slider does at each step
+  EXPECT_TRUE(wait_for([&] { return !app.w.replot_pending(); }, 5000));  // every panel shows it
   const SubjectResult& after = app.w.document().study().subjects[1];
   EXPECT_EQ(after.subject.subject.age, 40);
   // A 40-year-old woman walks faster (speed law), with more hip and ankle range and arm swing.
@@ -111,6 +112,7 @@ TEST(App, ProfileEditorHipScaleRaisesCadenceAtTheSameSpeed) {
   for (int k = 0; k < app.w.profile_key_box()->count(); ++k) {
     app.w.profile_key_box()->setCurrentIndex(k);
     app.w.profile_table()->item(hip, 0)->setText("0.8");  // an edit in the table
+    EXPECT_TRUE(wait_for([&] { return !app.w.replot_pending(); }, 5000));
     ms.push_back(app.w.last_edit_to_replot_ms());
   }
   const GaitMetrics after = app.w.document().study().subjects[0].metrics;

@@ -10,9 +10,11 @@
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <set>
 
 using namespace agewalk;
 
@@ -248,4 +250,58 @@ TEST(Views, SoftwareOpenGLIsToldFromTheRendererName) {
   const std::string here = opengl_renderer();
   EXPECT_FALSE(here.empty());
   std::printf("OpenGL renderer: %s\n", here.c_str());
+}
+
+TEST(Views, AHostPaintsTheSameChartPictureAndItsCursors) {
+  SKIP_WITHOUT_X;
+  // The same two charts drawn by VTK into their window, and handed over for a host to paint.
+  KneeAndDiagram drawn(800), hosted(800);
+  hosted.knee.set_painted_by_host(true);
+  hosted.diagram.set_painted_by_host(true);
+  const double t = 1.3;
+  for (KneeAndDiagram* v : {&drawn, &hosted}) {
+    v->knee.update(t);
+    v->diagram.update(t);
+  }
+  ASSERT_EQ(hosted.knee.picture_width(), 400);
+  ASSERT_EQ(hosted.knee.picture_height(), 300);
+  ASSERT_EQ(hosted.knee.picture().size(), 400u * 300u * 4u);
+  // Cursors: one line per subject on the knee chart, plus the clock's on the gait diagram, all inside the
+  // chart's area of the window and at the same places in both.
+  ASSERT_EQ(hosted.knee.cursors().size(), study().subjects.size());
+  ASSERT_EQ(hosted.diagram.cursors().size(), 1u);
+  for (const CursorMark& m : hosted.knee.cursors()) {
+    EXPECT_EQ(m.kind, CursorMark::Line);
+    EXPECT_GT(m.x0, 0);
+    EXPECT_LT(m.x0, 400);
+    EXPECT_GT(m.y1, m.y0 + 100);
+  }
+  const CursorMark& clock = hosted.diagram.cursors()[0];
+  EXPECT_GT(clock.x0, 400);
+  EXPECT_NEAR(clock.x0, drawn.diagram.cursors()[0].x0, 1e-9);
+  // Where no cursor passes, the picture is what VTK shows in the window (B G R A, top row first, against
+  // the window's R G B, bottom row first).
+  drawn.window->Render();
+  vtkNew<vtkUnsignedCharArray> rgba;
+  drawn.window->GetRGBACharPixelData(0, 0, 799, 299, 0, rgba);
+  const std::vector<std::uint8_t>& pic = hosted.knee.picture();
+  long compared = 0, off = 0;
+  for (int y = 0; y < 300; ++y)
+    for (int x = 0; x < 400; ++x) {
+      bool near_cursor = false;
+      for (const CursorMark& m : hosted.knee.cursors()) near_cursor |= std::fabs(x - m.x0) < 4;
+      if (near_cursor) continue;
+      const std::uint8_t* p = &pic[(static_cast<std::size_t>(y) * 400 + static_cast<std::size_t>(x)) * 4];
+      const std::uint8_t* w = rgba->GetPointer((static_cast<vtkIdType>(299 - y) * 800 + x) * 4);
+      ++compared;
+      off += std::abs(p[2] - w[0]) + std::abs(p[1] - w[1]) + std::abs(p[0] - w[2]) > 30;
+    }
+  EXPECT_GT(compared, 100000);
+  EXPECT_LT(off, compared / 1000) << off << " of " << compared << " pixels differ";
+  // The host's window shows nothing of the charts.
+  hosted.window->Render();
+  hosted.window->GetRGBACharPixelData(0, 0, 799, 299, 0, rgba);
+  std::set<int> colours;
+  for (vtkIdType i = 0; i < 800 * 300; i += 7) colours.insert(rgba->GetValue(i * 4) << 16 | rgba->GetValue(i * 4 + 1) << 8 | rgba->GetValue(i * 4 + 2));
+  EXPECT_LE(colours.size(), 1u);
 }
