@@ -53,9 +53,16 @@ fuzz: build
 	@scripts/install-deps.sh fuzz
 	scripts/fuzz.sh
 
+# Engine, rendering and export (Google Benchmark), then the desktop app's playback (as fast as it goes and
+# one frame per refresh) and edit-to-replot times, timed by the app itself.
 bench: build
 	$(BUILD_DIR)/bin/agewalk-bench
 	$(XVFB) $(BUILD_DIR)/bin/agewalk-bench-render
+	for size in 1280x800 1600x1000 1920x1080; do \
+	  $(XVFB) $(BUILD_DIR)/bin/agewalk --size $$size --benchmark-playback 5 || exit 1; done
+	$(XVFB) $(BUILD_DIR)/bin/agewalk --size 1600x1000 --benchmark-playback 5 --paced
+	$(XVFB) $(BUILD_DIR)/bin/agewalk --size 1600x1000 --benchmark-edits 40
+	$(XVFB) $(BUILD_DIR)/bin/agewalk --size 1600x1000 --benchmark-playback 5 --views opengl
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cpp')

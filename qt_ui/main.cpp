@@ -6,11 +6,18 @@
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QSurfaceFormat>
+#include <QComboBox>
+#include <QSpinBox>
+#include <QTableWidget>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <X11/Xlib.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <functional>
+#include <memory>
+#include <vector>
 
 int main(int argc, char** argv) {
   XInitThreads();  // the video export renders on a thread of its own
@@ -25,9 +32,19 @@ int main(int argc, char** argv) {
   QCommandLineOption shot("screenshot", "Open the window, wait until every view has rendered, save it as PNG and exit",
                           "FILE.png");
   cli.addOption(shot);
-  QCommandLineOption bench("benchmark-playback", "Play for SECONDS with every panel, print the frame rate and exit",
+  QCommandLineOption bench("benchmark-playback",
+                           "Play for SECONDS with every panel, as many frames as it can (not one per refresh of the "
+                           "screen), print the frame rate and exit",
                            "SECONDS");
   cli.addOption(bench);
+  QCommandLineOption edits("benchmark-edits",
+                           "Edit N times (after two warm-up edits), alternately the second subject's age (80 <-> 40) and the first one's hip "
+                           "scale (1.0 <-> 0.8), each time waiting until every panel shows it; print the edit-to-"
+                           "replot times and exit",
+                           "N");
+  cli.addOption(edits);
+  QCommandLineOption paced("paced", "With --benchmark-playback: one frame per refresh of the screen, as playback does");
+  cli.addOption(paced);
   QCommandLineOption size("size", "Window size, e.g. 1280x800", "WxH");
   cli.addOption(size);
   QCommandLineOption views("views",
@@ -84,15 +101,57 @@ int main(int argc, char** argv) {
   }
   if (cli.isSet(bench)) {
     const int ms = static_cast<int>(1000 * cli.value(bench).toDouble());
-    QTimer::singleShot(1000, &w, [&w, &app, ms] {
+    const bool paced_run = cli.isSet(paced);
+    QTimer::singleShot(1000, &w, [&w, &app, ms, paced_run] {
+      w.set_unpaced(!paced_run);
       w.play(true);
       QTimer::singleShot(ms, &w, [&w, &app] {
         w.play(false);
-        std::printf("playback: %.1f frames/s (%dx%d window, every panel, %s)\n", w.measured_fps(), w.width(), w.height(),
-                    agewalk::VtkPanel::backend() == agewalk::VtkPanel::Backend::Pictures ? "pictures" : "OpenGL widgets");
+        std::printf("playback: %.1f frames/s (%dx%d window, every panel, %s; %d ticks)\n", w.measured_fps(), w.width(), w.height(),
+                    agewalk::VtkPanel::backend() == agewalk::VtkPanel::Backend::Pictures ? "pictures" : "OpenGL widgets", w.playback_ticks());
         app.exit(0);
       });
     });
+  }
+  // The edit benchmark's state lives as long as the event loop.
+  std::vector<double> edit_times;
+  int edits_made = 0;
+  std::function<void()> edit_step;
+  if (cli.isSet(edits)) {
+    const int n = std::max(1, cli.value(edits).toInt());
+    std::vector<double>* times = &edit_times;
+    int* made = &edits_made;
+    std::function<void()>* step = &edit_step;
+    edit_step = [&w, &app, n, times, made, step] {
+      if (w.replot_pending()) {  // the last edit is not on screen yet
+        QTimer::singleShot(0, &w, *step);
+        return;
+      }
+      if (*made > static_cast<int>(times->size())) times->push_back(w.last_edit_to_replot_ms());
+      if (static_cast<int>(times->size()) == n + 2) {
+        // The first edit of each kind warms up (first use of its code and shaders): reported apart.
+        std::vector<double> t(times->begin() + 2, times->end());
+        std::sort(t.begin(), t.end());
+        double sum = 0;
+        for (double x : t) sum += x;
+        std::printf("edit to replot over %d edits: median %.1f ms, mean %.1f, worst %.1f; first age and hip edits %.1f "
+                    "and %.1f ms (%dx%d window, every panel, %s)\n",
+                    n, t[t.size() / 2], sum / static_cast<double>(t.size()), t.back(), (*times)[0], (*times)[1], w.width(),
+                    w.height(), agewalk::VtkPanel::backend() == agewalk::VtkPanel::Backend::Pictures ? "pictures" : "OpenGL widgets");
+        app.exit(0);
+        return;
+      }
+      const int k = (*made)++;
+      if (k % 2 == 0) {
+        if (QSpinBox* age = w.age_box(1)) age->setValue(age->value() == 80 ? 40 : 80);
+      } else {
+        w.profile_subject_box()->setCurrentIndex(0);
+        QTableWidgetItem* hip = w.profile_table()->item(static_cast<int>(agewalk::index(agewalk::Dof::HipFlexion)), 0);
+        hip->setText(hip->text().toDouble() == 1.0 ? "0.8" : "1.0");
+      }
+      QTimer::singleShot(0, &w, *step);
+    };
+    QTimer::singleShot(1000, &w, *step);
   }
   return app.exec();
 }

@@ -43,6 +43,7 @@
 #include <QTableWidget>
 #include <QTextBrowser>
 #include <QThread>
+#include <QScreen>
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
@@ -120,6 +121,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   build_teaching();
   build_transport();
   build_menus();
+  // Made now: a status bar that appeared with the first message would shrink every view under it then.
+  statusBar()->showMessage("Drag an age slider: the walker and every plot follow", 8000);
   timer_ = new QTimer(this);
   timer_->setTimerType(Qt::PreciseTimer);
   timer_->setInterval(0);
@@ -803,6 +806,9 @@ void MainWindow::play(bool on) {
     fps_frames_ = scene_->frames_rendered();
     fps_ticks_ = 0;
     fps_since_ns_ = 0;
+    // A frame per refresh of the screen (drawing more would not be seen), or as fast as it goes.
+    const double hz = screen() && screen()->refreshRate() > 1 ? screen()->refreshRate() : 60.0;
+    timer_->setInterval(unpaced_ ? 0 : static_cast<int>(1000.0 / hz));
     timer_->start();
   } else {
     timer_->stop();

@@ -47,11 +47,14 @@ class MainWindow : public QMainWindow {
 
   // Transport.
   void play(bool on);
+  // Playback draws a frame per refresh of the screen; unpaced, as many as it can (to measure them).
+  void set_unpaced(bool on) { unpaced_ = on; }
   bool playing() const;
   void step_frames(int n);
   void step_stride(int n);
   void set_playback_speed(double x);
   double measured_fps() const { return fps_; }
+  int playback_ticks() const { return fps_ticks_; }
   // From the last edit of a subject or profile until every visible panel showed it (rendered and painted).
   double last_edit_to_replot_ms() const { return edit_ms_; }
   bool replot_pending() const { return !replot_waiting_.empty(); }
@@ -131,6 +134,7 @@ class MainWindow : public QMainWindow {
   QString last_error_;
   double playback_speed_ = 1;
   qint64 last_tick_ns_ = 0;
+  bool unpaced_ = false;
   double fps_ = 0, edit_ms_ = 0;
   QElapsedTimer replot_clock_;
   std::set<VtkPanel*> replot_waiting_;
