@@ -149,6 +149,8 @@ TEST(App, PlayPauseAndStepMoveTheOneClockAndEveryView) {
   app.w.step_stride(1);
   EXPECT_NEAR(app.w.document().time(), 0.99 + app.w.document().study().subjects[0].metrics.stride_time_s, 1e-9);
   // Space plays; the clock runs; space again pauses and it stops.
+  std::vector<int> frames;
+  for (VtkPanel* p : app.w.panels()) frames.push_back(p->frames_rendered());
   QTest::keyClick(&app.w, Qt::Key_Space);
   EXPECT_TRUE(app.w.playing());
   const double t0 = app.w.document().time();
@@ -157,6 +159,12 @@ TEST(App, PlayPauseAndStepMoveTheOneClockAndEveryView) {
   EXPECT_FALSE(app.w.playing());
   const double t1 = app.w.document().time();
   EXPECT_GT(t1, t0 + 1.0);
+  // The 3D view drew frame after frame; as pictures, a chart panel is drawn again only for a new page of
+  // its time chart (every 3 s), its cursors are painted over the picture.
+  EXPECT_GT(app.w.panels()[0]->frames_rendered(), frames[0] + 30);
+  if (g_views == "pictures") {
+    for (std::size_t i = 1; i < frames.size(); ++i) EXPECT_LE(app.w.panels()[i]->frames_rendered(), frames[i] + 2) << i;
+  }
   EXPECT_TRUE(every_view_at(t1));
   QTest::qWait(200);
   EXPECT_EQ(app.w.document().time(), t1);
