@@ -3,12 +3,14 @@
 #include "viz/canvas.h"
 
 #include <QMouseEvent>
+#include <QWheelEvent>
 #include <QPainter>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace agewalk {
@@ -174,21 +176,57 @@ bool VtkPanel::scrub(const QMouseEvent* e) {
   return false;
 }
 
-void VtkPanel::mousePressEvent(QMouseEvent* e) {
-  if (!scrub(e)) QWidget::mousePressEvent(e);
+bool VtkPanel::pointer(QEvent* e) {
+  switch (e->type()) {
+    case QEvent::MouseButtonPress: {
+      const auto* m = static_cast<QMouseEvent*>(e);
+      last_pos_ = m->pos();
+      return scene_ ? m->button() == Qt::LeftButton : scrub(m);
+    }
+    case QEvent::MouseMove: {
+      const auto* m = static_cast<QMouseEvent*>(e);
+      if (!(m->buttons() & Qt::LeftButton)) return false;
+      if (!scene_) return scrub(m);
+      // Dragging turns the camera about the walkers: across the width is half a turn.
+      const QPoint d = m->pos() - last_pos_;
+      last_pos_ = m->pos();
+      scene_->orbit(-180.0 * d.x() / std::max(1, width()), 90.0 * d.y() / std::max(1, height()));
+      show_time(t_);
+      return true;
+    }
+    case QEvent::Wheel: {
+      if (!scene_) return false;
+      const auto* w = static_cast<QWheelEvent*>(e);
+      scene_->zoom(std::pow(1.1, w->angleDelta().y() / 120.0));
+      show_time(t_);
+      return true;
+    }
+    case QEvent::MouseButtonDblClick:
+      if (!scene_) return false;
+      scene_->reset_view();  // back to the preset
+      show_time(t_);
+      return true;
+    default:
+      return false;
+  }
 }
 
+void VtkPanel::mousePressEvent(QMouseEvent* e) {
+  if (!pointer(e)) QWidget::mousePressEvent(e);
+}
 void VtkPanel::mouseMoveEvent(QMouseEvent* e) {
-  if (!(e->buttons() & Qt::LeftButton) || !scrub(e)) QWidget::mouseMoveEvent(e);
+  if (!pointer(e)) QWidget::mouseMoveEvent(e);
+}
+void VtkPanel::mouseDoubleClickEvent(QMouseEvent* e) {
+  if (!pointer(e)) QWidget::mouseDoubleClickEvent(e);
+}
+void VtkPanel::wheelEvent(QWheelEvent* e) {
+  if (!pointer(e)) QWidget::wheelEvent(e);
 }
 
 bool VtkPanel::eventFilter(QObject* watched, QEvent* e) {
-  // The OpenGL widget's clicks on a chart scrub; the rest go to VTK's interactor.
-  if (watched == gl_ && !charts_.empty()) {
-    const auto* m = static_cast<QMouseEvent*>(e);
-    if (e->type() == QEvent::MouseButtonPress) return scrub(m);
-    if (e->type() == QEvent::MouseMove) return (m->buttons() & Qt::LeftButton) && scrub(m);
-  }
+  // The OpenGL widget's pointer events do what they do on a picture (VTK's interactor does not see them).
+  if (watched == gl_ && pointer(e)) return true;
   return QWidget::eventFilter(watched, e);
 }
 

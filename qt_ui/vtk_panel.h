@@ -1,5 +1,5 @@
-// A Qt widget that shows viz views (the 3D scene or charts), and turns clicks and drags on a chart into
-// scrubbing of the one clock. Two ways to get the views on screen:
+// A Qt widget that shows viz views (the 3D scene or charts); clicks and drags on a chart scrub the one
+// clock, on the 3D view they turn the camera. Two ways to get the views on screen:
 // - pictures: the views draw into an offscreen VTK window (viz Canvas) and the widget paints its picture.
 //   Under software OpenGL (llvmpipe, no GPU) this is what makes 60 frames/s: every OpenGL widget in a
 //   window makes Qt compose the whole window through OpenGL for each frame, several times the cost of
@@ -55,16 +55,22 @@ class VtkPanel : public QWidget {
   void resizeEvent(QResizeEvent* e) override;
   void mousePressEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseDoubleClickEvent(QMouseEvent* e) override;
+  void wheelEvent(QWheelEvent* e) override;
   bool eventFilter(QObject* watched, QEvent* e) override;
 
  private:
   vtkRenderWindow* window() const;
   bool scrub(const QMouseEvent* e);
+  // A click, drag, wheel or double click: on a chart it scrubs; on the 3D view a drag orbits the camera,
+  // the wheel zooms and a double click goes back to the preset. True when it was used.
+  bool pointer(QEvent* e);
   void fit_canvas();
   int chart_redraws() const;
   std::unique_ptr<Canvas> canvas_;        // pictures
   QVTKOpenGLNativeWidget* gl_ = nullptr;  // OpenGL widgets
   QImage picture_;
+  QPoint last_pos_;
   bool stale_ = true;  // the picture no longer shows the views
   int redraws_shown_ = -1;  // the charts' image redraws when the picture was rendered
   std::unique_ptr<SceneView> scene_;

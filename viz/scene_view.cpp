@@ -509,7 +509,19 @@ struct SceneView::Impl {
         break;
       }
     }
+    // The viewer's own turn of the preset.
+    if (azimuth != 0) cam->Azimuth(azimuth);
+    if (elevation != 0) {
+      cam->Elevation(elevation);
+      cam->OrthogonalizeViewUp();
+    }
+    if (zoom != 1) cam->Dolly(zoom);
     v.renderer->ResetCameraClippingRange();
+  }
+  double azimuth = 0, elevation = 0, zoom = 1;
+  void replace_cameras() {
+    if (study)
+      for (View& v : views) place_camera(v, last_t);
   }
 };
 
@@ -526,7 +538,25 @@ void SceneView::set_layout(Layout layout) {
   impl_->layout = layout;
   impl_->rebuild();
 }
-void SceneView::set_camera(Camera camera) { impl_->camera = camera; }
+void SceneView::set_camera(Camera camera) {
+  impl_->camera = camera;
+  impl_->azimuth = impl_->elevation = 0;  // a preset chosen is the preset
+  impl_->zoom = 1;
+}
+void SceneView::orbit(double azimuth_deg, double elevation_deg) {
+  impl_->azimuth = std::fmod(impl_->azimuth + azimuth_deg, 360.0);
+  impl_->elevation = std::clamp(impl_->elevation + elevation_deg, -80.0, 80.0);
+  impl_->replace_cameras();
+}
+void SceneView::zoom(double factor) {
+  if (factor > 0) impl_->zoom = std::clamp(impl_->zoom * factor, 0.2, 8.0);
+  impl_->replace_cameras();
+}
+void SceneView::reset_view() {
+  impl_->azimuth = impl_->elevation = 0;
+  impl_->zoom = 1;
+  impl_->replace_cameras();
+}
 void SceneView::set_area(Rect area) {
   impl_->area = area;
   impl_->set_viewports();

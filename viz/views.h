@@ -74,6 +74,12 @@ class SceneView {
   void set_area(Rect area);
   Layout layout() const;
   Camera camera() const;
+  // The viewer's turn on top of the preset, kept while the walkers move: orbit about the focal point
+  // (degrees; elevation held within +/-80 of the preset), zoom (> 1 closer), and back to the preset
+  // (set_camera also goes back).
+  void orbit(double azimuth_deg, double elevation_deg);
+  void zoom(double factor);
+  void reset_view();
   // Poses every walker at time t (s) and moves the cameras. Does not render.
   void update(double t);
   double time() const;  // of the last update

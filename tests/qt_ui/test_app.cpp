@@ -18,6 +18,7 @@
 #include <QMouseEvent>
 #include <QUrl>
 #include <QProcess>
+#include <QWheelEvent>
 #include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTableWidget>
@@ -289,6 +290,44 @@ TEST(App, ClickingOrDraggingInAChartScrubsTheClock) {
   EXPECT_GT(app.w.document().time(), t_mid);
   for (VtkPanel* p : app.w.panels())
     for (ChartView* c : p->charts()) EXPECT_DOUBLE_EQ(c->time(), app.w.document().time());
+}
+
+TEST(App, DraggingInThe3DViewTurnsTheCameraAndADoubleClickGoesBackToThePreset) {
+  App app;
+  app.w.document().set_time(2.0);
+  VtkPanel* scene = app.w.panels()[0];
+  auto picture = [&] {
+    QTest::qWait(50);  // painted
+    return scene->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  };
+  auto share_changed = [](const QImage& a, const QImage& b) {
+    long n = 0;
+    for (int y = 0; y < a.height(); y += 2)
+      for (int x = 0; x < a.width(); x += 2) n += a.pixel(x, y) != b.pixel(x, y);
+    return static_cast<double>(n) / (a.width() / 2.0 * a.height() / 2.0);
+  };
+  const QImage preset = picture();
+  const QPoint from(scene->width() / 2, scene->height() / 2), to = from + QPoint(scene->width() / 4, 40);
+  QTest::mousePress(scene, Qt::LeftButton, Qt::NoModifier, from);
+  QMouseEvent move(QEvent::MouseMove, QPointF(to), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(scene, &move);
+  QTest::mouseRelease(scene, Qt::LeftButton, Qt::NoModifier, to);
+  const QImage turned = picture();
+  EXPECT_GT(share_changed(preset, turned), 0.05);
+  const QString out = QString::fromStdString(std::string(AGEWALK_BINARY_DIR) + "/test-output/qt_ui");
+  QDir().mkpath(out);
+  turned.save(out + "/scene-turned-" + g_views + ".png");
+  EXPECT_DOUBLE_EQ(app.w.document().time(), 2.0);  // the clock did not move
+  // Still turned while the walkers move on.
+  app.w.document().set_time(2.02);
+  app.w.document().set_time(2.0);
+  EXPECT_GT(share_changed(preset, picture()), 0.05);
+  QWheelEvent wheel(QPointF(from), QPointF(scene->mapToGlobal(from)), QPoint(), QPoint(0, 240), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(scene, &wheel);
+  EXPECT_GT(share_changed(turned, picture()), 0.02);  // closer
+  QTest::mouseDClick(scene, Qt::LeftButton, Qt::NoModifier, from);
+  EXPECT_LT(share_changed(preset, picture()), 0.001);
 }
 
 TEST(App, DroppingASessionFileOpensIt) {
