@@ -140,7 +140,8 @@ void VtkPanel::paintEvent(QPaintEvent*) {
     const double w = canvas_->width();
     for (const auto& c : charts_) {
       if (c->picture_width() == 0) continue;
-      const QImage img(c->picture().data(), c->picture_width(), c->picture_height(), c->picture_width() * 4, QImage::Format_RGB32);
+      QImage img(c->picture().data(), c->picture_width(), c->picture_height(), c->picture_width() * 4, QImage::Format_RGB32);
+      img.setDevicePixelRatio(dpr);
       const Rect a = c->area();
       p.drawImage(QPointF(std::floor(a.x0 * w + 0.5) / dpr, (h - std::floor(a.y1 * h + 0.5)) / dpr), img);
     }
