@@ -489,7 +489,7 @@ struct ChartView::Impl {
       chart->GetAxis(vtkAxis::LEFT)->SetRange(lo - pad, hi + 2 * pad);
       legend(chart);
     } else if (kind == ChartKind::ComTop) {
-      style_chart(chart, "forward about the progression (cm)", "lateral (cm)");
+      style_chart(chart, "ahead of steady walking (cm)", "lateral (cm)");
       double ext = 1;
       for (std::size_t i = 0; i < subjects.size(); ++i) {
         const SubjectResult& s = subjects[i];
