@@ -119,6 +119,17 @@ std::vector<Interval> intersect(const std::vector<Interval>& a, const std::vecto
 
 constexpr double kLineWidth = 2, kDotSize = 10;  // the cursors, pixels
 
+namespace {
+// A subject's label in at most n characters: whole words while they fit ("65 y (stage 1)" -> "65 y"),
+// else cut with a full stop.
+std::string short_label(const std::string& label, std::size_t n) {
+  if (label.size() <= n) return label;
+  const auto space = label.rfind(' ', n);
+  if (space != std::string::npos && space > 0) return label.substr(0, space);
+  return label.substr(0, n - 1) + ".";
+}
+}  // namespace
+
 struct ChartView::Impl {
   vtkRenderWindow* window;
   Rect area;
@@ -523,9 +534,7 @@ struct ChartView::Impl {
     for (std::size_t i = 0; i < n; ++i)
       for (int side = 0; side < 2; ++side) {
         ticks->InsertNextValue(row_y(i, side));
-        std::string label = subjects[i].subject.subject.label;
-        if (label.size() > 10) label = label.substr(0, 9) + ".";
-        labels->InsertNextValue(label + (side == 0 ? " R" : " L"));
+        labels->InsertNextValue(short_label(subjects[i].subject.subject.label, 10) + (side == 0 ? " R" : " L"));
       }
     chart->GetAxis(vtkAxis::LEFT)->SetCustomTickPositions(ticks, labels);
     chart->GetAxis(vtkAxis::LEFT)->SetGridVisible(false);
@@ -631,9 +640,7 @@ struct ChartView::Impl {
     std::vector<std::string> cols(ncols);
     cols[0] = std::string(title(kind)) + "\n";
     for (std::size_t i = 0; i < subjects.size(); ++i) {
-      std::string l = subjects[i].subject.subject.label;
-      if (l.size() > 12) l = l.substr(0, 11) + ".";
-      cols[1 + i] = l + "\n";
+      cols[1 + i] = short_label(subjects[i].subject.subject.label, 12) + "\n";
     }
     if (two) {
       cols[3] = "B - A\n";
