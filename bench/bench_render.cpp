@@ -8,6 +8,7 @@
 
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 
 #include <benchmark/benchmark.h>
 
@@ -94,6 +95,16 @@ void BM_PanelPicture(benchmark::State& state) {
   state.SetLabel(label);
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
+// The floor under BM_PanelPicture: a canvas with nothing in it (clear and read back).
+void BM_EmptyCanvas(benchmark::State& state) {
+  Canvas canvas(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  vtkNew<vtkRenderer> r;
+  canvas.window()->AddRenderer(r);
+  for (int i = 0; i < 10; ++i) canvas.render();
+  for (auto _ : state) benchmark::DoNotOptimize(canvas.render());
+}
+BENCHMARK(BM_EmptyCanvas)->Args({1011, 703})->Unit(benchmark::kMillisecond)->UseRealTime();
+
 BENCHMARK(BM_PanelPicture)->Args({0, 1011, 703})->Args({1, 725, 220})->Args({2, 435, 220})->Args({3, 435, 220})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
