@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
         if (QSpinBox* age = w.age_box(1)) age->setValue(age->value() == 80 ? 40 : 80);
       } else {
         w.profile_subject_box()->setCurrentIndex(0);
-        QTableWidgetItem* hip = w.profile_table()->item(static_cast<int>(agewalk::index(agewalk::Dof::HipFlexion)), 0);
+        QTableWidgetItem* hip = w.profile_table()->item(agewalk::MainWindow::profile_row(agewalk::Dof::HipFlexion), 0);
         hip->setText(hip->text().toDouble() == 1.0 ? "0.8" : "1.0");
       }
       QTimer::singleShot(0, &w, *step);

@@ -131,6 +131,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&doc_, &Document::sessionReplaced, this, &MainWindow::rebuild_subject_rows);
   connect(&doc_, &Document::timeChanged, this, &MainWindow::on_time);
   resize(1600, 1000);
+  // Room for every column of the A-versus-B table (metric, A, B, B - A, %) beside the 3D view.
+  if (auto* m = findChild<QDockWidget*>("metrics")) resizeDocks({m}, {410}, Qt::Horizontal);
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray());
 }
@@ -412,7 +414,7 @@ void MainWindow::build_profile_editor() {
   for (std::size_t d = 0; d < kDofCount; ++d) {
     auto* h = new QTableWidgetItem(QString::fromUtf8(std::string(name(static_cast<Dof>(d))).c_str()));
     h->setToolTip(dof_tip(static_cast<Dof>(d)));
-    profile_table_->setVerticalHeaderItem(static_cast<int>(d), h);
+    profile_table_->setVerticalHeaderItem(profile_row(static_cast<Dof>(d)), h);
   }
   profile_table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   v->addWidget(profile_table_);
@@ -509,8 +511,8 @@ void MainWindow::refresh_profile_editor() {
         auto* of = new QTableWidgetItem(QString::number(p.offset[d], 'f', is_translation(static_cast<Dof>(d)) ? 4 : 2));
         sc->setToolTip(dof_tip(static_cast<Dof>(d)));
         of->setToolTip(dof_tip(static_cast<Dof>(d)));
-        profile_table_->setItem(static_cast<int>(d), 0, sc);
-        profile_table_->setItem(static_cast<int>(d), 1, of);
+        profile_table_->setItem(profile_row(static_cast<Dof>(d)), 0, sc);
+        profile_table_->setItem(profile_row(static_cast<Dof>(d)), 1, of);
       }
       stance_offset_->setValue(p.stance_offset);
       stride_cv_->setValue(p.stride_time_cv);
@@ -539,8 +541,8 @@ void MainWindow::profile_cell_edited(int, int) {
   Personification& v = keys.at(static_cast<std::size_t>(k)).values;
   for (std::size_t d = 0; d < kDofCount; ++d) {
     bool ok1 = false, ok2 = false;
-    const double sc = profile_table_->item(static_cast<int>(d), 0)->text().toDouble(&ok1);
-    const double of = profile_table_->item(static_cast<int>(d), 1)->text().toDouble(&ok2);
+    const double sc = profile_table_->item(profile_row(static_cast<Dof>(d)), 0)->text().toDouble(&ok1);
+    const double of = profile_table_->item(profile_row(static_cast<Dof>(d)), 1)->text().toDouble(&ok2);
     const double omax = is_translation(static_cast<Dof>(d)) ? ProfileLimits::kTranslationOffsetMax : ProfileLimits::kAngleOffsetMax;
     if (!ok1 || !ok2 || !(sc > 0) || sc > ProfileLimits::kScaleMax || std::fabs(of) > omax) {
       show_error("Profile editor", QString("%1: scale must be in (0, %2] and offset in [-%3, %3]")
@@ -771,13 +773,26 @@ void MainWindow::refresh_metrics() {
       if (c > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       metrics_->setItem(static_cast<int>(r), c, item);
     };
+    // Decimals by unit: lengths and times to the millimetre and millisecond, the rest to a tenth.
+    const int dp = (m.unit == "m" || m.unit == "s" || m.unit == "m/s") ? 3 : 1;
     set(0, QString::fromStdString(m.name + " (" + m.unit + ")"));
-    set(1, QString::number(m.a, 'f', 3));
-    set(2, QString::number(m.b, 'f', 3));
-    set(3, QString::number(m.difference, 'f', 3));
+    set(1, QString::number(m.a, 'f', dp));
+    set(2, QString::number(m.b, 'f', dp));
+    set(3, QString::number(m.difference, 'f', dp));
     set(4, QString::number(m.percent, 'f', 1));
   }
   metrics_->resizeColumnsToContents();
+}
+
+int MainWindow::profile_row(Dof d) {
+  // Legs, pelvis, trunk, arms, then the body's translations: the joints people edit come first.
+  constexpr Dof order[kDofCount] = {Dof::HipFlexion,     Dof::KneeFlexion,     Dof::AnkleFlexion,  Dof::PelvisTilt,
+                                    Dof::PelvisObliquity, Dof::PelvisRotation,  Dof::TrunkFlexion,  Dof::TrunkRotation,
+                                    Dof::ShoulderFlexion, Dof::ElbowFlexion,    Dof::BodyVertical,  Dof::BodyLateral,
+                                    Dof::BodyForward};
+  for (std::size_t r = 0; r < kDofCount; ++r)
+    if (order[r] == d) return static_cast<int>(r);
+  return -1;
 }
 
 std::vector<VtkPanel*> MainWindow::panels() const { return {scene_, angles_, diagram_, com_}; }

@@ -64,6 +64,8 @@ class MainWindow : public QMainWindow {
   QTableWidget* metrics_table() const { return metrics_; }
   QSpinBox* age_box(std::size_t subject) const;
   QTableWidget* profile_table() const { return profile_table_; }
+  // The profile table's row of a degree of freedom.
+  static int profile_row(Dof d);
   QComboBox* profile_key_box() const { return key_box_; }
   QComboBox* profile_subject_box() const { return profile_subject_; }
   QCheckBox* matched_box() const { return matched_; }

@@ -108,7 +108,17 @@ TEST(App, ProfileEditorHipScaleRaisesCadenceAtTheSameSpeed) {
   const GaitMetrics before = app.w.document().study().subjects[0].metrics;
   EXPECT_NEAR(before.speed_mps, 1.2, 0.02);
   app.w.profile_subject_box()->setCurrentIndex(0);
-  const int hip = static_cast<int>(index(Dof::HipFlexion));
+  const int hip = MainWindow::profile_row(Dof::HipFlexion);
+  // Legs first, then pelvis, trunk, arms and the body's translations; each row names its DOF.
+  EXPECT_EQ(hip, 0);
+  EXPECT_EQ(app.w.profile_table()->verticalHeaderItem(0)->text(), "hip_flexion");
+  std::set<int> rows;
+  for (std::size_t d = 0; d < kDofCount; ++d) {
+    const int r = MainWindow::profile_row(static_cast<Dof>(d));
+    rows.insert(r);
+    EXPECT_EQ(app.w.profile_table()->verticalHeaderItem(r)->text().toStdString(), std::string(name(static_cast<Dof>(d))));
+  }
+  EXPECT_EQ(rows.size(), kDofCount);
   std::vector<double> ms;
   for (int k = 0; k < app.w.profile_key_box()->count(); ++k) {
     app.w.profile_key_box()->setCurrentIndex(k);
