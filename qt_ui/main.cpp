@@ -1,13 +1,14 @@
-// agewalk: the desktop app. `agewalk [SESSION] [--screenshot FILE.png]`.
+// agewalk: the desktop app. `agewalk [SESSION] [--screenshot FILE.png] [--size WxH] [--views MODE]
+// [--benchmark-playback SECONDS [--paced]] [--benchmark-edits N]`.
 #include "qt_ui/main_window.h"
 #include "qt_ui/vtk_panel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
-#include <QSurfaceFormat>
 #include <QComboBox>
 #include <QSpinBox>
+#include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
@@ -15,9 +16,63 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <functional>
-#include <memory>
 #include <vector>
+
+namespace {
+
+const char* backend_name() {
+  return agewalk::VtkPanel::backend() == agewalk::VtkPanel::Backend::Pictures ? "pictures" : "OpenGL widgets";
+}
+
+// --benchmark-edits: edits one after the other, each once the last one is on screen, alternately the
+// second subject's age (80 <-> 40) and the first subject's hip scale (1.0 <-> 0.8).
+class EditBenchmark {
+ public:
+  explicit EditBenchmark(agewalk::MainWindow& w) : w_(w) {}
+  void start(int n) {
+    n_ = n;
+    QTimer::singleShot(1000, &w_, [this] { step(); });
+  }
+
+ private:
+  void step() {
+    if (w_.replot_pending()) {  // the last edit is not on screen yet
+      QTimer::singleShot(0, &w_, [this] { step(); });
+      return;
+    }
+    if (made_ > static_cast<int>(times_.size())) times_.push_back(w_.last_edit_to_replot_ms());
+    if (static_cast<int>(times_.size()) == n_ + 2) {
+      report();
+      return;
+    }
+    if (made_++ % 2 == 0) {
+      QSpinBox* age = w_.age_box(1);
+      age->setValue(age->value() == 80 ? 40 : 80);
+    } else {
+      w_.profile_subject_box()->setCurrentIndex(0);
+      QTableWidgetItem* hip = w_.profile_table()->item(agewalk::MainWindow::profile_row(agewalk::Dof::HipFlexion), 0);
+      hip->setText(hip->text().toDouble() == 1.0 ? "0.8" : "1.0");
+    }
+    QTimer::singleShot(0, &w_, [this] { step(); });
+  }
+  void report() {
+    // The first edit of each kind warms up (first use of its code paths and shaders): reported apart.
+    std::vector<double> t(times_.begin() + 2, times_.end());
+    std::sort(t.begin(), t.end());
+    double sum = 0;
+    for (double x : t) sum += x;
+    std::printf("edit to replot over %d edits: median %.1f ms, mean %.1f, worst %.1f; first age and hip edits %.1f and "
+                "%.1f ms (%dx%d window, every panel, %s)\n",
+                n_, t[t.size() / 2], sum / static_cast<double>(t.size()), t.back(), times_[0], times_[1], w_.width(),
+                w_.height(), backend_name());
+    QCoreApplication::exit(0);
+  }
+  agewalk::MainWindow& w_;
+  int n_ = 0, made_ = 0;
+  std::vector<double> times_;
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
   XInitThreads();  // the video export renders on a thread of its own
@@ -38,9 +93,9 @@ int main(int argc, char** argv) {
                            "SECONDS");
   cli.addOption(bench);
   QCommandLineOption edits("benchmark-edits",
-                           "Edit N times (after two warm-up edits), alternately the second subject's age (80 <-> 40) and the first one's hip "
-                           "scale (1.0 <-> 0.8), each time waiting until every panel shows it; print the edit-to-"
-                           "replot times and exit",
+                           "Edit N times (after two warm-up edits), alternately the second subject's age (80 <-> 40) "
+                           "and the first one's hip scale (1.0 <-> 0.8), each time waiting until every panel shows it; "
+                           "print the edit-to-replot times and exit",
                            "N");
   cli.addOption(edits);
   QCommandLineOption paced("paced", "With --benchmark-playback: one frame per refresh of the screen, as playback does");
@@ -107,51 +162,19 @@ int main(int argc, char** argv) {
       w.play(true);
       QTimer::singleShot(ms, &w, [&w, &app] {
         w.play(false);
-        std::printf("playback: %.1f frames/s (%dx%d window, every panel, %s; %d ticks)\n", w.measured_fps(), w.width(), w.height(),
-                    agewalk::VtkPanel::backend() == agewalk::VtkPanel::Backend::Pictures ? "pictures" : "OpenGL widgets", w.playback_ticks());
+        std::printf("playback: %.1f frames/s (%dx%d window, every panel, %s; %d ticks)\n", w.measured_fps(), w.width(),
+                    w.height(), backend_name(), w.playback_ticks());
         app.exit(0);
       });
     });
   }
-  // The edit benchmark's state lives as long as the event loop.
-  std::vector<double> edit_times;
-  int edits_made = 0;
-  std::function<void()> edit_step;
+  EditBenchmark edit_bench(w);
   if (cli.isSet(edits)) {
-    const int n = std::max(1, cli.value(edits).toInt());
-    std::vector<double>* times = &edit_times;
-    int* made = &edits_made;
-    std::function<void()>* step = &edit_step;
-    edit_step = [&w, &app, n, times, made, step] {
-      if (w.replot_pending()) {  // the last edit is not on screen yet
-        QTimer::singleShot(0, &w, *step);
-        return;
-      }
-      if (*made > static_cast<int>(times->size())) times->push_back(w.last_edit_to_replot_ms());
-      if (static_cast<int>(times->size()) == n + 2) {
-        // The first edit of each kind warms up (first use of its code and shaders): reported apart.
-        std::vector<double> t(times->begin() + 2, times->end());
-        std::sort(t.begin(), t.end());
-        double sum = 0;
-        for (double x : t) sum += x;
-        std::printf("edit to replot over %d edits: median %.1f ms, mean %.1f, worst %.1f; first age and hip edits %.1f "
-                    "and %.1f ms (%dx%d window, every panel, %s)\n",
-                    n, t[t.size() / 2], sum / static_cast<double>(t.size()), t.back(), (*times)[0], (*times)[1], w.width(),
-                    w.height(), agewalk::VtkPanel::backend() == agewalk::VtkPanel::Backend::Pictures ? "pictures" : "OpenGL widgets");
-        app.exit(0);
-        return;
-      }
-      const int k = (*made)++;
-      if (k % 2 == 0) {
-        if (QSpinBox* age = w.age_box(1)) age->setValue(age->value() == 80 ? 40 : 80);
-      } else {
-        w.profile_subject_box()->setCurrentIndex(0);
-        QTableWidgetItem* hip = w.profile_table()->item(agewalk::MainWindow::profile_row(agewalk::Dof::HipFlexion), 0);
-        hip->setText(hip->text().toDouble() == 1.0 ? "0.8" : "1.0");
-      }
-      QTimer::singleShot(0, &w, *step);
-    };
-    QTimer::singleShot(1000, &w, *step);
+    if (w.document().study().subjects.size() < 2) {
+      std::fprintf(stderr, "agewalk: --benchmark-edits needs a session with two subjects or more\n");
+      return 2;
+    }
+    edit_bench.start(std::max(1, cli.value(edits).toInt()));
   }
   return app.exec();
 }
