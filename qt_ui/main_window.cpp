@@ -139,17 +139,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 MainWindow::~MainWindow() { cancel_ = true; }
 
+QDockWidget* MainWindow::add_dock(const QString& title, QWidget* w, Qt::DockWidgetArea area, const char* name) {
+  auto* d = new QDockWidget(title, this);
+  d->setObjectName(name);  // the key of its place in the saved window state
+  d->setWidget(w);
+  addDockWidget(area, d);
+  return d;
+}
+
 void MainWindow::build_views() {
   scene_ = new VtkPanel(this);
   scene_->add_scene(style_);
   setCentralWidget(scene_);
-  auto dock = [&](const QString& title, QWidget* w, Qt::DockWidgetArea area, const char* name) {
-    auto* d = new QDockWidget(title, this);
-    d->setObjectName(name);
-    d->setWidget(w);
-    addDockWidget(area, d);
-    return d;
-  };
   angles_ = new VtkPanel(this);
   const ChartKind kinds[] = {ChartKind::Hip, ChartKind::Knee, ChartKind::Ankle};
   for (int i = 0; i < 3; ++i) angles_->add_chart(kinds[i], {i / 3.0, 0, (i + 1) / 3.0, 1}, style_);
@@ -162,13 +163,13 @@ void MainWindow::build_views() {
   metrics_ = new QTableWidget(this);
   metrics_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   metrics_->verticalHeader()->setVisible(false);
-  auto* a = dock("Joint angles over the gait cycle", angles_, Qt::BottomDockWidgetArea, "angles");
-  auto* g = dock("Gait diagram", diagram_, Qt::BottomDockWidgetArea, "diagram");
-  auto* c = dock("Centre of mass", com_, Qt::BottomDockWidgetArea, "com");
+  auto* a = add_dock("Joint angles over the gait cycle", angles_, Qt::BottomDockWidgetArea, "angles");
+  auto* g = add_dock("Gait diagram", diagram_, Qt::BottomDockWidgetArea, "diagram");
+  auto* c = add_dock("Centre of mass", com_, Qt::BottomDockWidgetArea, "com");
   splitDockWidget(a, g, Qt::Horizontal);
   splitDockWidget(g, c, Qt::Horizontal);
   resizeDocks({a, g, c}, {5, 3, 3}, Qt::Horizontal);  // three gait-cycle charts side by side need the room
-  dock("A versus B", metrics_, Qt::RightDockWidgetArea, "metrics");
+  add_dock("A versus B", metrics_, Qt::RightDockWidgetArea, "metrics");
   for (VtkPanel* p : panels()) connect(p, &VtkPanel::frameShown, this, [this, p] { panel_shown(p); });
   for (VtkPanel* p : {angles_, diagram_, com_})
     connect(p, &VtkPanel::scrubbed, this, [this](double t) {
@@ -229,10 +230,7 @@ void MainWindow::build_subjects_panel() {
   auto* scroll = new QScrollArea;
   scroll->setWidget(subjects_widget_);
   scroll->setWidgetResizable(true);
-  auto* d = new QDockWidget("Subjects", this);
-  d->setObjectName("subjects");
-  d->setWidget(scroll);
-  addDockWidget(Qt::LeftDockWidgetArea, d);
+  add_dock("Subjects", scroll, Qt::LeftDockWidgetArea, "subjects");
 }
 
 void MainWindow::rebuild_subject_rows() {
@@ -477,10 +475,7 @@ void MainWindow::build_profile_editor() {
       show_error("Load gait file", e.what());
     }
   });
-  auto* d = new QDockWidget("Profile editor", this);
-  d->setObjectName("profile");
-  d->setWidget(w);
-  addDockWidget(Qt::LeftDockWidgetArea, d);
+  add_dock("Profile editor", w, Qt::LeftDockWidgetArea, "profile");
 }
 
 void MainWindow::refresh_profile_editor() {
@@ -579,10 +574,7 @@ void MainWindow::panel_shown(VtkPanel* panel) {
 void MainWindow::build_teaching() {
   auto* text = new QTextBrowser(this);
   text->setHtml(kAgeText);
-  auto* d = new QDockWidget("What changes with age", this);
-  d->setObjectName("age");
-  d->setWidget(text);
-  addDockWidget(Qt::RightDockWidgetArea, d);
+  add_dock("What changes with age", text, Qt::RightDockWidgetArea, "age");
 }
 
 void MainWindow::build_transport() {

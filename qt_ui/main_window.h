@@ -14,6 +14,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QDockWidget;
 class QDoubleSpinBox;
 class QLabel;
 class QMenu;
@@ -84,6 +85,7 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* e) override;
 
  private:
+  QDockWidget* add_dock(const QString& title, QWidget* w, Qt::DockWidgetArea area, const char* name);
   void start_replot_timing();
   void panel_shown(VtkPanel* panel);
   void build_views();
