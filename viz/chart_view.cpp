@@ -237,35 +237,18 @@ struct ChartView::Impl {
   double to_px(double x) const { return px0 + (x - xmin) / (xmax - xmin) * (px1 - px0); }
   double to_py(double y) const { return py0 + (y - ymin) / (ymax - ymin) * (py1 - py0); }
 
+  // The cursors at time t, as marks in window pixels; without a host, also as the overlay's lines and dots
+  // (in its viewport's pixels).
   void place_cursors(double t) {
-    vtkPoints* lp = lines->GetPoints();
-    vtkPoints* dp = dots->GetPoints();
-    lp->Reset();
-    dp->Reset();
     marks.clear();
     // The overlay's origin in the window, as VTK places a viewport.
     const int* ws = window->GetSize();
     const double ox = std::floor(area.x0 * ws[0] + 0.5), oy = std::floor(area.y0 * ws[1] + 0.5);
-    vtkNew<vtkCellArray> lc, dc;
-    vtkNew<vtkUnsignedCharArray> lcol, dcol;
-    lcol->SetNumberOfComponents(4);
-    dcol->SetNumberOfComponents(4);
     auto vline = [&](double x, Colour c) {
-      if (x < px0 - 0.5 || x > px1 + 0.5) return;
-      const vtkIdType a = lp->InsertNextPoint(x, py0, 0), b = lp->InsertNextPoint(x, py1, 0);
-      const vtkIdType ids[2] = {a, b};
-      lc->InsertNextCell(2, ids);
-      const unsigned char rgba[4] = {c.r, c.g, c.b, 255};
-      lcol->InsertNextTypedTuple(rgba);
-      marks.push_back({CursorMark::Line, ox + x, oy + py0, ox + x, oy + py1, kLineWidth, c});
+      if (x >= px0 - 0.5 && x <= px1 + 0.5) marks.push_back({CursorMark::Line, ox + x, oy + py0, ox + x, oy + py1, kLineWidth, c});
     };
     auto dot = [&](double x, double y, Colour c) {
-      if (x < px0 || x > px1 || y < py0 || y > py1) return;
-      const vtkIdType id = dp->InsertNextPoint(x, y, 0);
-      dc->InsertNextCell(1, &id);
-      const unsigned char rgba[4] = {c.r, c.g, c.b, 255};
-      dcol->InsertNextTypedTuple(rgba);
-      marks.push_back({CursorMark::Dot, ox + x, oy + y, ox + x, oy + y, kDotSize, c});
+      if (x >= px0 && x <= px1 && y >= py0 && y <= py1) marks.push_back({CursorMark::Dot, ox + x, oy + y, ox + x, oy + y, kDotSize, c});
     };
     const Colour black{30, 30, 30};
     for (std::size_t i = 0; i < study->subjects.size(); ++i) {
@@ -281,6 +264,27 @@ struct ChartView::Impl {
       }
     }
     if (time_chart()) vline(to_px(t), black);
+    if (host) return;  // the host paints the marks
+    vtkPoints* lp = lines->GetPoints();
+    vtkPoints* dp = dots->GetPoints();
+    lp->Reset();
+    dp->Reset();
+    vtkNew<vtkCellArray> lc, dc;
+    vtkNew<vtkUnsignedCharArray> lcol, dcol;
+    lcol->SetNumberOfComponents(4);
+    dcol->SetNumberOfComponents(4);
+    for (const CursorMark& m : marks) {
+      const unsigned char rgba[4] = {m.colour.r, m.colour.g, m.colour.b, 255};
+      if (m.kind == CursorMark::Line) {
+        const vtkIdType ids[2] = {lp->InsertNextPoint(m.x0 - ox, m.y0 - oy, 0), lp->InsertNextPoint(m.x1 - ox, m.y1 - oy, 0)};
+        lc->InsertNextCell(2, ids);
+        lcol->InsertNextTypedTuple(rgba);
+      } else {
+        const vtkIdType id = dp->InsertNextPoint(m.x0 - ox, m.y0 - oy, 0);
+        dc->InsertNextCell(1, &id);
+        dcol->InsertNextTypedTuple(rgba);
+      }
+    }
     lines->SetLines(lc);
     lines->GetCellData()->SetScalars(lcol);
     dots->SetVerts(dc);
