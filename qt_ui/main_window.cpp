@@ -304,7 +304,9 @@ void MainWindow::rebuild_subject_rows() {
     age_boxes_.push_back(age);
     auto edited = [this, i] {
       if (!updating_) {
-        start_replot_timing();
+        QElapsedTimer edit;
+        edit.start();
+        start_replot_timing(edit);
         doc_.subject_changed(i);
       }
     };
@@ -530,7 +532,8 @@ void MainWindow::profile_cell_edited(int, int) {
   if (updating_) return;
   const int i = profile_subject_->currentIndex(), k = key_box_->currentIndex();
   if (i < 0 || k < 0) return;
-  start_replot_timing();
+  QElapsedTimer edit;
+  edit.start();
   Profile p = doc_.study().subjects.at(static_cast<std::size_t>(i)).subject.profile;
   std::vector<ProfileKey> keys = p.keys();
   Personification& v = keys.at(static_cast<std::size_t>(k)).values;
@@ -554,11 +557,12 @@ void MainWindow::profile_cell_edited(int, int) {
   v.stride_time_cv = stride_cv_->value();
   p.set_keys(keys);
   p.set_name(p.name() + (p.name().find("edited") == std::string::npos ? " (edited)" : ""));
+  start_replot_timing(edit);  // an edit refused above is not timed: nothing would replot it
   doc_.set_profile(static_cast<std::size_t>(i), p);
 }
 
-void MainWindow::start_replot_timing() {
-  replot_clock_.start();
+void MainWindow::start_replot_timing(const QElapsedTimer& since) {
+  replot_clock_ = since;
   replot_waiting_.clear();
   for (VtkPanel* p : panels())
     if (p->isVisible()) replot_waiting_.insert(p);

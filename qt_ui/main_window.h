@@ -86,7 +86,8 @@ class MainWindow : public QMainWindow {
 
  private:
   QDockWidget* add_dock(const QString& title, QWidget* w, Qt::DockWidgetArea area, const char* name);
-  void start_replot_timing();
+  // Times the edit that started at `since` until every visible panel has shown it.
+  void start_replot_timing(const QElapsedTimer& since);
   void panel_shown(VtkPanel* panel);
   void build_views();
   void build_subjects_panel();

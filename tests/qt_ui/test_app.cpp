@@ -127,6 +127,13 @@ TEST(App, ProfileEditorHipScaleRaisesCadenceAtTheSameSpeed) {
     ms.push_back(app.w.last_edit_to_replot_ms());
   }
   const GaitMetrics after = app.w.document().study().subjects[0].metrics;
+  // An edit out of range is refused with the allowed range; the walker keeps its profile, nothing waits
+  // to be replotted, and the table shows the value in force again.
+  app.w.profile_table()->item(hip, 0)->setText("9");
+  EXPECT_TRUE(app.w.last_error().contains("hip_flexion: scale must be in (0, 5]")) << app.w.last_error().toStdString();
+  EXPECT_FALSE(app.w.replot_pending());
+  EXPECT_EQ(app.w.document().study().subjects[0].metrics.cadence_spm, after.cadence_spm);
+  EXPECT_EQ(app.w.profile_table()->item(hip, 0)->text(), "0.800");
   EXPECT_NEAR(after.speed_mps, before.speed_mps, 0.02);
   EXPECT_GT(after.cadence_spm, before.cadence_spm * 1.03);  // the velocity control loop at work
   EXPECT_LT(after.step_length_m, before.step_length_m * 0.97);
