@@ -147,6 +147,12 @@ QDockWidget* MainWindow::add_dock(const QString& title, QWidget* w, Qt::DockWidg
   return d;
 }
 
+QString MainWindow::ask_path(bool save, const QString& title, const QString& filter, QString* selected) {
+  const QString folder = QSettings().value("files/last_folder").toString();
+  return save ? QFileDialog::getSaveFileName(this, title, folder, filter, selected)
+              : QFileDialog::getOpenFileName(this, title, folder, filter, selected);
+}
+
 void MainWindow::build_views() {
   scene_ = new VtkPanel(this);
   scene_->add_scene(style_);
@@ -350,11 +356,9 @@ void MainWindow::rebuild_subject_rows() {
     };
     connect(gait, &QLineEdit::editingFinished, this, gait_edit);
     connect(browse, &QToolButton::clicked, this, [this, gait, gait_edit] {
-      QSettings st;
-      const QString file = QFileDialog::getOpenFileName(this, "Gait file", st.value("files/last_folder").toString(),
-                                                     "Gait files (*.gait.json);;All files (*)");
+      const QString file = ask_path(false, "Gait file", "Gait files (*.gait.json);;All files (*)");
       if (file.isEmpty()) return;
-      st.setValue("files/last_folder", QFileInfo(file).absolutePath());
+      QSettings().setValue("files/last_folder", QFileInfo(file).absolutePath());
       gait->setText(file);
       gait_edit();
     });
@@ -453,9 +457,7 @@ void MainWindow::build_profile_editor() {
   connect(save, &QPushButton::clicked, this, [this] {
     const int i = profile_subject_->currentIndex();
     if (i < 0) return;
-    QSettings st;
-    const QString f = QFileDialog::getSaveFileName(this, "Save gait file", st.value("files/last_folder").toString(),
-                                                   "Gait files (*.gait.json)");
+    const QString f = ask_path(true, "Save gait file", "Gait files (*.gait.json)");
     if (f.isEmpty()) return;
     try {
       doc_.study().subjects.at(static_cast<std::size_t>(i)).subject.profile.save(f.toStdString());
@@ -466,9 +468,7 @@ void MainWindow::build_profile_editor() {
   connect(load, &QPushButton::clicked, this, [this] {
     const int i = profile_subject_->currentIndex();
     if (i < 0) return;
-    QSettings st;
-    const QString f = QFileDialog::getOpenFileName(this, "Load gait file", st.value("files/last_folder").toString(),
-                                                   "Gait files (*.gait.json)");
+    const QString f = ask_path(false, "Load gait file", "Gait files (*.gait.json)");
     if (f.isEmpty()) return;
     try {
       doc_.set_profile(static_cast<std::size_t>(i), Profile::load(f.toStdString()));
@@ -655,15 +655,11 @@ void MainWindow::build_transport() {
 void MainWindow::build_menus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("&Open session...", this, [this] {
-    QSettings st;
-    const QString f = QFileDialog::getOpenFileName(this, "Open session", st.value("files/last_folder").toString(),
-                                                   "Sessions (*.agewalk.json);;All files (*)");
+    const QString f = ask_path(false, "Open session", "Sessions (*.agewalk.json);;All files (*)");
     if (!f.isEmpty()) open_session(f);
   }, QKeySequence::Open);
   file->addAction("&Save session as...", this, [this] {
-    QSettings st;
-    QString f = QFileDialog::getSaveFileName(this, "Save session", st.value("files/last_folder").toString(),
-                                             "Sessions (*.agewalk.json)");
+    QString f = ask_path(true, "Save session", "Sessions (*.agewalk.json)");
     if (f.isEmpty()) return;
     if (!f.endsWith(".agewalk.json")) f += ".agewalk.json";
     QString err;
@@ -675,8 +671,7 @@ void MainWindow::build_menus() {
   file->addSeparator();
   file->addAction("Export &video...", this, &MainWindow::export_video_dialog);
   file->addAction("Export screens&hot...", this, [this] {
-    QSettings st;
-    const QString f = QFileDialog::getSaveFileName(this, "Screenshot", st.value("files/last_folder").toString(), "PNG (*.png)");
+    const QString f = ask_path(true, "Screenshot", "PNG (*.png)");
     if (!f.isEmpty() && !save_screenshot(f)) show_error("Screenshot", "Could not write " + f);
   });
   file->addAction("Export &data...", this, &MainWindow::export_data_dialog);
@@ -965,8 +960,7 @@ void MainWindow::export_video_dialog() {
   connect(bb, &QDialogButtonBox::accepted, &dlg, &QDialog::accept);
   connect(bb, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
   if (dlg.exec() != QDialog::Accepted) return;
-  QSettings st;
-  QString path = QFileDialog::getSaveFileName(this, "Export video", st.value("files/last_folder").toString(), "MP4 video (*.mp4)");
+  QString path = ask_path(true, "Export video", "MP4 video (*.mp4)");
   if (path.isEmpty()) return;
   if (!path.endsWith(".mp4")) path += ".mp4";
   VideoExportSettings s;
@@ -996,11 +990,11 @@ void MainWindow::export_video_dialog() {
 }
 
 void MainWindow::export_data_dialog() {
-  QSettings st;
   QString filter;
-  const QString path = QFileDialog::getSaveFileName(this, "Export data", st.value("files/last_folder").toString(),
-                                                    "Metrics JSON (*.json);;Time series CSV (*.csv);;BVH motion (*.bvh);;"
-                                                    "OpenSim motion (*.mot);;C3D (*.c3d)", &filter);
+  const QString path = ask_path(true, "Export data",
+                                "Metrics JSON (*.json);;Time series CSV (*.csv);;BVH motion (*.bvh);;"
+                                "OpenSim motion (*.mot);;C3D (*.c3d)",
+                                &filter);
   if (path.isEmpty()) return;
   const std::string p = path.toStdString();
   const std::string ext = p.substr(p.find_last_of('.') + 1);

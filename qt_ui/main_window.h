@@ -85,6 +85,8 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* e) override;
 
  private:
+  // A file dialog opening in the last folder used (save or open).
+  QString ask_path(bool save, const QString& title, const QString& filter, QString* selected = nullptr);
   QDockWidget* add_dock(const QString& title, QWidget* w, Qt::DockWidgetArea area, const char* name);
   // Times the edit that started at `since` until every visible panel has shown it.
   void start_replot_timing(const QElapsedTimer& since);
