@@ -62,6 +62,8 @@ std::string metrics_json(const StudyResult& r) {
     q["com_vertical_excursion_m"] = m.com_vertical_excursion_m;
     q["com_lateral_excursion_m"] = m.com_lateral_excursion_m;
     q["foot_slip_m"] = m.foot_slip_m;
+    q["min_toe_clearance_m"] = m.min_toe_clearance_m;
+    q["foot_drag_m"] = m.foot_drag_m;
     j["subjects"].push_back(q);
   }
   return j.dump(2) + "\n";
@@ -74,7 +76,7 @@ std::string metrics_csv(const StudyResult& r) {
       "rom_ankle_deg,rom_pelvis_tilt_deg,rom_pelvis_obliquity_deg,rom_pelvis_rotation_deg,rom_shoulder_deg,"
       "rom_elbow_deg,hip_flexion_max_deg,hip_extension_max_deg,knee_flexion_stance_max_deg,"
       "knee_flexion_swing_max_deg,ankle_dorsiflexion_max_deg,ankle_plantarflexion_max_deg,"
-      "com_vertical_excursion_m,com_lateral_excursion_m,foot_slip_m\n";
+      "com_vertical_excursion_m,com_lateral_excursion_m,foot_slip_m,min_toe_clearance_m,foot_drag_m\n";
   for (const SubjectResult& s : r.subjects) {
     const GaitMetrics& m = s.metrics;
     const double v[] = {s.subject.subject.age, s.subject.subject.height, s.subject.body.leg_length()};
@@ -85,7 +87,7 @@ std::string metrics_csv(const StudyResult& r) {
                      m.rom_pelvis_tilt, m.rom_pelvis_obliquity, m.rom_pelvis_rotation, m.rom_shoulder, m.rom_elbow,
                      m.hip_flexion_max, m.hip_extension_max, m.knee_flexion_stance_max, m.knee_flexion_swing_max,
                      m.ankle_dorsiflexion_max, m.ankle_plantarflexion_max, m.com_vertical_excursion_m,
-                     m.com_lateral_excursion_m, m.foot_slip_m})
+                     m.com_lateral_excursion_m, m.foot_slip_m, m.min_toe_clearance_m, m.foot_drag_m})
       out += "," + fmt("%.6g", x);
     out += "\n";
   }

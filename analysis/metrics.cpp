@@ -186,6 +186,39 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
         down = on;
       }
     }
+
+  // Swing clearance: in each swing (detected toe off to heel strike) the foot's lowest point, from a
+  // quarter to three quarters of the swing.
+  const std::size_t foot_pts[2][3] = {{index(Site::RHeel), index(Site::RBall), index(Site::RToe)},
+                                      {index(Site::LHeel), index(Site::LBall), index(Site::LToe)}};
+  std::vector<double> clearances;
+  for (int s = 0; s < 2; ++s) {
+    const Side side = static_cast<Side>(s);
+    const std::vector<int> offs = frames_of(tr.events, side, false), lands = frames_of(tr.events, side, true);
+    for (int t0 : offs) {
+      const int t1 = first_after(lands, t0);
+      if (t1 < 0) continue;
+      double lowest = 1e9;
+      for (int f = t0 + (t1 - t0) / 4; f <= t0 + 3 * (t1 - t0) / 4; ++f)
+        for (std::size_t k : foot_pts[s]) lowest = std::min(lowest, tr.sites[static_cast<std::size_t>(f)][k].y);
+      clearances.push_back(lowest);
+    }
+  }
+  m.min_toe_clearance_m = mean(clearances);
+  // Drag: any foot point near the floor must not travel along it.
+  constexpr double kNearFloor = 0.005, kTolerance = 0.01;
+  for (int s = 0; s < 2; ++s)
+    for (std::size_t k : foot_pts[s]) {
+      bool near = false;
+      glm::dvec3 at(0.0);
+      for (std::size_t f = 0; f < tr.frames(); ++f) {
+        const glm::dvec3& x = tr.sites[f][k];
+        const bool on = x.y < kNearFloor;
+        if (on && !near) at = x;
+        if (on) m.foot_drag_m = std::max(m.foot_drag_m, std::hypot(x.x - at.x, x.z - at.z) - kTolerance);
+        near = on;
+      }
+    }
   return m;
 }
 
@@ -209,6 +242,7 @@ std::vector<MetricDifference> compare(const GaitMetrics& a, const GaitMetrics& b
   add("shoulder ROM", "deg", a.rom_shoulder, b.rom_shoulder);
   add("elbow ROM", "deg", a.rom_elbow, b.rom_elbow);
   add("COM vertical excursion", "m", a.com_vertical_excursion_m, b.com_vertical_excursion_m);
+  add("min toe clearance", "m", a.min_toe_clearance_m, b.min_toe_clearance_m);
   return rows;
 }
 

@@ -28,6 +28,10 @@ struct GaitMetrics {
   double hip_flexion_max = 0, hip_extension_max = 0, knee_flexion_stance_max = 0, knee_flexion_swing_max = 0,
          ankle_dorsiflexion_max = 0, ankle_plantarflexion_max = 0;
   double com_vertical_excursion_m = 0, com_lateral_excursion_m = 0, foot_slip_m = 0;
+  // Swing: the least height of the swing foot's lowest point in mid-swing (Winter 1992: 1.29 +- 0.45 cm),
+  // mean over swings; and, over the whole cycle, the worst horizontal travel of a heel, ball or toe point
+  // while it stays within 5 mm of the floor, beyond the first 1 cm (0 for a foot that never drags).
+  double min_toe_clearance_m = 0, foot_drag_m = 0;
 };
 
 GaitMetrics compute_metrics(const Trial& trial, const CycleCurves& curves);

@@ -3,6 +3,7 @@
 #include "engine/error.h"
 #include "engine/json_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -62,47 +63,52 @@ WinterStride load_winter_stride(const std::string& path) {
     hip_height += r.hip[1] / 100.0;
   }
   w.hip_height = hip_height / static_cast<double>(rows.size());
-  // Events from the foot markers: heel strike when, after a swing, the heel is down (within 2 cm of its
-  // lowest) and has stopped (below 0.5 m/s forward); toe off when the toe rises 1.5 cm above its lowest.
+  // Events from the foot markers' forward velocities (central differences): heel strike when, after a
+  // swing, the heel marker slows below kEventSpeed; toe off when, after the foot has been planted, the toe
+  // marker speeds up past it. Each event is dated to the interpolated crossing, between frames.
+  constexpr double kEventSpeed = 0.5;  // m/s
   const int n = static_cast<int>(rows.size());
-  double heel_min = 1e9, toe_min = 1e9;
-  for (const Row& r : rows) {
-    heel_min = std::min(heel_min, r.heel[1]);
-    toe_min = std::min(toe_min, r.toe[1]);
-  }
-  auto strike_after = [&](int from) {
-    bool swung = false;
-    for (int i = from; i < n; ++i) {
-      const double y = rows[static_cast<std::size_t>(i)].heel[1];
-      if (y > heel_min + 5.0) swung = true;
-      if (!swung || y > heel_min + 2.0 || i + 1 >= n) continue;
-      const Row& a = rows[static_cast<std::size_t>(i)];
-      const Row& b = rows[static_cast<std::size_t>(i + 1)];
-      if ((b.heel[0] - a.heel[0]) / 100.0 / (b.t - a.t) < 0.5) return i;
+  auto velocity = [&](int i, bool heel_marker) {
+    const Row& a = rows[static_cast<std::size_t>(std::max(i - 1, 0))];
+    const Row& b = rows[static_cast<std::size_t>(std::min(i + 1, n - 1))];
+    const double xa = heel_marker ? a.heel[0] : a.toe[0], xb = heel_marker ? b.heel[0] : b.toe[0];
+    return (xb - xa) / 100.0 / (b.t - a.t);
+  };
+  // Crossing of kEventSpeed between frames i and i+1, as a time.
+  auto crossing = [&](int i, bool heel_marker) {
+    const double v0 = velocity(i, heel_marker), v1 = velocity(i + 1, heel_marker);
+    const double frac = std::clamp((kEventSpeed - v0) / (v1 - v0), 0.0, 1.0);
+    const double t0 = rows[static_cast<std::size_t>(i)].t, t1 = rows[static_cast<std::size_t>(i + 1)].t;
+    return t0 + frac * (t1 - t0);
+  };
+  // From `from`: the first frame i where the marker's speed goes from fast (>= 2 kEventSpeed before) to
+  // below kEventSpeed at i + 1 (slowing), or from still to above it (speeding up).
+  auto find = [&](int from, bool heel_marker, bool slowing) {
+    bool armed = false;
+    for (int i = std::max(from, 1); i + 2 < n; ++i) {
+      const double v = velocity(i, heel_marker);
+      if (slowing ? v > 2 * kEventSpeed : v < 0.5 * kEventSpeed) armed = true;
+      const double next = velocity(i + 1, heel_marker);
+      if (armed && (slowing ? v >= kEventSpeed && next < kEventSpeed : v <= kEventSpeed && next > kEventSpeed)) return i;
     }
     return -1;
   };
-  auto lift_after = [&](int from) {
-    bool down = false;
-    for (int i = from; i < n; ++i) {
-      const double y = rows[static_cast<std::size_t>(i)].toe[1];
-      if (y < toe_min + 1.0) down = true;
-      if (down && y > toe_min + 1.5 && y > rows[static_cast<std::size_t>(i - 1)].toe[1]) return i;
-    }
-    return -1;
-  };
-  const int hs = strike_after(0);
-  const int to = hs < 0 ? -1 : lift_after(hs + 1);
-  const int hs2 = to < 0 ? -1 : strike_after(to + 1);
+  const int hs = find(0, true, true);
+  const int to = hs < 0 ? -1 : find(hs + 1, false, false);
+  const int hs2 = to < 0 ? -1 : find(to + 1, true, true);
   if (hs < 0 || to < 0 || hs2 < 0) throw LoadError(path, "", "no complete stride (heel strike to heel strike) found");
   w.heel_strike = hs;
   w.toe_off = to;
   w.next_heel_strike = hs2;
-  w.stride_time = rows[static_cast<std::size_t>(hs2)].t - rows[static_cast<std::size_t>(hs)].t;
-  w.stride_length = (rows[static_cast<std::size_t>(hs2)].heel[0] - rows[static_cast<std::size_t>(hs)].heel[0]) / 100.0;
+  w.heel_strike_time = crossing(hs, true);
+  w.toe_off_time = crossing(to, false);
+  w.next_heel_strike_time = crossing(hs2, true);
+  w.stride_time = w.next_heel_strike_time - w.heel_strike_time;
+  // Stride length from the heel marker where it is planted, one frame after each strike.
+  w.stride_length = (rows[static_cast<std::size_t>(hs2 + 1)].heel[0] - rows[static_cast<std::size_t>(hs + 1)].heel[0]) / 100.0;
   w.speed = w.stride_length / w.stride_time;
-  w.stance_fraction = (rows[static_cast<std::size_t>(to)].t - rows[static_cast<std::size_t>(hs)].t) / w.stride_time;
-  const double t0 = rows[static_cast<std::size_t>(hs)].t, t1 = rows[static_cast<std::size_t>(hs2)].t;
+  w.stance_fraction = (w.toe_off_time - w.heel_strike_time) / w.stride_time;
+  const double t0 = w.heel_strike_time, t1 = w.next_heel_strike_time;
   w.normalised[0] = resample(w.time, w.hip, t0, t1, 101);
   w.normalised[1] = resample(w.time, w.knee, t0, t1, 101);
   w.normalised[2] = resample(w.time, w.ankle, t0, t1, 101);

@@ -13,7 +13,8 @@ namespace agewalk {
 struct WinterStride {
   std::vector<double> time;                    // s
   std::vector<double> hip, knee, ankle;        // per frame
-  int heel_strike = 0, toe_off = 0, next_heel_strike = 0;  // frame indices found from the foot markers
+  int heel_strike = 0, toe_off = 0, next_heel_strike = 0;  // frames just before each event
+  double heel_strike_time = 0, toe_off_time = 0, next_heel_strike_time = 0;  // s, between frames
   double stride_time = 0, stride_length = 0;   // s, m
   double speed = 0;                            // m/s
   double hip_height = 0;                       // mean greater trochanter height, m (the leg length)
@@ -25,7 +26,8 @@ struct WinterStride {
 // Reads the marker table and computes the angles: hip = the thigh's angle from the vertical (the table has
 // no pelvis markers, and the greater-trochanter marker moves with the femur, so the rib-cage line is no
 // pelvis reference; the pelvis is taken upright), knee = thigh relative to shank, ankle = foot (heel to
-// toe marker) relative to the perpendicular of the shank. Events from the heel and toe markers.
+// toe marker) relative to the perpendicular of the shank. Events from the heel and toe markers' forward
+// velocities: heel strike when the heel marker slows below 0.5 m/s, toe off when the toe marker passes it.
 WinterStride load_winter_stride(const std::string& path);
 
 struct FukuchiTrial {

@@ -74,10 +74,58 @@ SpatioTemporal measure_spatiotemporal(Walker& w, double speed, int strides, doub
   if (stance_n > 0) {
     const double stance_time = stance_sum / stance_n;
     m.stance_pct = 100.0 * stance_time / m.stride_time_s;
-    // Two double-support periods per cycle, each stance - half a cycle long.
-    m.double_support_pct = 2.0 * (m.stance_pct - 50.0);
+    // Double support from the events of both feet: from each heel strike to the other foot's next toe off.
+    double ds_sum = 0;
+    int ds_n = 0;
+    for (int s = 0; s < 2; ++s) {
+      const auto& other_off = to_times[1 - s];
+      for (double hs : hs_times[s]) {
+        auto it = std::upper_bound(other_off.begin(), other_off.end(), hs);
+        if (it == other_off.end()) continue;
+        ds_sum += *it - hs;
+        ++ds_n;
+      }
+    }
+    // Two double-support periods per cycle.
+    if (ds_n > 0) m.double_support_pct = 100.0 * 2.0 * (ds_sum / ds_n) / m.stride_time_s;
   }
   return m;
+}
+
+PatternFidelity measure_pattern_fidelity(Walker& w, double speed, double seconds, double warmup) {
+  constexpr double kDegPerRad = 57.29577951308232;
+  auto flexion_down = [](const glm::dquat& q) {
+    const glm::dvec3 d = q * glm::dvec3(0, -1, 0);
+    return std::atan2(d.x, -d.y) * kDegPerRad;
+  };
+  auto foot_angle = [](const glm::dquat& q) {
+    const glm::dvec3 f = q * glm::dvec3(1, 0, 0);
+    return std::atan2(f.y, f.x) * kDegPerRad;
+  };
+  const double dt = 0.01;
+  w.step(0.0, speed);
+  for (double t = 0; t < warmup; t += dt) w.step(dt, speed);
+  double se[3] = {0, 0, 0};
+  int n = 0;
+  const Joint hips[2] = {Joint::RHip, Joint::LHip}, knees[2] = {Joint::RKnee, Joint::LKnee};
+  const Joint ankles[2] = {Joint::RAnkle, Joint::LAnkle};
+  for (double t = 0; t < seconds; t += dt) {
+    w.step(dt, speed);
+    const Pose& p = w.pose();
+    for (int s = 0; s < 2; ++s) {
+      const double dh = flexion_down(p.local_rotation[index(hips[s])]) - p.dof[s][index(Dof::HipFlexion)];
+      const double dk = -flexion_down(p.local_rotation[index(knees[s])]) - p.dof[s][index(Dof::KneeFlexion)];
+      const double da = foot_angle(p.local_rotation[index(ankles[s])]) - p.dof[s][index(Dof::AnkleFlexion)];
+      se[0] += dh * dh, se[1] += dk * dk, se[2] += da * da;
+      ++n;
+    }
+  }
+  PatternFidelity f;
+  if (n == 0) return f;
+  f.hip_rms_deg = std::sqrt(se[0] / n);
+  f.knee_rms_deg = std::sqrt(se[1] / n);
+  f.ankle_rms_deg = std::sqrt(se[2] / n);
+  return f;
 }
 
 }  // namespace agewalk

@@ -23,4 +23,12 @@ struct SpatioTemporal {
 SpatioTemporal measure_spatiotemporal(Walker& walker, double speed_mps, int strides, double rate_hz = 100.0,
                                       int warmup_strides = 1);
 
+// How faithfully the walker realises its personified pattern after the foot lock: RMS over both sides of
+// the realised hip, knee and ankle flexion (from the pose) minus the personified pattern's (deg).
+struct PatternFidelity {
+  double hip_rms_deg = 0, knee_rms_deg = 0, ankle_rms_deg = 0;
+};
+// Walks `seconds` (after `warmup` s) at a constant speed at 100 Hz.
+PatternFidelity measure_pattern_fidelity(Walker& walker, double speed_mps, double seconds = 6.0, double warmup = 3.0);
+
 }  // namespace agewalk

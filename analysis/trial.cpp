@@ -103,6 +103,9 @@ std::vector<GaitEventRecord> detect_events(const Trial& tr) {
   std::vector<GaitEventRecord> out;
   const std::size_t heel[2] = {index(Site::RHeel), index(Site::LHeel)};
   const std::size_t toe[2] = {index(Site::RToe), index(Site::LToe)};
+  const std::size_t ball[2] = {index(Site::RBall), index(Site::LBall)};
+  // The heel point stands a few millimetres off the floor while the foot rolls on its heel to flat.
+  constexpr double kPlantedHeight = 0.010;
   const double dt = 1.0 / tr.rate;
   // A change of state counts once it has held for 40 ms, so that a foot slowing through the threshold as
   // it lands does not flicker; the event is dated to the first frame of the new state.
@@ -110,13 +113,14 @@ std::vector<GaitEventRecord> detect_events(const Trial& tr) {
   for (int s = 0; s < 2; ++s) {
     std::vector<char> raw(tr.frames(), 0);
     for (std::size_t f = 0; f + 1 < tr.frames(); ++f) {
-      const glm::dvec3& h = tr.sites[f][heel[s]];
-      const glm::dvec3& t = tr.sites[f][toe[s]];
-      const bool heel_low = h.y < t.y;
-      const glm::dvec3 lo = heel_low ? h : t;
-      const glm::dvec3 next = heel_low ? tr.sites[f + 1][heel[s]] : tr.sites[f + 1][toe[s]];
+      // The foot's lowest marked point: heel, ball or toe tip.
+      std::size_t lo_site = heel[s];
+      for (std::size_t k : {ball[s], toe[s]})
+        if (tr.sites[f][k].y < tr.sites[f][lo_site].y) lo_site = k;
+      const glm::dvec3& lo = tr.sites[f][lo_site];
+      const glm::dvec3& next = tr.sites[f + 1][lo_site];
       const double v = std::hypot(next.x - lo.x, next.z - lo.z) / dt;
-      raw[f] = lo.y < 0.005 && v < 0.2;
+      raw[f] = lo.y < kPlantedHeight && v < 0.2;
     }
     if (tr.frames() > 1) raw[tr.frames() - 1] = raw[tr.frames() - 2];
     bool planted = raw.empty() ? false : raw[0] != 0;

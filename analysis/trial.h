@@ -63,8 +63,8 @@ struct RecordOptions {
 // Walks a resolved subject with a pattern and records the trial.
 Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const RecordOptions& options);
 
-// Heel strike and toe off from the kinematics alone: the foot is planted while its lowest point (heel or
-// toe tip) is within 5 mm of the ground and moves slower than 0.2 m/s horizontally.
+// Heel strike and toe off from the kinematics alone: the foot is planted while its lowest point (heel,
+// ball or toe tip) is within 10 mm of the ground and moves slower than 0.2 m/s horizontally.
 std::vector<GaitEventRecord> detect_events(const Trial& trial);
 
 }  // namespace agewalk

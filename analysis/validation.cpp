@@ -2,6 +2,7 @@
 
 #include "analysis/normative_fit.h"
 #include "analysis/reference_data.h"
+#include "analysis/spatiotemporal.h"
 #include "analysis/study.h"
 #include "engine/pattern.h"
 #include "engine/speed_law.h"
@@ -54,7 +55,8 @@ std::string validation_report(const std::string& winter_path, const std::string&
   md += "## 1. Sagittal angles against Winter's stride\n\n"
         "Winter (2009), Table A.1: one adult stride at natural cadence, " + f("%.3f", w.speed) + " m/s, stride " +
         f("%.3f", w.stride_length) + " m in " + f("%.3f", w.stride_time) + " s, stance " +
-        f("%.1f", 100 * w.stance_fraction) + " % (events from the heel and toe markers), RV = " + f("%.2f", rv) +
+        f("%.1f", 100 * w.stance_fraction) + " % (events where the heel marker slows below 0.5 m/s and the toe marker passes it, interpolated "
+        "between frames), RV = " + f("%.2f", rv) +
         ". Angles from the markers (hip: thigh from the vertical; knee: thigh to shank; ankle: heel-toe line to "
         "the shank's perpendicular). *Pattern*: the normative pattern evaluated at Winter's RV. *Walker*: the "
         "realised angles of a walker with Winter's leg length at Winter's speed, after the foot lock.\n\n";
@@ -190,10 +192,78 @@ std::string validation_report(const std::string& winter_path, const std::string&
           f("%.1f", r.subjects[0].metrics.stride_time_cv_pct) + " % at 65 y, " + f("%.1f", r.subjects[1].metrics.stride_time_cv_pct) +
           " % at 92 y |\n";
   }
+  // 6. The realised walker: what a gait lab would measure of it, against the literature.
+  md += "\n## 6. The realised walker against the literature\n\n"
+        "A 1.70 m woman (the age model's profile for her age), measured after the foot lock. Literature for healthy "
+        "adults: stance ~60-62 % and double support ~20-24 % at natural speed, both falling with speed (Perry & "
+        "Burnfield; Winter 1991); COM vertical excursion ~3-5 cm, growing with speed (Orendurff et al. 2004: 2.7 cm "
+        "at 0.7 m/s, 4.8 cm at 1.6 m/s), mediolateral ~3.5-7 cm; minimum toe clearance 1.29 +- 0.45 cm (Winter 1992); "
+        "no foot point sliding along the floor (`foot_drag_m`: the worst travel of a heel, ball or toe point within "
+        "5 mm of the floor, beyond 1 cm).\n\n"
+        "| age | speed m/s | stance % | double support % | COM vertical cm | COM lateral cm | min toe clearance cm | foot drag mm | stance slip mm |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  for (double age : {25.0, 80.0})
+    for (double speed : {0.8, 1.3, 1.6}) {
+      const SubjectResult r = walk(age, 1.70, 0.0, speed, "normative");
+      const GaitMetrics& m = r.metrics;
+      md += "| " + f("%.0f", age) + " | " + f("%.2f", speed) + " | " + f("%.1f", m.stance_pct) + " | " +
+            f("%.1f", m.double_support_pct) + " | " + f("%.1f", 100 * m.com_vertical_excursion_m) + " | " +
+            f("%.1f", 100 * m.com_lateral_excursion_m) + " | " + f("%.2f", 100 * m.min_toe_clearance_m) + " | " +
+            f("%.1f", 1000 * m.foot_drag_m) + " | " + f("%.1f", 1000 * m.foot_slip_m) + " |\n";
+    }
+  // Realised against personified angles.
+  md += "\nThe realised hip, knee and ankle flexion against the subject's own personified pattern (RMS over both "
+        "sides and 6 s of walking, deg): what the foot lock changes.\n\n"
+        "| age | 0.5 m/s | 0.8 m/s | 1.3 m/s | 1.6 m/s | 2.0 m/s |\n|---|---|---|---|---|---|\n";
+  {
+    const SpeedLaw law = SpeedLaw::builtin("bohannon-andrews-2011");
+    for (double age : {25.0, 80.0, 95.0}) {
+      Subject sub;
+      sub.age = age;
+      sub.height = 1.70;
+      const ResolvedSubject rs = resolve(sub, law);
+      md += "| " + f("%.0f", age);
+      for (double speed : {0.5, 0.8, 1.3, 1.6, 2.0}) {
+        Walker walker(rs.body, normative, rs.profile);
+        const PatternFidelity fid = measure_pattern_fidelity(walker, speed);
+        md += " | " + f("%.1f", fid.hip_rms_deg) + " / " + f("%.1f", fid.knee_rms_deg) + " / " + f("%.1f", fid.ankle_rms_deg);
+      }
+      md += " |\n";
+    }
+  }
+  const double com_slow = walk(25, 1.70, 0.0, 0.8, "normative").metrics.com_vertical_excursion_m;
+  const double com_fast = walk(25, 1.70, 0.0, 1.6, "normative").metrics.com_vertical_excursion_m;
+  md += "\n(hip / knee / ankle.)\n\n"
+        "How the walker is realised: the stance leg carries the body at the pattern's angles over a foot that rolls "
+        "without sliding (a heel arc about the ankle, then the forefoot about the midtarsal joint with the toes flat), "
+        "so the body vaults over each stance leg; in double support the height passes from the trailing leg to the "
+        "leading one, the trailing ankle (up to 8 deg) and then the knees taking what the two legs disagree on; over "
+        "the last 15 % of each swing the body is let down to where the landing leg, knee bent 6 deg, meets the floor; "
+        "the swing foot keeps 1.2 cm above the floor in mid-swing.\n\n"
+        "Known departures, with their numbers and reasons:\n\n"
+        "- **COM vertical excursion hardly grows with speed**: " + f("%.1f", 100 * com_slow) + " cm at 0.8 m/s, " +
+        f("%.1f", 100 * com_fast) + " cm at 1.6 m/s (Orendurff et al.: about 2.1 cm more). The excursion comes from the "
+        "legs; the normative pattern's speed scaling of the hip and knee ranges is not enough to raise it, and the "
+        "landing approach takes the height the faster pattern's stance leg would add.\n"
+        "- **Realised angles depart from the personified pattern by more than 2 deg RMS** (table above), most at the "
+        "ankle in pre-swing and at the knee in loading response, and most at the ends of the speed range: Winter's "
+        "angles on this body's segment proportions do not give a consistent double support (the trailing leg "
+        "is 2-4 cm short of its planted toes at toe off, the landing leg 1-3 cm short of the floor at heel strike).\n"
+        "- **Late-stance plantarflexion** (section 5) is larger than Judge's 17 deg in the young: the trailing ankle "
+        "takes the pre-swing shortfall above.\n"
+        "- **Toe-off drag**: just after toe off the toe tip stays within 5 mm of the floor for one or two frames while "
+        "it moves forward 1-1.4 cm (foot drag column: what is beyond the 1 cm tolerance), until the swing leg's "
+        "clearance correction has lifted it. Winter's own toe marker travels about 3 cm in its first 7 mm of rise.\n"
+        "- **Swing clearance is held, not emergent**: with this body's foot (toe tip 0.75 foot lengths ahead of the "
+        "ankle) Winter's mid-swing angles put the toe tip about 2.5 cm under the floor; the swing leg bends its hip and "
+        "knee a little more so that the foot's lowest point stays 1.2 cm above it.\n";
+
   md += "\nSources: Winter DA (2009) *Biomechanics and Motor Control of Human Movement*, Table A.1; Fukuchi CA, "
         "Fukuchi RK, Duarte M (2018) PeerJ 6:e4640 (table from the BMClab h2a_age_spt repository); Bohannon RW, "
         "Andrews AW (2011) Physiotherapy 97:182-189; Imms FJ, Edholm OG (1981) Age Ageing 10:147-156; Judge JO et al. "
-        "(1996), step length in advanced age; Gabell A, Nayak USL (1984) J Gerontol 39:662-666.\n";
+        "(1996), step length in advanced age; Gabell A, Nayak USL (1984) J Gerontol 39:662-666; Orendurff MS et al. "
+        "(2004) J Rehabil Res Dev 41:829-834; Winter DA (1992) Phys Ther 72:45-53; Perry J, Burnfield JM (2010) "
+        "Gait Analysis, 2nd ed.\n";
   return md;
 }
 

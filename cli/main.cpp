@@ -10,6 +10,7 @@
 #include "engine/pattern.h"
 #include "engine/profile.h"
 #include "engine/speed_law.h"
+#include "viz/contact_sheet.h"
 #include "viz/renderer.h"
 #include "viz/video.h"
 
@@ -31,6 +32,30 @@ using namespace agewalk;
 namespace {
 
 constexpr int kBadInput = 2;
+
+std::string program_dir() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return ".";
+  std::string p(buf, static_cast<std::size_t>(n));
+  const auto slash = p.rfind('/');
+  return slash == std::string::npos ? "." : p.substr(0, slash);
+}
+
+// data/reference/REL from the working folder, the source tree or beside the program (bin/../share/agewalk,
+// or the build tree's bin/../..); the working folder's path when none has it, so that the error names it.
+std::string reference_file(const std::string& rel) {
+  const std::string name = "data/reference/" + rel;
+  const std::string dir = program_dir();
+  for (const std::string& base : {std::string("."), std::string(AGEWALK_SOURCE_DIR), dir + "/../share/agewalk", dir + "/../.."}) {
+    const std::string path = base + "/" + name;
+    if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+      std::fclose(f);
+      return base == "." ? name : path;
+    }
+  }
+  return name;
+}
 
 double parse_number(const std::string& spec, const std::string& key, const std::string& text, double lo, double hi) {
   char* end = nullptr;
@@ -208,6 +233,14 @@ int main(int argc, char** argv) {
   exp->add_option("--output", output, "Output file (one per subject, named after it, when there are several)")->required();
   exp->add_option("--fps", fps, "Frames per second of time series")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
 
+  Common cso;
+  std::string sheet_out;
+  int sheet_frames = 24;
+  CLI::App* sheet = app.add_subcommand("contact-sheet", "Draw one stride of each subject's feet frame by frame as PNG (no X server needed)");
+  add_common(sheet, cso);
+  sheet->add_option("--output", sheet_out, "PNG file")->required();
+  sheet->add_option("--frames", sheet_frames, "Pictures per stride")->check(CLI::Range(4, 64))->capture_default_str();
+
   Common ro;
   std::string video_out;
   int vw = 0, vh = 0;
@@ -250,8 +283,10 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "Validate a session, gait, pattern or speed-law file");
   check->add_option("FILE", check_path, "The file to validate")->required();
 
-  std::string winter = "../shared/data/winter-anthropometry-and-table-a1/WinterTableA1.txt";
-  std::string fukuchi = "../shared/data/fukuchi2018-young-older-speeds/h2a_allspeeds_43subs.csv";
+  // The calibration data ship with the source tree (data/reference); found from the working folder, the
+  // source tree the program was built from, or beside the program.
+  std::string winter = reference_file("winter-table-a1/WinterTableA1.txt");
+  std::string fukuchi = reference_file("fukuchi2018/h2a_allspeeds_43subs.csv");
   std::string fit_output = "data/patterns/normative.pattern.json";
   CLI::App* fit = app.add_subcommand("fit-normative", "Recompute the normative pattern from Winter's stride and Fukuchi's table");
   fit->add_option("--winter", winter, "Winter's Table A.1 marker file")->capture_default_str();
@@ -290,6 +325,14 @@ int main(int argc, char** argv) {
           std::printf("wrote %s (%zu frames)\n", path.c_str(), s.trial.frames());
         }
       }
+    } else if (*sheet) {
+      if (sheet_out.size() < 4 || sheet_out.compare(sheet_out.size() - 4, 4, ".png") != 0)
+        throw LoadError("--output " + sheet_out, "", "a contact sheet is a PNG file: name it *.png");
+      const StudyResult r = run(cso);
+      ContactSheetOptions opt;
+      opt.frames = sheet_frames;
+      write_contact_sheet(r, sheet_out, opt);
+      std::printf("wrote %s\n", sheet_out.c_str());
     } else if (*render || *snapshot) {
       const Common& c = *render ? ro : so;
       const Session session = build_session(c);

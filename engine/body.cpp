@@ -1,5 +1,7 @@
 #include "engine/body.h"
 
+#include <cmath>
+
 #include <stdexcept>
 
 namespace agewalk {
@@ -45,12 +47,15 @@ Body Body::from_height(double H, double leg_length) {
     const Site heel = s == 0 ? Site::LHeel : Site::RHeel;
     const Site toe = s == 0 ? Site::LToe : Site::RToe;
     const Site ball = s == 0 ? Site::LBall : Site::RBall;
-    // The ankle sits a quarter of the foot length in front of the heel.
+    // The heel point: the back end of the heel's rounded sole, an arc about the ankle with the ankle's
+    // height as radius, 25 deg behind straight down (the walker rolls the foot on it, see Walker).
+    constexpr double kHeelArcRad = 25.0 * 3.141592653589793 / 180.0;
     b.site_parent_[index(heel)] = ankle;
-    b.site_offset_[index(heel)] = {-0.25 * d.foot_length, -d.ankle_height, 0};
-    // The ball of the foot (metatarsal heads), on the sole under the midtarsal joint.
-    b.site_parent_[index(ball)] = ankle;
-    b.site_offset_[index(ball)] = {0.5 * d.foot_length, -d.ankle_height, 0};
+    b.site_offset_[index(heel)] = {-d.ankle_height * std::sin(kHeelArcRad), -d.ankle_height * std::cos(kHeelArcRad), 0};
+    // The ball of the foot (metatarsal heads), on the sole under the midtarsal joint, about which the
+    // foot turns when the heel rises (so the ball stays where it is on the floor).
+    b.site_parent_[index(ball)] = mid;
+    b.site_offset_[index(ball)] = {0, -0.3 * d.ankle_height, 0};
     b.site_parent_[index(toe)] = mid;
     b.site_offset_[index(toe)] = {0.25 * d.foot_length, -0.3 * d.ankle_height, 0};
   }

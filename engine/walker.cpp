@@ -16,9 +16,19 @@ constexpr double kDeg = kPi / 180.0;
 constexpr double kRvFloor = 1e-3;           // below this the walker stands still
 constexpr double kLandBlendStart = 0.75;    // swing fraction where the foot starts to seek the ground
 constexpr double kLiftBlendEnd = 0.40;      // swing fraction where the toe-off correction has faded out
+constexpr double kToeBlendStart = 0.20;     // swing fractions over which the toes, flat at toe off, straighten
+constexpr double kToeBlendEnd = 0.70;
+constexpr double kHeightHandover = 1.0;    // fraction of double support over which the height passes to the leading leg
+constexpr double kStanceAnkleRange = 8.0;   // deg the stance ankle may depart from the pattern to fit the leg
+constexpr double kMaxHeelRise = -75.0;      // deg: the steepest a stance foot pitches on its forefoot
+constexpr double kCapShare = 0.5;           // the leading leg's share of what the two legs of double support disagree on
+constexpr double kLandingApproach = 0.15;   // cycle fraction before heel strike over which the body is let down onto the landing leg
+constexpr double kLandingKnee = 6.0;        // deg: the least knee flexion at heel strike
+constexpr double kSwingClearance = 0.012;   // m, the swing foot's least height over the floor in mid-swing
+constexpr double kClearanceRamp = 0.05;     // swing fraction over which that clearance comes in after toe off
 constexpr double kReach = 0.9995;           // stance legs stretch to this fraction of their length at most
 constexpr double kSoftStart = 0.985;        // swing legs start to stretch softly at this fraction
-constexpr double kLandCapStart = 0.85;      // swing fraction from which the landing leg limits the root
+constexpr double kHeelArc = 25.0;           // deg: the heel arc's extent behind straight down (see Body)
 
 glm::dquat rot_x(double deg) {
   double s, c;
@@ -41,6 +51,9 @@ double soft_cap(double y, double cap, double k) {
   const double knee = cap - k;
   return y <= knee ? y : knee + k * (1.0 - std::exp(-(y - knee) / k));
 }
+
+// max(d, 0), smoothed over a millimetre.
+double smooth_positive(double d) { return 0.5 * (d + std::sqrt(d * d + 1e-6)); }
 
 double angle_deg(const glm::dquat& q) { return 2.0 * std::acos(std::min(1.0, std::fabs(q.w))) / kDeg; }
 
@@ -127,29 +140,20 @@ double Walker::step_travel(double gain, double mean) const {
     return a;
   };
   auto pitch = [&](double t) { const Angles a = at(t); return a.hip - a.knee + a.ankle; };
-  // Root position relative to the planted point (heel or toe tip) along the walking direction.
-  auto root_x = [&](double t, bool toe) {
+  // Root position relative to the floor point under the flat foot, along the walking direction, for a
+  // stance pitch (see ankle_over_floor: rolling, so a function of the pitch alone).
+  auto root_x = [&](double t, double p) {
     const Angles a = at(t);
     const double leg = -(d.thigh * std::sin(a.hip * kDeg) + d.shank * std::sin((a.hip - a.knee) * kDeg)) *
                        std::cos(a.yaw * kDeg);
-    const double p = (toe ? std::min(a.hip - a.knee + a.ankle, 0.0) : std::max(a.hip - a.knee + a.ankle, 0.0)) * kDeg;
-    const double ox = toe ? 0.75 * d.foot_length : -0.25 * d.foot_length, oy = -d.ankle_height;
-    return leg - (std::cos(p) * ox - std::sin(p) * oy) - 0.5 * d.hip_width * std::sin(a.yaw * kDeg);
+    return ankle_over_floor(p).x + leg - 0.5 * d.hip_width * std::sin(a.yaw * kDeg);
   };
   const double end = 0.5;
-  if (pitch(0.0) < 0) return root_x(end, true) - root_x(0.0, true);
-  double lo = 0.0, hi = -1.0;
-  for (int i = 1; i <= 16; ++i) {
-    const double t = end * i / 16.0;
-    if (pitch(t) < 0) { hi = t; break; }
-    lo = t;
-  }
-  if (hi < 0) return root_x(end, false) - root_x(0.0, false);
-  for (int i = 0; i < 24; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (pitch(mid) < 0 ? hi : lo) = mid;
-  }
-  return (root_x(hi, false) - root_x(0.0, false)) + (root_x(end, true) - root_x(hi, true));
+  const double p0 = pitch(0.0);
+  bool lifted = p0 < 0;
+  for (int i = 1; i <= 32 && !lifted; ++i) lifted = pitch(end * i / 32.0) < 0;
+  const double p1 = lifted ? std::min(pitch(end), 0.0) : std::max(pitch(end), 0.0);
+  return root_x(end, p1) - root_x(0.0, p0);
 }
 
 GaitSolution Walker::solve(double speed) const {
@@ -240,8 +244,32 @@ void Walker::update_gait(double speed) {
     r1 = step_travel(g1, hip_mean_) - want;
   }
   gait_.hip_gain = speed > 0 ? g1 : 1.0;
-  root_base_ = landing_height();
-  vertical_at_strike_ = pers_.apply(Dof::BodyVertical, traj_[index(Dof::BodyVertical)](0.0));
+  // The root's height at heel strike, with the pattern's pose there: where the body must be let down to
+  // for the landing foot to meet the floor. The pattern pose of phase 0 is built in place and the frame's
+  // pose put back.
+  {
+    const Pose saved = pose_;
+    const auto foot = pattern_foot_, hip = pattern_hip_, knee = pattern_knee_, ankle = pattern_ankle_rot_;
+    const auto leg = pattern_leg_;
+    const double vertical = pattern_vertical_;
+    pose_.phase = 0.0;
+    pose_.root_position = glm::dvec3(0.0);
+    evaluate_dofs();
+    pattern_kinematics();
+    landing_root_height_ = -foot_lowest(pose_.joint_position[kAnkle[0]], pattern_foot_[0], 0.0);
+    // The leg lands with its knee bent at least kLandingKnee (a straighter pattern knee lands that much
+    // lower): at full extension the leg cannot shorten smoothly as the body rolls over the heel, and
+    // people land with the knee a few degrees flexed. The landing approach's smoothing keeps half a
+    // millimetre above its target.
+    const glm::dvec3 leg_vector = pose_.joint_position[kAnkle[0]] - pose_.joint_position[kHip[0]];
+    const double l1 = body_.dims().thigh, l2 = body_.dims().shank, leg_length = glm::length(leg_vector);
+    const double bent = std::sqrt(l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kLandingKnee * kDeg));
+    if (leg_length > bent) landing_root_height_ -= (leg_length - bent) * (-leg_vector.y / leg_length);
+    landing_root_height_ -= 0.0005;
+    pose_ = saved;
+    pattern_foot_ = foot, pattern_hip_ = hip, pattern_knee_ = knee, pattern_ankle_rot_ = ankle, pattern_leg_ = leg;
+    pattern_vertical_ = vertical;
+  }
 
   Pose& P = pose_;
   P.hip_gain = gait_.hip_gain;
@@ -265,6 +293,7 @@ Walker::LegCorrection Walker::leg_correction(Side side) const {
 
 void Walker::evaluate_dofs() {
   Pose& P = pose_;
+  pattern_vertical_ = traj_[index(Dof::BodyVertical)](P.phase);
   for (int s = 0; s < 2; ++s) {
     const double t = s == 0 ? P.phase : wrap01(P.phase + 0.5);
     for (std::size_t d = 0; d < kDofCount; ++d) {
@@ -326,6 +355,7 @@ void Walker::pattern_kinematics() {
     P.joint_position[j] = P.joint_position[pi] + P.world_rotation[pi] * body_.offset(static_cast<Joint>(j));
   }
   for (int s = 0; s < 2; ++s) {
+    pattern_leg_[s] = glm::length(P.joint_position[kAnkle[s]] - P.joint_position[kHip[s]]);
     pattern_foot_[s] = P.world_rotation[kAnkle[s]];
     pattern_hip_[s] = lr[kHip[s]];
     pattern_knee_[s] = lr[kKnee[s]];
@@ -333,58 +363,135 @@ void Walker::pattern_kinematics() {
   }
 }
 
-// Stance: where the ankle must be this frame for the planted point to stay put. The foot pitch follows
-// the pattern, but the heel never goes below the ground nor the toes while the heel is planted; when
-// the pattern lifts the heel, the pivot passes from the heel to the toe tip.
+// The foot's contact with the floor (sagittal, in the frame of its heading: x forward, y up), after the
+// rockers of stance: the heel rolls on an arc centred at the ankle with the ankle's height as radius, the
+// heel point (kHeelArc behind straight down) being its end, so that the ankle stays at the same height
+// from heel strike to foot flat (as Winter's ankle marker does) instead of rising with the pitch; a foot
+// pitched further up than the arc pivots on its heel point. With the heel lifted, the foot turns about the
+// midtarsal joint, which stays put while the toes stay flat on the floor. Where the ankle is
+// relative to the point of the floor under it at foot flat, for a pitch (deg, toe up +): path-independent,
+// so that rolling forth and back is consistent and nothing slips.
+glm::dvec2 Walker::ankle_over_floor(double pitch) const {
+  const BodyDimensions& d = body_.dims();
+  const double r = d.ankle_height, arc = kHeelArc * kDeg, p = pitch * kDeg;
+  if (p >= arc) {
+    // Pivot on the heel point, which lies at (-r arc, 0) from the flat-foot reference.
+    const double hx = r * std::sin(arc), hy = r * std::cos(arc);  // heel point -> ankle, foot frame
+    return {-r * arc + hx * std::cos(p) - hy * std::sin(p), hx * std::sin(p) + hy * std::cos(p)};
+  }
+  if (p >= 0) return {-r * p, r};
+  const glm::dvec3 m = body_.offset(Joint::RMidtarsal);  // midtarsal joint in the ankle frame
+  const double rho = r + m.y;                              // its height over the sole
+  return {m.x - (m.x * std::cos(p) - m.y * std::sin(p)), rho - (m.x * std::sin(p) + m.y * std::cos(p))};
+}
+
+// The lowest point of a foot (m, world height) with the ankle at `ankle`, oriented `foot`, its toes bent by
+// `toe_bend` deg at the midtarsal joint: the heel arc, the heel point, the ball and the toe tip.
+double Walker::foot_lowest(const glm::dvec3& ankle, const glm::dquat& foot, double toe_bend) const {
+  const double r = body_.dims().ankle_height;
+  const double p = pitch_of(foot);
+  const double arc_bottom = ankle.y - r * std::cos((p - std::clamp(p, 0.0, kHeelArc)) * kDeg);
+  const double heel = ankle.y + (foot * body_.site_offset(Site::RHeel)).y;
+  const glm::dvec3 mid = body_.offset(Joint::RMidtarsal);
+  const glm::dquat toes = rot_z(toe_bend);
+  const double ball = ankle.y + (foot * (mid + toes * body_.site_offset(Site::RBall))).y;
+  const double toe = ankle.y + (foot * (mid + toes * body_.site_offset(Site::RToe))).y;
+  return std::min({arc_bottom, heel, ball, toe});
+}
+
+// Stance: where the ankle must be this frame for the foot to roll without slipping. The foot pitch follows
+// the pattern, but while the heel is down it never pitches the toes into the floor, and once the pattern
+// lifts the heel it never comes down again in this stance.
 void Walker::stance_foot(int s) {
   FootLock& L = lock_[s];
   if (L.solved) return;
   L.solved = true;
-  const glm::dvec3& heel = body_.site_offset(static_cast<Site>(kHeel[s]));
-  const glm::dvec3 ball = forefoot();
   const double pattern_pitch = pitch_of(pattern_foot_[s]);
-  if (!L.ball && pattern_pitch < 0) {
-    const glm::dquat flat = L.landing * rot_z(-L.landing_pitch);
-    L.pivot = L.pivot - flat * heel + flat * ball;
-    L.pivot.y = 0;
-    L.ball = true;
-  }
-  const double pitch = L.ball ? std::min(pattern_pitch, 0.0) : std::max(pattern_pitch, 0.0);
-  L.foot = L.landing * rot_z(pitch - L.landing_pitch);
-  L.ankle = L.pivot - L.foot * (L.ball ? ball : heel);
+  if (!L.ball && pattern_pitch < 0) L.ball = true;
+  place_stance_foot(s, L.ball ? std::min(pattern_pitch, 0.0) : std::max(pattern_pitch, 0.0));
 }
 
-// Out of reach, the heel rises further: the foot rolls on its toes until the leg reaches the ankle.
+void Walker::place_stance_foot(int s, double pitch) {
+  FootLock& L = lock_[s];
+  L.pitch = pitch;
+  L.foot = L.landing * rot_z(pitch - L.landing_pitch);
+  const glm::dvec2 a = ankle_over_floor(pitch);
+  L.ankle = L.pivot + a.x * L.heading + glm::dvec3(0, a.y, 0);
+  L.toe_bend = L.ball ? -pitch : 0.0;
+}
+
+// How far the stance ankle may depart from the pattern's pitch to fit the leg: nothing while the heel is
+// down, growing to kStanceAnkleRange as the pattern lifts it (so that nothing jumps when it does).
+double Walker::ankle_range(double pattern_pitch) { return kStanceAnkleRange * smoothstep(0.0, 10.0, -pattern_pitch); }
+
+// Fits the stance leg to the root the carry chose. Out of reach, the heel rises further; on the forefoot,
+// the heel rises or comes down (never below flat) until the hip-to-ankle distance is the pattern's, so
+// that the knee keeps the pattern's flexion and the ankle, which moves the hip least for a degree, takes
+// what the two legs of double support disagree on. On the heel the knee takes it (solve_leg).
 void Walker::reach(int s) {
   FootLock& L = lock_[s];
   const glm::dvec3 hip = pose_.joint_position[kHip[s]];
   const double lmax = kReach * (body_.dims().thigh + body_.dims().shank);
-  auto too_far = [&](const glm::dvec3& a) { return glm::dot(a - hip, a - hip) > lmax * lmax; };
-  if (!too_far(L.ankle)) return;
-  const glm::dvec3& heel = body_.site_offset(static_cast<Site>(kHeel[s]));
-  const glm::dvec3 ball = forefoot();
+  auto dist2 = [&](const glm::dvec3& a) { return glm::dot(a - hip, a - hip); };
+  const bool too_far = dist2(L.ankle) > lmax * lmax;
+  auto ankle_at = [&](double p) {
+    const glm::dvec2 a = ankle_over_floor(p);
+    return L.pivot + a.x * L.heading + glm::dvec3(0, a.y, 0);
+  };
   if (!L.ball) {
-    const glm::dvec3 b = L.pivot - L.foot * heel + L.foot * ball;
-    if (b.y > 1e-3) {  // toes still up: nothing to roll on, the leg is stretched as far as it goes
+    if (!too_far) return;
+    // On the heel and out of reach: the foot rolls forward towards flat, and on to its forefoot if that is
+    // not enough (the ankle's place is continuous across flat).
+    double reachable = kMaxHeelRise, unreachable = L.pitch;
+    if (dist2(ankle_at(reachable)) > lmax * lmax) {
       L.ankle = hip + (L.ankle - hip) * (lmax / glm::length(L.ankle - hip));
       return;
     }
-    L.pivot = {b.x, 0.0, b.z};
-    L.ball = true;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (reachable + unreachable);
+      (dist2(ankle_at(mid)) > lmax * lmax ? unreachable : reachable) = mid;
+    }
+    if (reachable < 0) L.ball = true;
+    place_stance_foot(s, reachable);
+    return;
   }
-  const double pitch = pitch_of(L.foot);
-  auto ankle_at = [&](double p) { return L.pivot - (L.landing * rot_z(p - L.landing_pitch)) * ball; };
-  double reachable = pitch - 80.0, unreachable = pitch;
-  if (too_far(ankle_at(reachable))) {
-    L.ankle = hip + (L.ankle - hip) * (lmax / glm::length(L.ankle - hip));
+  const double target = std::min(pattern_leg_[s], lmax);
+  // The distance falls as the heel rises (the ankle comes up and forward, towards the hip). The ankle
+  // takes up to kStanceAnkleRange degrees; the knee what is left, unless the leg is out of reach.
+  const double pattern_pitch = std::min(pitch_of(pattern_foot_[s]), 0.0);
+  const double range = ankle_range(pattern_pitch);
+  double lo = std::max(pattern_pitch - range, kMaxHeelRise);
+  double hi = std::max(std::min(pattern_pitch + range, 0.0), lo);
+  if (dist2(ankle_at(hi)) <= target * target) {
+    place_stance_foot(s, hi);
+    return;
+  }
+  if (dist2(ankle_at(lo)) > target * target) {
+    // Out of reach at that: the heel rises as far as it must for the leg to reach.
+    if (dist2(ankle_at(lo)) <= lmax * lmax) {
+      place_stance_foot(s, lo);
+      return;
+    }
+    double far = std::min(lo, kMaxHeelRise);
+    if (dist2(ankle_at(far)) > lmax * lmax) {
+      place_stance_foot(s, far);
+      L.ankle = hip + (L.ankle - hip) * (lmax / glm::length(L.ankle - hip));
+      return;
+    }
+    hi = lo;
+    lo = far;
+    for (int i = 0; i < 30; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (dist2(ankle_at(mid)) > lmax * lmax ? hi : lo) = mid;
+    }
+    place_stance_foot(s, lo);
     return;
   }
   for (int i = 0; i < 30; ++i) {
-    const double mid = 0.5 * (reachable + unreachable);
-    (too_far(ankle_at(mid)) ? unreachable : reachable) = mid;
+    const double mid = 0.5 * (lo + hi);
+    (dist2(ankle_at(mid)) > target * target ? hi : lo) = mid;
   }
-  L.foot = L.landing * rot_z(reachable - L.landing_pitch);
-  L.ankle = ankle_at(reachable);
+  place_stance_foot(s, lo);
 }
 
 // Re-runs one leg's chain (hip, knee, ankle, midtarsal) after its local rotations changed.
@@ -406,26 +513,41 @@ void Walker::swing_leg(int s, double tau) {
   FootLock& L = lock_[s];
   const glm::dquat identity(1, 0, 0, 0);
   const double fade = 1.0 - smoothstep(0.0, kLiftBlendEnd, tau);
-  const double seek = smoothstep(kLandBlendStart, 1.0, tau);
+  // Eased in, so that the heel comes down onto the floor at the end rather than skimming along it.
+  const double u = std::clamp((tau - kLandBlendStart) / (1.0 - kLandBlendStart), 0.0, 1.0);
+  const double seek = u * u;
   if (fade > 0) {
     P.local_rotation[kHip[s]] = nlerp(identity, L.lift_hip, fade) * pattern_hip_[s];
     P.local_rotation[kKnee[s]] = nlerp(identity, L.lift_knee, fade) * pattern_knee_[s];
     P.local_rotation[kAnkle[s]] = nlerp(identity, L.lift_ankle, fade) * pattern_ankle_rot_[s];
     leg_chain(s);
   }
+  // The toes straighten as the foot leaves the floor; a foot that will land on its forefoot flattens its
+  // toes for the landing.
+  const double pitch_now = pitch_of(P.world_rotation[kAnkle[s]]);
+  const double toe_fade = 1.0 - smoothstep(kToeBlendStart, kToeBlendEnd, tau);
+  const double bend = toe_fade * L.lift_toe_bend + seek * std::max(0.0, -pitch_now);
+  P.local_rotation[kMid[s]] = rot_z(bend);
+  leg_chain(s);
   const glm::dvec3 ankle = P.joint_position[kAnkle[s]];
   const glm::dquat foot = P.world_rotation[kAnkle[s]];
-  const double lowest = std::min((foot * body_.site_offset(static_cast<Site>(kHeel[s]))).y,
-                                 (foot * forefoot()).y) + ankle.y;
-  // Late in swing, bring the lowest point to the ground; at any time, keep it out of the ground (the
-  // correction starts 2 mm above it, so that it comes in smoothly).
-  const double clear = smoothstep(0.002, 0.0, lowest);
+  const double lowest = foot_lowest(ankle, foot, bend);
+  // Late in swing, bring the lowest point to the ground; at any time, keep it out of the ground, and
+  // through mid-swing at least kSwingClearance above it (people clear the floor by about 1.3 cm at the
+  // lowest, Winter 1992), by bending the hip and knee a little more. The correction starts 2 mm above the
+  // limit, so that it comes in smoothly.
+  const double margin = kSwingClearance * smoothstep(0.0, kClearanceRamp, tau) * (1.0 - smoothstep(0.88, 1.0, tau));
+  const double clear = smoothstep(margin + 0.002, margin, lowest);
   const double w = std::max(seek, clear);
   if (w <= 0.0) return;
-  const double lift = -seek * lowest + (1.0 - seek) * std::max(0.0, -lowest);
+  const double lift = -seek * lowest + (1.0 - seek) * std::max(0.0, margin - lowest);
   const glm::dquat hip0 = P.local_rotation[kHip[s]], knee0 = P.local_rotation[kKnee[s]];
   const glm::dquat ankle0 = P.local_rotation[kAnkle[s]];
-  solve_leg(s, ankle + glm::dvec3(0, lift, 0), foot, 1.0 - seek);
+  // The swing leg reaches no further than a knee bent kLandingKnee: it lands with the knee a little
+  // flexed, as people do, instead of snapping out of full extension at heel strike.
+  const double l1 = body_.dims().thigh, l2 = body_.dims().shank;
+  solve_leg(s, ankle + glm::dvec3(0, lift, 0), foot, 1.0 - seek,
+            std::sqrt(l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kLandingKnee * kDeg)));
   if (w < 1.0) {
     P.local_rotation[kHip[s]] = nlerp(hip0, P.local_rotation[kHip[s]], w);
     P.local_rotation[kKnee[s]] = nlerp(knee0, P.local_rotation[kKnee[s]], w);
@@ -437,13 +559,24 @@ void Walker::swing_leg(int s, double tau) {
 // Heel strike: the foot is planted where its swing brought it, on the point that touches first.
 void Walker::land(int s) {
   swing_leg(s, 1.0);
+  plant(s, pose_.joint_position[kAnkle[s]], pose_.world_rotation[kAnkle[s]]);
+}
+
+// Plants a foot with its ankle at `ankle` and orientation `foot`: the floor reference under the ankle at
+// foot flat follows from the pitch.
+void Walker::plant(int s, const glm::dvec3& ankle, const glm::dquat& foot) {
   FootLock& L = lock_[s];
-  const glm::dvec3 ankle = pose_.joint_position[kAnkle[s]];
-  L.landing = pose_.world_rotation[kAnkle[s]];
-  L.landing_pitch = pitch_of(L.landing);
+  L.landing = foot;
+  L.landing_pitch = pitch_of(foot);
   L.ball = L.landing_pitch < 0;
-  L.pivot = ankle + L.landing * (L.ball ? forefoot() : body_.site_offset(static_cast<Site>(kHeel[s])));
+  const glm::dvec3 fwd = foot * glm::dvec3(1, 0, 0);
+  const double h = std::hypot(fwd.x, fwd.z);
+  L.heading = h > 1e-9 ? glm::dvec3(fwd.x / h, 0, fwd.z / h) : glm::dvec3(1, 0, 0);
+  const glm::dvec2 a = ankle_over_floor(L.landing_pitch);
+  L.pivot = ankle - a.x * L.heading;
   L.pivot.y = 0;
+  L.pitch = L.landing_pitch;
+  L.toe_bend = L.ball ? -L.landing_pitch : 0.0;
   L.solved = false;
   L.carry_offset_set = false;
 }
@@ -452,7 +585,7 @@ void Walker::land(int s) {
 // orientation `foot` in the world. Soft: close to full extension the reach is compressed smoothly towards
 // the leg length, so the knee never snaps straight (the singularity of two-bone IK); stance targets are
 // kept within reach by the foot roll instead, and solved exactly.
-void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, double softness) {
+void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, double softness, double max_length) {
   Pose& P = pose_;
   const double l1 = body_.dims().thigh, l2 = body_.dims().shank;
   const glm::dvec3 hip = P.joint_position[kHip[s]];
@@ -461,7 +594,7 @@ void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, d
   double dist = glm::length(d);
   const double start = kSoftStart * full, band = kReach * full - start;
   if (softness > 0 && dist > start) dist -= softness * (dist - (start + band * (1.0 - std::exp(-(dist - start) / band))));
-  dist = std::clamp(dist, std::fabs(l1 - l2) + 1e-6, kReach * full);
+  dist = std::clamp(dist, std::fabs(l1 - l2) + 1e-6, max_length > 0 ? std::min(max_length, kReach * full) : kReach * full);
   const double cos_inner = std::clamp((l1 * l1 + l2 * l2 - dist * dist) / (2 * l1 * l2), -1.0, 1.0);
   // Knee flexion = pi - inner angle; its half-angle rotation follows from cos(inner) without trig.
   const glm::dquat knee(std::sqrt(0.5 * (1.0 - cos_inner)), 0, 0, -std::sqrt(0.5 * (1.0 + cos_inner)));
@@ -478,20 +611,6 @@ void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, d
   leg_chain(s);
 }
 
-// Root height at heel strike: the height at which the leading leg, with the pattern's angles, meets the
-// ground with the lowest point of its foot (2D, sagittal).
-double Walker::landing_height() const {
-  const BodyDimensions& d = body_.dims();
-  const double h = hip_mean_ + gait_.hip_gain * (pers_.apply(Dof::HipFlexion, traj_[index(Dof::HipFlexion)](0.0)) - hip_mean_);
-  const double k = pers_.apply(Dof::KneeFlexion, traj_[index(Dof::KneeFlexion)](0.0));
-  const double a = pers_.apply(Dof::AnkleFlexion, traj_[index(Dof::AnkleFlexion)](0.0));
-  const double p = (h - k + a) * kDeg;
-  const double leg = d.thigh * std::cos(h * kDeg) + d.shank * std::cos((h - k) * kDeg);
-  const double heel = -0.25 * d.foot_length * std::sin(p) - d.ankle_height * std::cos(p);
-  const double ball = 0.75 * d.foot_length * std::sin(p) - d.ankle_height * std::cos(p);
-  return leg - std::min(heel, ball);
-}
-
 void Walker::compute_sites() {
   Pose& P = pose_;
   for (std::size_t i = 0; i < kSiteCount; ++i) {
@@ -500,24 +619,13 @@ void Walker::compute_sites() {
   }
 }
 
-// The root height: the landing height, moved up and down by the pattern's (personified) vertical
-// translation, which is periodic over each step and so equal at every heel strike.
-double Walker::root_height() const {
-  return root_base_ + pose_.dof[0][index(Dof::BodyVertical)] - vertical_at_strike_;
-}
-
 // Plants both feet where the pattern puts them, for the first frame.
 void Walker::plant_feet() {
   Pose& P = pose_;
   pattern_kinematics();  // the root at height 0: only where the feet are on the ground matters here
   for (int s = 0; s < 2; ++s) {
-    FootLock& L = lock_[s];
-    L = FootLock{};
-    L.landing = pattern_foot_[s];
-    L.landing_pitch = pitch_of(L.landing);
-    L.ball = L.landing_pitch < 0;
-    L.pivot = P.joint_position[kAnkle[s]] + L.landing * (L.ball ? forefoot() : body_.site_offset(static_cast<Site>(kHeel[s])));
-    L.pivot.y = 0;
+    lock_[s] = FootLock{};
+    plant(s, P.joint_position[kAnkle[s]], pattern_foot_[s]);
   }
 }
 
@@ -538,6 +646,18 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       x_from[s] = lock_[s].ankle.x - (P.joint_position[kAnkle[s]].x - P.root_position.x);
     }
     double x = P.root_position.x + P.speed * last_dt_;
+    // Height: the root is as high as the stance leg, keeping the pattern's hip-to-ankle distance, holds
+    // it over the planted foot, wherever the pelvis has swayed to sideways (the pattern has no hip
+    // abduction, so its leg hangs under the hip; the planted foot stays where it landed).
+    auto height_over = [&](int s, double root_x, const glm::dvec3& ankle) {
+      const glm::dvec3 hip = P.joint_position[kHip[s]] + glm::dvec3(root_x - P.root_position.x, 0, 0);
+      const glm::dvec3 leg = P.joint_position[kAnkle[s]] - P.joint_position[kHip[s]];
+      const double dx = ankle.x - hip.x, dz = ankle.z - hip.z;
+      const double vertical = std::sqrt(std::max(glm::dot(leg, leg) - dx * dx - dz * dz, 0.25 * leg.y * leg.y));
+      return ankle.y + vertical - (hip.y - P.root_position.y);
+    };
+    auto height_from = [&](int s, double root_x) { return height_over(s, root_x, lock_[s].ankle); };
+    double y_legs = legs_height_;
     if (carries[0] && carries[1]) {
       const double phase_of[2] = {P.phase, wrap01(P.phase + 0.5)};
       const int lead = phase_of[0] < phase_of[1] ? 0 : 1;
@@ -556,34 +676,53 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
     } else if (carries[0] || carries[1]) {
       x = x_from[carries[0] ? 0 : 1];
     }
+    // The height passes from the trailing leg to the leading one over double support (kHeightHandover).
+    
+    if (carries[0] && carries[1]) {
+      const double phase_of[2] = {P.phase, wrap01(P.phase + 0.5)};
+      const int lead = phase_of[0] < phase_of[1] ? 0 : 1;
+      const double wy = smoothstep(0.0, kHeightHandover, phase_of[lead] / std::max(P.stance_fraction - 0.5, 1e-6));
+      const double trail = height_from(1 - lead, x);
+      const double landed = trail - smooth_positive(trail - landing_root_height_);
+      y_legs = (1.0 - wy) * landed + wy * height_from(lead, x);
+      // Above what the trailing leg reaches with its heel raised as far as reach() lets the ankle go, the
+      // two legs share the difference: the leading leg's knee flexes more (loading response), the trailing
+      // leg stretches.
+      const FootLock& T = lock_[1 - lead];
+      const double pp = std::min(pitch_of(pattern_foot_[1 - lead]), 0.0);
+      const glm::dvec2 a = ankle_over_floor(std::max(pp - ankle_range(pp), kMaxHeelRise));
+      const double cap = height_over(1 - lead, x, T.pivot + a.x * T.heading + glm::dvec3(0, a.y, 0));
+      // The share fades out before toe off, where the trailing leg stops carrying anything.
+      const double u = phase_of[lead] / std::max(P.stance_fraction - 0.5, 1e-6);
+      y_legs -= kCapShare * (1.0 - smoothstep(0.6, 1.0, u)) * (y_legs - soft_cap(y_legs, cap, 0.004));
+    } else if (carries[0] || carries[1]) {
+      const int st = carries[0] ? 0 : 1, sw = 1 - st;
+      y_legs = height_from(st, x);
+      // Late in single support the body is let down, if it must be, to where the swinging leg with the
+      // pattern's angles will meet the floor at heel strike: smoothly over the last kLandingApproach of its
+      // swing, so that the height passes to it without a dip.
+      const double phase_sw = sw == 0 ? P.phase : wrap01(P.phase + 0.5);
+      const double c = struck[sw] ? 1.0 : smoothstep(1.0 - kLandingApproach, 1.0, phase_sw);
+      if (c > 0) y_legs -= c * smooth_positive(y_legs - landing_root_height_);
+    }
+    legs_height_ = y_legs;
     const double dx = x - P.root_position.x;
     P.root_position.x = x;
     for (auto& p : P.joint_position) p.x += dx;
   }
-  // The pattern's height, but never higher than the stance legs can reach with the foot pose the pattern
-  // gives them, nor, at the very end of swing, than the landing leg can reach the ground from. A soft
-  // cap keeps the height C1.
-  double y = root_height();
+  // The legs' height (moved by a personified vertical translation, if the profile has one), but never
+  // higher than the stance legs can reach with the foot pose the pattern gives them; the landing leg is
+  // let down to by the landing approach (above). A soft cap keeps the height C1.
+  double y = legs_height_ + pose_.dof[0][index(Dof::BodyVertical)] - pattern_vertical_;
   const double cap_len = kReach * (body_.dims().thigh + body_.dims().shank);
   for (int s = 0; s < 2; ++s) {
-    glm::dvec3 a;
-    double weight = 1.0;
-    if (P.stance[s] && !struck[s]) {
-      stance_foot(s);
-      a = lock_[s].ankle;
-      // A foot rolling on its toes can reach further by raising its heel (see reach()), so its limit is
-      // let go smoothly as the heel rises over the first 15 degrees.
-      if (lock_[s].ball) weight = 1.0 - smoothstep(0.0, 15.0, -pitch_of(lock_[s].foot));
-      if (weight <= 0) continue;
-    } else {
-      const double phase = s == 0 ? P.phase : wrap01(P.phase + 0.5);
-      const double rds = P.stance_fraction;
-      weight = struck[s] ? 1.0 : smoothstep(kLandCapStart, 1.0, (phase - rds) / (1.0 - rds));
-      if (weight <= 0) continue;
-      const glm::dquat& f = pattern_foot_[s];
-      a = P.joint_position[kAnkle[s]];
-      a.y = -std::min((f * body_.site_offset(static_cast<Site>(kHeel[s]))).y, (f * forefoot()).y);
-    }
+    if (!P.stance[s] || struck[s]) continue;
+    stance_foot(s);
+    const glm::dvec3 a = lock_[s].ankle;
+    // A foot rolling on its toes can reach further by raising its heel (see reach()), so its limit is
+    // let go smoothly as the heel rises over the first 15 degrees.
+    const double weight = lock_[s].ball ? 1.0 - smoothstep(0.0, 15.0, -pitch_of(lock_[s].foot)) : 1.0;
+    if (weight <= 0) continue;
     const glm::dvec3 hip = P.joint_position[kHip[s]];
     const double dxz2 = (a.x - hip.x) * (a.x - hip.x) + (a.z - hip.z) * (a.z - hip.z);
     const double ymax = a.y + std::sqrt(std::max(cap_len * cap_len - dxz2, 0.0)) - hip.y;
@@ -598,12 +737,14 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
     if (P.stance[s] || lifted[s]) {
       stance_foot(s);
       reach(s);
+      P.local_rotation[kMid[s]] = rot_z(L.toe_bend);
       solve_leg(s, L.ankle, L.foot, 0.0);
     }
     if (lifted[s]) {
       L.lift_hip = P.local_rotation[kHip[s]] * glm::inverse(pattern_hip_[s]);
       L.lift_knee = P.local_rotation[kKnee[s]] * glm::inverse(pattern_knee_[s]);
       L.lift_ankle = P.local_rotation[kAnkle[s]] * glm::inverse(pattern_ankle_rot_[s]);
+      L.lift_toe_bend = L.toe_bend;
     }
     if (!P.stance[s]) {
       const double phase = s == 0 ? P.phase : wrap01(P.phase + 0.5), rds = P.stance_fraction;

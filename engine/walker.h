@@ -7,8 +7,11 @@
 //   stride L'(RV_t) = RLc(RV_t) Ht E'(RV_t) / E(RV_t), where E and E' are the generic and personified
 //   foot excursions of the stance leg (forward kinematics from heel strike to toe off), and RV_t solves
 //   L'(RV_t) f(RV_t) = V. The personified cycle frequency f' = V / L'(RV_t) drives the phase.
-// - The root advances at V (plus the pattern's forward oscillation); its height is the support height of
-//   the stance leg(s).
+// - The root is carried by the stance leg(s): placed, forward and up, where the stance leg with the
+//   pattern's angles puts it over the planted foot, so the body vaults over each stance leg and its height
+//   comes from the legs, highest near mid-stance and lowest in double support, where the carry passes
+//   smoothly from the trailing foot to the leading one. The feet roll on heel and forefoot rockers
+//   without sliding; the swing foot clears the floor.
 // - Step-length correction (after Boulic 2003): the hip excursion about its mean is scaled by a gain so
 //   that the stance foot, rolling from heel to ball, carries the body exactly one stance's worth of the
 //   personified stride (RDs' L') in the sagittal kinematics. What the 3D pose still leaves is taken by a
@@ -22,6 +25,7 @@
 #include "engine/profile.h"
 
 #include <glm/gtc/quaternion.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <array>
@@ -131,17 +135,22 @@ class Walker {
   LegCorrection leg_correction(Side side) const;
 
  private:
-  // The stance foot: it lands on its heel (or forefoot), rolls flat, then pivots on the tip of its toes.
-  // The planted point never moves; the foot keeps the yaw it landed with.
+  // The stance foot: it lands on its heel (or forefoot), rolls on the heel to flat, then on the forefoot
+  // with the toes flat on the floor (see ankle_over_floor). Rolling, not sliding: the ankle's place is a
+  // function of the pitch alone; the foot keeps the yaw it landed with.
   struct FootLock {
-    bool ball = false;               // pivot: the forefoot (toe tip), else the heel
-    glm::dvec3 pivot{0.0};           // planted point, on the ground
+    bool ball = false;               // rolling on the forefoot, else on the heel
+    glm::dvec3 pivot{0.0};           // the point of the floor under the ankle when the foot is flat
+    glm::dvec3 heading{1, 0, 0};     // horizontal forward direction of the foot
     glm::dquat landing{1, 0, 0, 0};  // foot orientation at heel strike
     double landing_pitch = 0;        // its pitch, deg (toe up +)
+    double pitch = 0;                // this frame's pitch, deg
+    double toe_bend = 0;             // this frame's midtarsal bend (toes flat on the floor), deg
     glm::dquat foot{1, 0, 0, 0};     // this frame's stance foot orientation
     glm::dvec3 ankle{0.0};           // this frame's stance ankle position
     // Joint corrections at toe off, faded out early in swing (local hip and ankle rotations, knee deg).
     glm::dquat lift_hip{1, 0, 0, 0}, lift_knee{1, 0, 0, 0}, lift_ankle{1, 0, 0, 0};
+    double lift_toe_bend = 0;
     bool solved = false;             // stance_foot ran this frame
     double carry_offset = 0;         // root disagreement with the trailing foot when this one took over
     bool carry_offset_set = false;
@@ -157,14 +166,14 @@ class Walker {
   void reach(int side);
   void swing_leg(int side, double tau);
   void land(int side);
-  void solve_leg(int side, const glm::dvec3& ankle, const glm::dquat& foot, double softness);
+  // max_length > 0: the hip-to-ankle distance the leg reaches at most (else kReach of its length).
+  void solve_leg(int side, const glm::dvec3& ankle, const glm::dquat& foot, double softness, double max_length = 0);
   void leg_chain(int side);
-  double landing_height() const;
-  // The forefoot contact (toe tip) in the ankle frame: the midtarsal joint is kept straight.
-  glm::dvec3 forefoot() const {
-    return body_.offset(Joint::RMidtarsal) + body_.site_offset(Site::RToe);
-  }
-  double root_height() const;
+  void plant(int side, const glm::dvec3& ankle, const glm::dquat& foot);
+  void place_stance_foot(int side, double pitch);
+  glm::dvec2 ankle_over_floor(double pitch) const;
+  static double ankle_range(double pattern_pitch);
+  double foot_lowest(const glm::dvec3& ankle, const glm::dquat& foot, double toe_bend) const;
   void compute_sites();
   void compute_com();
   double step_travel(double gain, double mean) const;
@@ -200,9 +209,11 @@ class Walker {
   bool pending_draw_ = false;
 
   std::array<FootLock, 2> lock_{};
-  double root_base_ = 0;                       // root height at heel strike, m
-  double vertical_at_strike_ = 0;              // personified vertical translation at heel strike, m
+  double legs_height_ = 0;                     // root height the stance legs give, this frame
+  double landing_root_height_ = 0;             // root height at heel strike with the pattern's pose, m
+  double pattern_vertical_ = 0;                // the pattern's own vertical translation, this frame
   std::array<glm::dquat, 2> pattern_foot_{};   // foot orientation the pattern gives, this frame
+  std::array<double, 2> pattern_leg_{};        // hip-to-ankle distance the pattern gives, this frame
   std::array<glm::dquat, 2> pattern_hip_{};    // local hip rotation the pattern gives, this frame
   std::array<glm::dquat, 2> pattern_knee_{};
   std::array<glm::dquat, 2> pattern_ankle_rot_{};

@@ -9,7 +9,7 @@ function(agewalk_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main agewalk_warnings)
   target_compile_definitions(${name} PRIVATE
     AGEWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    AGEWALK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    AGEWALK_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/data/reference"
     AGEWALK_BINARY_DIR="${PROJECT_BINARY_DIR}"
     AGEWALK_CLI="$<TARGET_FILE:agewalk-cli>")
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
@@ -22,11 +22,11 @@ agewalk_test(engine_tests
 
 agewalk_test(analysis_tests
   SOURCES analysis/test_age.cpp analysis/test_export.cpp analysis/test_fuzz_regressions.cpp analysis/test_reference.cpp
-          analysis/test_spatiotemporal.cpp analysis/test_com_phases.cpp
+          analysis/test_spatiotemporal.cpp analysis/test_com_phases.cpp analysis/test_realised_gait.cpp
   LIBS agewalk_analysis)
 
 agewalk_test(viz_tests
-  SOURCES viz/test_render.cpp viz/test_baselines.cpp viz/test_views.cpp
+  SOURCES viz/test_render.cpp viz/test_baselines.cpp viz/test_views.cpp viz/test_contact_sheet.cpp
   LIBS agewalk_viz)
 vtk_module_autoinit(TARGETS viz_tests MODULES ${AGEWALK_VTK})
 

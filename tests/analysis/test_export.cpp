@@ -49,7 +49,7 @@ TEST(Export, MetricsJsonHasTheDocumentedShape) {
                                          "speed_mps", "cadence_spm", "step_length_m", "stride_length_m",
                                          "stride_time_s", "stance_pct", "swing_pct", "double_support_pct",
                                          "stride_time_cv_pct", "rom_deg", "peaks_deg", "com_vertical_excursion_m",
-                                         "com_lateral_excursion_m", "foot_slip_m"};
+                                         "com_lateral_excursion_m", "foot_slip_m", "min_toe_clearance_m", "foot_drag_m"};
   const auto& s = j["subjects"][0];
   EXPECT_EQ(s.size(), keys.size());
   for (const auto& k : keys) EXPECT_TRUE(s.contains(k)) << k;

@@ -12,17 +12,20 @@
 using namespace agewalk;
 
 namespace {
-const std::string kWinter = std::string(AGEWALK_SHARED_DIR) + "/data/winter-anthropometry-and-table-a1/WinterTableA1.txt";
-const std::string kFukuchi = std::string(AGEWALK_SHARED_DIR) + "/data/fukuchi2018-young-older-speeds/h2a_allspeeds_43subs.csv";
+const std::string kWinter = std::string(AGEWALK_REFERENCE_DIR) + "/winter-table-a1/WinterTableA1.txt";
+const std::string kFukuchi = std::string(AGEWALK_REFERENCE_DIR) + "/fukuchi2018/h2a_allspeeds_43subs.csv";
 }  // namespace
 
 TEST(WinterStride, OneStrideWithEventsFromTheFootMarkers) {
   const WinterStride w = load_winter_stride(kWinter);
-  EXPECT_EQ(w.heel_strike, 26);
+  // Heel strike where the heel marker slows below 0.5 m/s (between file frames 26 and 27, and 96 and 97),
+  // toe off where the toe marker passes it (between 69 and 70): stance 61 %, as textbooks have it.
+  EXPECT_EQ(w.heel_strike, 25);
   EXPECT_EQ(w.next_heel_strike, 95);
-  EXPECT_NEAR(w.stride_time, 0.986, 0.002);
-  EXPECT_NEAR(w.stride_length, 1.414, 0.005);
-  EXPECT_NEAR(w.stance_fraction, 0.652, 0.01);
+  EXPECT_EQ(w.toe_off, 68);
+  EXPECT_NEAR(w.stride_time, 0.989, 0.002);
+  EXPECT_NEAR(w.stride_length, 1.420, 0.005);
+  EXPECT_NEAR(w.stance_fraction, 0.610, 0.005);
   // Textbook shapes: loading-response knee flexion near 15 % of the cycle, swing peak near 60 deg.
   double lr = 0, swing = 0;
   for (int i = 5; i < 25; ++i) lr = std::max(lr, w.normalised[1][static_cast<std::size_t>(i)]);

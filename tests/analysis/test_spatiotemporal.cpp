@@ -17,6 +17,7 @@ TEST(SpatioTemporal, MeasuresTheClassicLawsFromFootprintsAndEvents) {
   EXPECT_NEAR(m.step_length_m, m.stride_length_m / 2, 1e-12);
   const double dc = 1.346 / std::sqrt(rv);
   EXPECT_NEAR(m.stance_pct, 100 * (0.752 * dc - 0.143) / dc, 1.0);
-  EXPECT_NEAR(m.double_support_pct, 2 * (m.stance_pct - 50), 1e-9);
+  // Measured from the events of both feet; for a symmetric gait it comes out as 2 (stance - 50 %).
+  EXPECT_NEAR(m.double_support_pct, 2 * (100 * (0.752 * dc - 0.143) / dc - 50), 2.0);
   EXPECT_LT(m.foot_slip_m, 0.01);
 }

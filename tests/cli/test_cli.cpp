@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <sys/wait.h>
 
@@ -140,4 +142,21 @@ TEST(Cli, CheckValidatesSessionsAndRefusesBadOnes) {
   EXPECT_NE(r.out.find("subjects[0].age"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[0, 120]"), std::string::npos) << r.out;
   std::remove(path.c_str());
+}
+
+// The feet of one stride as a PNG, without an X server; a name that is not *.png is refused.
+TEST(Cli, ContactSheetWritesAPngWithoutAnXServer) {
+  const std::string out = std::string(AGEWALK_BINARY_DIR) + "/test-output/cli/contact-sheet.png";
+  std::filesystem::create_directories(std::filesystem::path(out).parent_path());
+  std::filesystem::remove(out);
+  const CliRun r = run("contact-sheet " + kSrc + "/sample_sessions/young-vs-elderly.agewalk.json --frames 16 --output " + out);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("wrote " + out), std::string::npos) << r.out;
+  std::ifstream f(out, std::ios::binary);
+  std::string head(8, '\0');
+  f.read(head.data(), 8);
+  EXPECT_EQ(head.substr(1, 3), "PNG");
+  const CliRun bad = run("contact-sheet " + kSrc + "/sample_sessions/young-vs-elderly.agewalk.json --output sheet.jpg");
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("*.png"), std::string::npos) << bad.out;
 }

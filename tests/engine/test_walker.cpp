@@ -207,10 +207,11 @@ TEST(Walker, SpeedRampKeepsPhaseMonotoneAndAnglesContinuous) {
     EXPECT_TRUE(b.phase_monotone) << name;
     EXPECT_LT(a.max_phase_step, 0.02) << name;
     // The pattern's fastest DOF (the knee in swing, about 500 deg/s at 1.6 m/s) moves about 5 deg per 10 ms.
-    // The joints move faster only at the start of loading response, when the foot lock takes the leading
-    // leg over (about 1000 deg/s for a few milliseconds with the classic pattern at 1.6 m/s).
+    // The joints move faster where the foot lock fits the legs to the floor: in loading response and in
+    // pre-swing, when the classic pattern's ankle lifts the heel fast and the toes, flat on the floor, bend
+    // at the midtarsal joint as fast (about 1300 deg/s for a few milliseconds at 1.6 m/s).
     EXPECT_LT(a.max_dof_step, 6.0) << name;
-    EXPECT_LT(a.max_joint_step, 12.0) << name;
+    EXPECT_LT(a.max_joint_step, 14.0) << name;
     // Continuity: sampled four times as often, the largest change between frames shrinks about four times.
     // A jump would not shrink at all.
     EXPECT_LT(b.max_dof_step, 0.35 * a.max_dof_step) << name;

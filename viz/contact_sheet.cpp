@@ -1,0 +1,110 @@
+#include "viz/contact_sheet.h"
+
+#include "engine/atomic_file.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace agewalk {
+
+namespace {
+
+constexpr double kNearFloor = 0.005;  // m: a foot point this close to the floor touches it
+
+const cv::Scalar kRight(60, 170, 40), kLeft(50, 50, 210), kFloor(120, 120, 120), kInk(40, 40, 40);
+
+// Right heel strikes detected in the trial (frames).
+std::vector<int> right_strikes(const Trial& t) {
+  std::vector<int> out;
+  for (const GaitEventRecord& e : t.events)
+    if (e.side == Side::Right && e.heel_strike) out.push_back(e.frame);
+  return out;
+}
+
+// Draws into the cell's own part of the sheet, so that nothing spills into the next cell.
+void draw_cell(cv::Mat& sheet, const cv::Rect& area, const Trial& t, std::size_t f, double pct) {
+  cv::Mat img = sheet(area);
+  const cv::Rect cell(0, 0, area.width, area.height);
+  cv::rectangle(img, cell, cv::Scalar(255, 255, 255), cv::FILLED);
+  cv::rectangle(img, cell, cv::Scalar(215, 215, 215), 1);
+  const auto& J = t.joints[f];
+  const auto& S = t.sites[f];
+  // Side on, centred on the midpoint of the ankles, 0.95 m wide, the floor 22 px above the cell's bottom.
+  const double cx = 0.5 * (J[index(Joint::RAnkle)].x + J[index(Joint::LAnkle)].x);
+  const double scale = cell.width / 0.95;
+  const int floor_y = cell.y + cell.height - 22;
+  auto px = [&](const glm::dvec3& p) {
+    return cv::Point(cell.x + cell.width / 2 + static_cast<int>(std::lround((p.x - cx) * scale)),
+                     floor_y - static_cast<int>(std::lround(p.y * scale)));
+  };
+  cv::rectangle(img, cv::Point(cell.x + 1, floor_y - static_cast<int>(kNearFloor * scale)),
+                cv::Point(cell.x + cell.width - 2, floor_y), cv::Scalar(235, 235, 235), cv::FILLED);
+  cv::line(img, cv::Point(cell.x + 1, floor_y), cv::Point(cell.x + cell.width - 2, floor_y), kFloor, 1, cv::LINE_AA);
+  struct Leg { Joint knee, ankle, mid; Site heel, ball, toe; cv::Scalar colour; bool stance; };
+  const bool r_st = t.engine_stance[f][0], l_st = t.engine_stance[f][1];
+  const Leg legs[2] = {{Joint::LKnee, Joint::LAnkle, Joint::LMidtarsal, Site::LHeel, Site::LBall, Site::LToe, kLeft, l_st},
+                       {Joint::RKnee, Joint::RAnkle, Joint::RMidtarsal, Site::RHeel, Site::RBall, Site::RToe, kRight, r_st}};
+  for (const Leg& g : legs) {
+    const cv::Point knee = px(J[index(g.knee)]), ankle = px(J[index(g.ankle)]), mid = px(J[index(g.mid)]);
+    const cv::Point heel = px(S[index(g.heel)]), ball = px(S[index(g.ball)]), toe = px(S[index(g.toe)]);
+    const int w = g.stance ? 3 : 2;
+    cv::line(img, knee, ankle, g.colour, w, cv::LINE_AA);
+    cv::line(img, ankle, heel, g.colour, w, cv::LINE_AA);
+    cv::line(img, heel, ball, g.colour, w, cv::LINE_AA);
+    cv::line(img, ankle, mid, g.colour, w, cv::LINE_AA);
+    cv::line(img, mid, toe, g.colour, w, cv::LINE_AA);
+    cv::line(img, ball, toe, g.colour, w, cv::LINE_AA);
+    for (Site s : {g.heel, g.ball, g.toe})
+      if (S[index(s)].y < kNearFloor) cv::circle(img, px(S[index(s)]), 4, kInk, cv::FILLED, cv::LINE_AA);
+  }
+  char text[96];
+  std::snprintf(text, sizeof text, "%3.0f %%  %.2f s", pct, t.time[f]);
+  cv::putText(img, text, cv::Point(cell.x + 6, cell.y + 16), cv::FONT_HERSHEY_SIMPLEX, 0.42, kInk, 1, cv::LINE_AA);
+  std::snprintf(text, sizeof text, "R %s  L %s", r_st ? "stance" : "swing", l_st ? "stance" : "swing");
+  cv::putText(img, text, cv::Point(cell.x + 6, cell.y + cell.height - 6), cv::FONT_HERSHEY_SIMPLEX, 0.36, kInk, 1,
+              cv::LINE_AA);
+}
+
+}  // namespace
+
+std::string contact_sheet_png(const StudyResult& study, const ContactSheetOptions& o) {
+  const int n = std::max(1, o.frames), cols = std::max(1, std::min(o.columns, n));
+  const int rows_per = (n + cols - 1) / cols;
+  const int title_h = 26;
+  const int subjects = static_cast<int>(study.subjects.size());
+  cv::Mat img(subjects * (title_h + rows_per * o.cell_height) + 8, cols * o.cell_width, CV_8UC3, cv::Scalar(250, 250, 250));
+  int y0 = 0;
+  for (const SubjectResult& s : study.subjects) {
+    const Trial& t = s.trial;
+    const std::vector<int> hs = right_strikes(t);
+    if (hs.size() < 2) throw std::invalid_argument("contact sheet: subject '" + t.label + "' has no complete stride");
+    const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(std::max(o.stride, 0)), hs.size() - 2);
+    const int f0 = hs[k], f1 = hs[k + 1];
+    char title[160];
+    std::snprintf(title, sizeof title, "%s: one stride from right heel strike (%.2f s), %d frames; dots: foot points within 5 mm of the floor",
+                  t.label.c_str(), t.time[static_cast<std::size_t>(f1)] - t.time[static_cast<std::size_t>(f0)], n);
+    cv::putText(img, title, cv::Point(8, y0 + 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, kInk, 1, cv::LINE_AA);
+    for (int i = 0; i < n; ++i) {
+      const double pct = 100.0 * i / n;
+      const auto f = static_cast<std::size_t>(std::lround(f0 + (f1 - f0) * pct / 100.0));
+      const cv::Rect cell((i % cols) * o.cell_width, y0 + title_h + (i / cols) * o.cell_height, o.cell_width, o.cell_height);
+      draw_cell(img, cell, t, f, pct);
+    }
+    y0 += title_h + rows_per * o.cell_height;
+  }
+  std::vector<unsigned char> png;
+  cv::imencode(".png", img, png);
+  return std::string(png.begin(), png.end());
+}
+
+void write_contact_sheet(const StudyResult& study, const std::string& path, const ContactSheetOptions& o) {
+  write_file_atomic(path, contact_sheet_png(study, o));
+}
+
+}  // namespace agewalk
