@@ -7,6 +7,7 @@
 #include "engine/pattern.h"
 #include "engine/speed_law.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -231,6 +232,25 @@ std::string validation_report(const std::string& winter_path, const std::string&
       md += " |\n";
     }
   }
+  double rom_ankle_young = 0, rom_ankle_pattern = 0;
+  {
+    Session s1;
+    Subject sub;
+    sub.age = 25;
+    s1.subjects.push_back(sub);
+    const SubjectResult r = run_study(s1, StudyOptions{}).subjects.front();
+    rom_ankle_young = r.metrics.rom_ankle;
+    double lo = 1e9, hi = -1e9;
+    const double rv_pref = r.subject.preferred_speed / r.subject.body.leg_length();
+    const double rds_pref = normative.laws().relative_support(normative.laws().cycle_duration(rv_pref));
+    for (int i = 0; i < 100; ++i) {
+      Personification p;
+      r.subject.profile.at(rv_pref, p);
+      const double a = p.apply(Dof::AnkleFlexion, normative.evaluate(Dof::AnkleFlexion, rv_pref, rds_pref, i / 100.0));
+      lo = std::min(lo, a), hi = std::max(hi, a);
+    }
+    rom_ankle_pattern = hi - lo;
+  }
   const double com_slow = walk(25, 1.70, 0.0, 0.8, "normative").metrics.com_vertical_excursion_m;
   const double com_fast = walk(25, 1.70, 0.0, 1.6, "normative").metrics.com_vertical_excursion_m;
   md += "\n(hip / knee / ankle.)\n\n"
@@ -251,6 +271,10 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "is 2-4 cm short of its planted toes at toe off, the landing leg 1-3 cm short of the floor at heel strike).\n"
         "- **Late-stance plantarflexion** (section 5) is larger than Judge's 17 deg in the young: the trailing ankle "
         "takes the pre-swing shortfall above.\n"
+        "- **Ankle range**: " + f("%.1f", rom_ankle_young) + " deg realised for a 25-year-old woman at her preferred speed "
+        "against " + f("%.1f", rom_ankle_pattern) + " deg in her pattern (Winter's markers: 35 deg; clinical norms "
+        "25-30 deg): letting the body down in terminal stance bends the stance knee and dorsiflexes the ankle "
+        "(about 23 deg at 45 % of the cycle, Winter 13.5), and pre-swing plantarflexes it further.\n"
         "- **Toe-off drag**: just after toe off the toe tip stays within 5 mm of the floor for one or two frames while "
         "it moves forward 1-1.4 cm (foot drag column: what is beyond the 1 cm tolerance), until the swing leg's "
         "clearance correction has lifted it. Winter's own toe marker travels about 3 cm in its first 7 mm of rise.\n"
