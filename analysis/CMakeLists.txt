@@ -6,6 +6,7 @@ add_library(agewalk_analysis STATIC
   spatiotemporal.cpp
   study.cpp
   export.cpp
+  export_study.cpp
   metrics.cpp
   trial.cpp
   validation.cpp)

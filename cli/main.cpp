@@ -1,5 +1,6 @@
 // agewalk-cli: the headless front end. metrics, curves, export, check, fit-normative, validate.
 #include "analysis/export.h"
+#include "analysis/export_study.h"
 #include "analysis/normative_fit.h"
 #include "analysis/session.h"
 #include "analysis/study.h"
@@ -32,6 +33,21 @@ using namespace agewalk;
 namespace {
 
 constexpr int kBadInput = 2;
+
+// A numeric range check whose message names the range as the loaders do ("must be in [0.3, 2.5], got 0.1").
+CLI::Validator in_range(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v))
+          return "must be a number in [" + format_number(lo) + ", " + format_number(hi) + "], got '" + text + "'";
+        if (v < lo || v > hi)
+          return "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " + format_number(v);
+        return std::string();
+      },
+      "[" + format_number(lo) + ", " + format_number(hi) + "]");
+}
 
 std::string program_dir() {
   char buf[4096];
@@ -78,7 +94,11 @@ Subject parse_subject(const std::string& spec, int n) {
     const auto eq = item.find('=');
     if (eq == std::string::npos) throw LoadError("--subject " + spec, item, "must be written key=value");
     const std::string k = item.substr(0, eq), v = item.substr(eq + 1);
-    if (k == "label") s.label = v;
+    if (k == "label") {
+      if (v.find_first_not_of(" \t") == std::string::npos)
+        throw LoadError("--subject " + spec, k, "must name the subject (it is empty)");
+      s.label = v;
+    }
     else if (k == "age") s.age = parse_number(spec, k, v, L::kAgeMin, L::kAgeMax);
     else if (k == "sex") {
       if (v != "female" && v != "male") throw LoadError("--subject " + spec, k, "must be female or male, got '" + v + "'");
@@ -104,15 +124,20 @@ struct Common {
 
 void add_common(CLI::App* c, Common& o) {
   c->add_option("SESSION", o.session_file, "A session file (*.agewalk.json); --subject adds subjects to it");
+  using L = SubjectLimits;
   c->add_option("--subject", o.subjects,
                 "A subject as key=value pairs: label=NAME,age=Y,sex=female|male,height=M,leg_length=M,"
-                "speed=M/S|preferred|ramp:FROM:TO:S,gait=FILE|identity|young|stage1|stage2|stage3")
+                "speed=M/S|preferred|ramp:FROM:TO:S,gait=FILE|identity|young|stage1|stage2|stage3. The model is "
+                "valid for adults: age " + format_number(L::kAgeMin) + "-" + format_number(L::kAgeMax) + " years, height " +
+                    format_number(L::kHeightMin) + "-" + format_number(L::kHeightMax) + " m, leg length " +
+                    format_number(L::kLegMin) + "-" + format_number(L::kLegMax) + " m, walking speeds " +
+                    format_number(L::kSpeedMin) + "-" + format_number(L::kSpeedMax) + " m/s")
       ->take_all();
   c->add_option("--pattern", o.pattern, "Walking pattern: normative (default), classic, or a pattern file");
   c->add_option("--speed-law", o.speed_law, "Speed law: bohannon-andrews-2011 (default), imms-edholm-1981, or a file");
   c->add_option("--match-speed", o.match_speed, "Speed-matched mode: walk every subject at this speed (m/s)")
-      ->check(CLI::Range(SubjectLimits::kSpeedMin, SubjectLimits::kSpeedMax));
-  c->add_option("--strides", o.strides, "Strides recorded per subject")->check(CLI::Range(2, 1000))->capture_default_str();
+      ->check(in_range(SubjectLimits::kSpeedMin, SubjectLimits::kSpeedMax));
+  c->add_option("--strides", o.strides, "Strides recorded per subject")->check(in_range(2, 1000))->capture_default_str();
 }
 
 Session build_session(const Common& o) {
@@ -170,16 +195,6 @@ int check_file(const std::string& file) {
 }
 
 // "out.bvh" for one subject, "out-LABEL.bvh" for each of several.
-std::string output_for(const std::string& path, const std::string& label, bool several) {
-  if (!several) return path;
-  const auto slash = path.find_last_of('/');
-  const auto dot = path.find_last_of('.');
-  std::string safe;
-  for (char c : label) safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + "-" + safe;
-  return path.substr(0, dot) + "-" + safe + path.substr(dot);
-}
-
 }  // namespace
 
 // Interrupted (Ctrl-C, SIGTERM): remove a half-written temporary file, so that only the previous file or
@@ -229,9 +244,9 @@ int main(int argc, char** argv) {
   double fps = 100;
   CLI::App* exp = app.add_subcommand("export", "Export trials as CSV, JSON, BVH, OpenSim .mot or C3D");
   add_common(exp, eo);
-  exp->add_option("--to", to, "Export format")->required()->check(CLI::IsMember({"csv", "json", "bvh", "mot", "c3d"}));
+  exp->add_option("--to", to, "Export format")->required()->check(CLI::IsMember(export_formats()));
   exp->add_option("--output", output, "Output file (one per subject, named after it, when there are several)")->required();
-  exp->add_option("--fps", fps, "Frames per second of time series")->check(CLI::Range(1.0, 1000.0))->capture_default_str();
+  exp->add_option("--fps", fps, "Frames per second of time series")->check(in_range(1.0, 1000.0))->capture_default_str();
 
   Common cso;
   std::string sheet_out;
@@ -239,7 +254,7 @@ int main(int argc, char** argv) {
   CLI::App* sheet = app.add_subcommand("contact-sheet", "Draw one stride of each subject's feet frame by frame as PNG (no X server needed)");
   add_common(sheet, cso);
   sheet->add_option("--output", sheet_out, "PNG file")->required();
-  sheet->add_option("--frames", sheet_frames, "Pictures per stride")->check(CLI::Range(4, 64))->capture_default_str();
+  sheet->add_option("--frames", sheet_frames, "Pictures per stride")->check(in_range(4, 64))->capture_default_str();
 
   Common ro;
   std::string video_out;
@@ -248,11 +263,11 @@ int main(int argc, char** argv) {
   CLI::App* render = app.add_subcommand("render", "Render the session as a side-by-side comparison video (needs an X server)");
   add_common(render, ro);
   render->add_option("--output", video_out, "Video file (.mp4: H.264; MJPG .avi when H.264 is not available)")->required();
-  render->add_option("--width", vw, "Frame width (even)")->check(CLI::Range(320, 3840));
-  render->add_option("--height", vh, "Frame height (even)")->check(CLI::Range(240, 2160));
-  render->add_option("--fps", vfps, "Frames per second")->check(CLI::Range(1.0, 120.0));
-  render->add_option("--duration", vdur, "Seconds of the session's clock")->check(CLI::Range(0.1, 3600.0));
-  render->add_option("--speed", vspeed, "Playback speed: 0.5 writes slow motion")->check(CLI::Range(0.05, 4.0));
+  render->add_option("--width", vw, "Frame width (even)")->check(in_range(320, 3840));
+  render->add_option("--height", vh, "Frame height (even)")->check(in_range(240, 2160));
+  render->add_option("--fps", vfps, "Frames per second")->check(in_range(1.0, 120.0));
+  render->add_option("--duration", vdur, "Seconds of the session's clock")->check(in_range(0.1, 3600.0));
+  render->add_option("--speed", vspeed, "Playback speed: 0.5 writes slow motion")->check(in_range(0.05, 4.0));
   // Views: the session's video settings unless given here.
   std::string layout, camera, charts;
   bool phases = false;
@@ -273,10 +288,10 @@ int main(int argc, char** argv) {
   int sw = 1280, sh = 720;
   CLI::App* snapshot = app.add_subcommand("snapshot", "Render one frame of the session as PNG (needs an X server)");
   add_common(snapshot, so);
-  snapshot->add_option("--time", snap_t, "Time on the session's clock (s)")->check(CLI::Range(0.0, 3600.0));
+  snapshot->add_option("--time", snap_t, "Time on the session's clock (s)")->check(in_range(0.0, 3600.0));
   snapshot->add_option("--output", png_out, "PNG file")->required();
-  snapshot->add_option("--width", sw, "Image width")->check(CLI::Range(320, 3840))->capture_default_str();
-  snapshot->add_option("--height", sh, "Image height")->check(CLI::Range(240, 2160))->capture_default_str();
+  snapshot->add_option("--width", sw, "Image width")->check(in_range(320, 3840))->capture_default_str();
+  snapshot->add_option("--height", sh, "Image height")->check(in_range(240, 2160))->capture_default_str();
   add_views(snapshot);
 
   std::string check_path;
@@ -302,8 +317,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // One line, as for every other bad input.
+    std::fprintf(stderr, "agewalk-cli: %s (see --help)\n", e.what());
+    return kBadInput;
   }
   try {
     if (*metrics) {
@@ -314,16 +331,9 @@ int main(int argc, char** argv) {
       std::cout << (curves_format == "json" ? curves_json(r) : curves_csv(r));
     } else if (*exp) {
       const StudyResult r = run(eo, to == "csv" || to == "json" ? 100.0 : fps);
-      if (to == "json") {
-        write_file_atomic(output, metrics_json(r));
-        std::printf("wrote %s\n", output.c_str());
-      } else {
-        const bool several = r.subjects.size() > 1;
-        for (const SubjectResult& s : r.subjects) {
-          const std::string path = output_for(output, s.subject.subject.label, several);
-          write_file_atomic(path, to == "csv" ? timeseries_csv(s) : to == "bvh" ? bvh(s) : to == "mot" ? mot(s) : c3d(s));
-          std::printf("wrote %s (%zu frames)\n", path.c_str(), s.trial.frames());
-        }
+      for (const ExportedFile& f : export_study(r, to, output)) {
+        if (f.frames > 0) std::printf("wrote %s (%zu frames)\n", f.path.c_str(), f.frames);
+        else std::printf("wrote %s\n", f.path.c_str());
       }
     } else if (*sheet) {
       if (sheet_out.size() < 4 || sheet_out.compare(sheet_out.size() - 4, 4, ".png") != 0)

@@ -27,12 +27,16 @@ struct Subject {
   std::string pattern;     // empty: the session's pattern
 };
 
-// Allowed ranges (used by every loader and the CLI, and shown in their messages).
+// The ranges the model is valid for (used by every loader, the CLI and the app, and shown in their
+// messages). Adults: the walking pattern, the stage profiles and the speed laws are fitted to adults of
+// 20-99 years; there is no child model. Heights and leg lengths of adults (the leg, hip joint height,
+// 0.45-0.58 of the height in real cohorts). Walking speeds: below 0.3 m/s there is no gait data to
+// calibrate against (people shuffle), above 2.5 m/s people run (the walk-run transition is near 2 m/s).
 struct SubjectLimits {
-  static constexpr double kAgeMin = 0, kAgeMax = 120;
-  static constexpr double kHeightMin = 0.5, kHeightMax = 2.5;
-  static constexpr double kLegMin = 0.25, kLegMax = 1.4;
-  static constexpr double kSpeedMin = 0.05, kSpeedMax = 3.0;
+  static constexpr double kAgeMin = 18, kAgeMax = 100;
+  static constexpr double kHeightMin = 1.2, kHeightMax = 2.2;
+  static constexpr double kLegMin = 0.55, kLegMax = 1.25;
+  static constexpr double kSpeedMin = 0.3, kSpeedMax = 2.5;
 };
 
 struct ResolvedSubject {

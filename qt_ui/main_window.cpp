@@ -1,6 +1,7 @@
 #include "qt_ui/main_window.h"
 
 #include "analysis/export.h"
+#include "analysis/export_study.h"
 #include "engine/atomic_file.h"
 #include "engine/error.h"
 #include "qt_ui/vtk_panel.h"
@@ -198,7 +199,7 @@ void MainWindow::build_subjects_panel() {
   matched_ = new QCheckBox("speed-matched at");
   matched_->setToolTip("Walk every subject at one speed, separating the effect of age from that of speed");
   matched_speed_ = new QDoubleSpinBox;
-  matched_speed_->setRange(0.3, 2.5);
+  matched_speed_->setRange(SubjectLimits::kSpeedMin, SubjectLimits::kSpeedMax);
   matched_speed_->setSingleStep(0.05);
   matched_speed_->setValue(1.2);
   matched_speed_->setSuffix(" m/s");
@@ -260,11 +261,13 @@ void MainWindow::rebuild_subject_rows() {
     auto* label = new QLineEdit(QString::fromStdString(sub.label));
     auto* age_row = new QHBoxLayout;
     auto* slider = new QSlider(Qt::Horizontal);
-    slider->setRange(20, 100);
+    using L = SubjectLimits;
+    slider->setRange(static_cast<int>(L::kAgeMin), static_cast<int>(L::kAgeMax));
     auto* age = new QSpinBox;
-    age->setRange(20, 100);
+    age->setRange(static_cast<int>(L::kAgeMin), static_cast<int>(L::kAgeMax));
     age->setSuffix(" years");
-    age->setToolTip("Age (20-100 years): the age model interpolates the stage profiles; the speed law gives the preferred speed");
+    age->setToolTip(QString("Age (%1-%2 years, adults): the age model interpolates the stage profiles; the speed law gives "
+                            "the preferred speed").arg(L::kAgeMin).arg(L::kAgeMax));
     slider->setValue(static_cast<int>(std::lround(sub.age)));
     age->setValue(static_cast<int>(std::lround(sub.age)));
     age_row->addWidget(slider);
@@ -273,7 +276,7 @@ void MainWindow::rebuild_subject_rows() {
     sex->addItems({"female", "male"});
     sex->setCurrentIndex(sub.sex == Sex::Male ? 1 : 0);
     auto* height = new QDoubleSpinBox;
-    height->setRange(1.0, 2.3);
+    height->setRange(L::kHeightMin, L::kHeightMax);
     height->setSingleStep(0.01);
     height->setSuffix(" m");
     height->setValue(sub.height);
@@ -282,7 +285,7 @@ void MainWindow::rebuild_subject_rows() {
     auto* preferred = new QCheckBox("preferred");
     preferred->setToolTip("Walk at the speed law's preferred speed for this age and sex");
     auto* speed = new QDoubleSpinBox;
-    speed->setRange(0.1, 3.0);
+    speed->setRange(L::kSpeedMin, L::kSpeedMax);
     speed->setSingleStep(0.05);
     speed->setSuffix(" m/s");
     preferred->setChecked(sub.speed.kind == SpeedSpec::Kind::Preferred);
@@ -999,16 +1002,7 @@ void MainWindow::export_data_dialog() {
   const std::string p = path.toStdString();
   const std::string ext = p.substr(p.find_last_of('.') + 1);
   try {
-    const StudyResult& study = doc_.study();
-    if (ext == "json") {
-      write_file_atomic(p, metrics_json(study));
-      return;
-    }
-    const std::string stem = p.substr(0, p.find_last_of('.'));
-    for (const SubjectResult& s : study.subjects) {
-      const std::string out = stem + "-" + s.subject.subject.label + "." + ext;
-      write_file_atomic(out, ext == "csv" ? timeseries_csv(s) : ext == "bvh" ? bvh(s) : ext == "mot" ? mot(s) : c3d(s));
-    }
+    export_study(doc_.study(), ext, p);
     statusBar()->showMessage("exported " + path, 5000);
   } catch (const std::exception& e) {
     show_error("Export data", e.what());

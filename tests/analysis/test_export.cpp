@@ -1,5 +1,6 @@
 // Every export read back with the project's own readers, and checked against the values written.
 #include "analysis/export.h"
+#include "analysis/export_study.h"
 #include "engine/atomic_file.h"
 #include "engine/error.h"
 
@@ -224,4 +225,19 @@ TEST(Session, RoundTripsAndRefusesBadFiles) {
   refused(head + R"({"age":30,"colour":"red"}]})", "subjects[0].colour");
   refused(head + R"({"age":"old"}]})", "subjects[0].age");
   refused(R"({"format":"agewalk-session/1","subjects":[]})", "subjects");
+}
+
+TEST(ExportStudy, FileNamesKeepLettersOfAnyScriptAndNeverCollide) {
+  EXPECT_EQ(file_name_part("步态"), "步态");
+  EXPECT_EQ(file_name_part("Ærø 80 y"), "Ærø 80 y");
+  EXPECT_EQ(file_name_part("a/b\\c:d"), "a_b_c_d");
+  EXPECT_EQ(file_name_part("tab\there"), "tab_here");
+  EXPECT_EQ(file_name_part(".."), "subject");
+  EXPECT_EQ(file_name_part(""), "subject");
+  const std::vector<std::string> one = export_paths("out/x.csv", {"young"});
+  EXPECT_EQ(one, std::vector<std::string>({"out/x.csv"}));
+  const std::vector<std::string> p = export_paths("out/x.csv", {"a", "a", "a/", "a_", "b"});
+  EXPECT_EQ(p, std::vector<std::string>({"out/x-a.csv", "out/x-a-2.csv", "out/x-a_.csv", "out/x-a_-2.csv", "out/x-b.csv"}));
+  const std::vector<std::string> bare = export_paths("out/x", {"a", "b"});
+  EXPECT_EQ(bare, std::vector<std::string>({"out/x-a", "out/x-b"}));
 }

@@ -52,7 +52,7 @@ TEST(Cli, OutOfRangeSpeedNamesTheRange) {
   const CliRun r = run("metrics --subject speed=9");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("speed"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("[0.05, 3]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[0.3, 2.5]"), std::string::npos) << r.out;
 }
 
 TEST(Cli, CheckValidatesGaitFiles) {
@@ -140,7 +140,7 @@ TEST(Cli, CheckValidatesSessionsAndRefusesBadOnes) {
   const CliRun r = run("check " + path);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("subjects[0].age"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("[0, 120]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[18, 100]"), std::string::npos) << r.out;
   std::remove(path.c_str());
 }
 
@@ -159,4 +159,27 @@ TEST(Cli, ContactSheetWritesAPngWithoutAnXServer) {
   const CliRun bad = run("contact-sheet " + kSrc + "/sample_sessions/young-vs-elderly.agewalk.json --output sheet.jpg");
   EXPECT_EQ(bad.code, 2) << bad.out;
   EXPECT_NE(bad.out.find("*.png"), std::string::npos) << bad.out;
+}
+
+// Exports keep every letter of a label in its file name and never write two subjects to one file.
+TEST(Cli, ExportFileNamesKeepUnicodeAndNeverCollide) {
+  const std::string dir = std::string(AGEWALK_BINARY_DIR) + "/test-output/cli/export-names";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const CliRun cjk = run("export --strides 2 --subject label=步态,age=30 --subject label=行走,age=80 --to csv --output " +
+                         dir + "/cjk.csv");
+  ASSERT_EQ(cjk.code, 0) << cjk.out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/cjk-步态.csv")) << cjk.out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/cjk-行走.csv")) << cjk.out;
+  const CliRun dup = run("export --strides 2 --subject label=a,age=30 --subject label=a,age=80 --subject label=a/b,age=50 "
+                         "--to bvh --output " + dir + "/dup.bvh");
+  ASSERT_EQ(dup.code, 0) << dup.out;
+  for (const char* f : {"/dup-a.bvh", "/dup-a-2.bvh", "/dup-a_b.bvh"})
+    EXPECT_TRUE(std::filesystem::exists(dir + f)) << f << ": " << dup.out;
+  EXPECT_EQ(std::count(dup.out.begin(), dup.out.end(), '\n'), 3) << dup.out;
+  // A CSV is never written under a .json name.
+  const CliRun wrong = run("export --strides 2 --subject age=30 --to csv --output " + dir + "/x.json");
+  EXPECT_EQ(wrong.code, 2) << wrong.out;
+  EXPECT_NE(wrong.out.find("*.csv"), std::string::npos) << wrong.out;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.json"));
 }

@@ -1,0 +1,84 @@
+#include "analysis/export_study.h"
+
+#include "analysis/export.h"
+#include "engine/atomic_file.h"
+#include "engine/error.h"
+
+#include <algorithm>
+#include <set>
+
+namespace agewalk {
+
+namespace {
+
+// The extension of a path's last component, without the dot ("" if none).
+std::string extension(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot + 1 == path.size()) return "";
+  return path.substr(dot + 1);
+}
+
+}  // namespace
+
+const std::vector<std::string>& export_formats() {
+  static const std::vector<std::string> formats = {"json", "csv", "bvh", "mot", "c3d"};
+  return formats;
+}
+
+std::string file_name_part(const std::string& label) {
+  std::string out;
+  for (unsigned char c : label) {
+    const bool refused = c < 0x20 || c == 0x7f || c == '/' || c == '\\' || c == ':' || c == '*' || c == '?' ||
+                         c == '"' || c == '<' || c == '>' || c == '|';
+    out += refused ? '_' : static_cast<char>(c);  // bytes of UTF-8 sequences (>= 0x80) are kept whole
+  }
+  // No hidden files, no "." or "..".
+  while (!out.empty() && (out.front() == '.' || out.front() == ' ')) out.erase(out.begin());
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  return out.empty() ? "subject" : out;
+}
+
+std::vector<std::string> export_paths(const std::string& path, const std::vector<std::string>& labels) {
+  if (labels.size() <= 1) return std::vector<std::string>(labels.size(), path);
+  const std::string ext = extension(path);
+  const std::string stem = ext.empty() ? path : path.substr(0, path.size() - ext.size() - 1);
+  std::vector<std::string> out;
+  std::set<std::string> taken;
+  for (const std::string& label : labels) {
+    const std::string base = stem + "-" + file_name_part(label);
+    std::string candidate = base;
+    for (int n = 2; taken.count(candidate); ++n) candidate = base + "-" + std::to_string(n);
+    taken.insert(candidate);
+    out.push_back(ext.empty() ? candidate : candidate + "." + ext);
+  }
+  return out;
+}
+
+std::vector<ExportedFile> export_study(const StudyResult& study, const std::string& format, const std::string& path) {
+  const auto& formats = export_formats();
+  if (std::find(formats.begin(), formats.end(), format) == formats.end())
+    throw LoadError("--to", "", "must be one of json, csv, bvh, mot, c3d, got '" + format + "'");
+  const std::string ext = extension(path);
+  if (!ext.empty() && ext != format && std::find(formats.begin(), formats.end(), ext) != formats.end())
+    throw LoadError(path, "", "is a ." + ext + " name for a " + format + " export: name it *." + format);
+  if (format == "json") {
+    write_file_atomic(path, metrics_json(study));
+    return {{path, 0}};
+  }
+  std::vector<std::string> labels;
+  for (const SubjectResult& s : study.subjects) labels.push_back(s.subject.subject.label);
+  const std::vector<std::string> paths = export_paths(path, labels);
+  std::vector<ExportedFile> written;
+  for (std::size_t i = 0; i < study.subjects.size(); ++i) {
+    const SubjectResult& s = study.subjects[i];
+    write_file_atomic(paths[i], format == "csv"   ? timeseries_csv(s)
+                                : format == "bvh" ? bvh(s)
+                                : format == "mot" ? mot(s)
+                                                  : c3d(s));
+    written.push_back({paths[i], s.trial.frames()});
+  }
+  return written;
+}
+
+}  // namespace agewalk
