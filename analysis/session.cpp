@@ -71,6 +71,19 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
   const nlohmann::json j = parse_json(text, file);
   const JsonReader r(j, file);
   r.expect_object();
+  // Another of the project's files opened as a session: say what it is and where it goes.
+  if (j.contains("format") && j["format"].is_string()) {
+    const std::string f = j["format"].get<std::string>();
+    if (f.rfind("agewalk-gait/", 0) == 0)
+      throw LoadError(file, "", "this is a gait file, not a session: give it to a subject (\"gait\": \"FILE\" in a "
+                                "session, --subject gait=FILE, or the subject's gait file in the app)");
+    if (f.rfind("agewalk-pattern/", 0) == 0)
+      throw LoadError(file, "", "this is a walking pattern, not a session: use it with --pattern FILE or "
+                                "\"pattern\": \"FILE\" in a session");
+    if (f.rfind("agewalk-speed-law/", 0) == 0)
+      throw LoadError(file, "", "this is a speed law, not a session: use it with --speed-law FILE or "
+                                "\"speed_law\": \"FILE\" in a session");
+  }
   r.allow_only({"format", "title", "pattern", "speed_law", "duration_s", "match_speed_mps", "seed", "subjects",
                 "video", "charts"});
   const std::string format = r.string("format");

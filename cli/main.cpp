@@ -14,6 +14,7 @@
 #include "viz/contact_sheet.h"
 #include "viz/renderer.h"
 #include "viz/video.h"
+#include "viz/x_display.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -22,6 +23,7 @@
 #include <csignal>
 #include <chrono>
 #include <cstdio>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <iostream>
 #include <sstream>
@@ -47,6 +49,18 @@ CLI::Validator in_range(double lo, double hi) {
         return std::string();
       },
       "[" + format_number(lo) + ", " + format_number(hi) + "]");
+}
+
+// The folder a file is to be written in must exist and be writable: said up front, with the real cause.
+void check_writable_folder(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0)
+    throw WriteError(path + ": cannot create the file: the folder '" + dir + "' does not exist");
+  if (!S_ISDIR(st.st_mode)) throw WriteError(path + ": cannot create the file: '" + dir + "' is not a folder");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw WriteError(path + ": cannot create the file: the folder '" + dir + "' is not writable");
 }
 
 std::string program_dir() {
@@ -345,7 +359,21 @@ int main(int argc, char** argv) {
       std::printf("wrote %s\n", sheet_out.c_str());
     } else if (*render || *snapshot) {
       const Common& c = *render ? ro : so;
+      // Everything that can be known before rendering is checked first: the file's name and folder, then
+      // the X server, so that a bad output writes nothing.
+      const std::string& out_path = *render ? video_out : png_out;
+      const std::string ext = out_path.find_last_of('.') == std::string::npos ? "" : out_path.substr(out_path.find_last_of('.'));
+      if (*render && ext != ".mp4" && ext != ".avi")
+        throw LoadError("--output " + out_path, "", "a video is written as *.mp4 (H.264) or *.avi (Motion-JPEG); name it so");
+      if (*snapshot && ext != ".png")
+        throw LoadError("--output " + out_path, "", "a snapshot is a PNG file: name it *.png");
+      check_writable_folder(out_path);
       const Session session = build_session(c);
+      if (!x_display())
+        throw LoadError(*render ? "render" : "snapshot", "",
+                        "needs an X server and none could be opened (DISPLAY='" +
+                            std::string(std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "") +
+                            "'): run it under xvfb-run -a");
       StudyOptions opt;
       opt.strides = c.strides;
       // --strides without --duration records that many strides; the video is then as long as the study.

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -67,9 +68,20 @@ json parse_json(std::string_view text, const std::string& file) {
     for (std::size_t i = 0; i < pos && i < text.size(); ++i) {
       if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
     }
+    // Cut short: the parser ran out of text inside an object or an array.
+    if (e.byte >= text.size() || std::string(e.what()).find("end of input") != std::string::npos) {
+      std::size_t lines = 1;
+      for (char c : text) lines += c == '\n';
+      throw LoadError(file, "", "the file ends inside an object or an array (line " + std::to_string(lines) +
+                                    "): it is cut short");
+    }
     std::string where = "line " + std::to_string(line) + ", column " + std::to_string(col);
-    std::string what = "is not valid JSON at " + where +
-                       " (numbers must be finite decimal numbers: NaN and Infinity are not JSON)";
+    std::string what = "is not valid JSON at " + where;
+    // The usual culprit of a bad number: NaN or Infinity, which JSON has not.
+    const std::string_view here = text.substr(std::min(pos, text.size()));
+    const std::size_t start = here.find_first_not_of(" \t\r\n-+");
+    if (start != std::string_view::npos && (here[start] == 'N' || here[start] == 'n' || here[start] == 'I' || here[start] == 'i'))
+      what += " (numbers must be finite decimal numbers: NaN and Infinity are not JSON)";
     std::string key = last_key_before(text, pos);
     throw LoadError(file, key, what);
   } catch (const json::out_of_range& e) {

@@ -140,6 +140,24 @@ TEST(BadInput, EachIsRefusedWithOneClearMessage) {
       {"--subject height 0.5", "", "metrics --subject height=0.5", {"height", "[1.2, 2.2]"}},
       {"empty label", session(R"({"label": "", "age": 30})"), "", {"subjects[0].label", "empty"}},
       {"--subject empty label", "", "metrics --subject label=,age=30", {"label", "empty"}},
+      // Files cut short, and the project's other files opened as a session, say what they are.
+      {"truncated JSON", R"({"format": "agewalk-session/1", "subjects": [{"age": 30, "height": )", "",
+       {"ends inside an object", "cut short"}},
+      {"gait file as session", R"({"format": "agewalk-gait/1", "name": "x", "description": "y", "keys": [{"rv": 1}]})",
+       "", {"gait file, not a session", "--subject gait=FILE"}},
+      {"pattern as session", R"({"format": "agewalk-pattern/1", "name": "x"})", "", {"walking pattern, not a session"}},
+      // Renders: the output's folder and name are checked before anything is drawn.
+      {"render into a missing folder", "",
+       "render " + std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json --duration 1 --output " +
+           dir() + "/no-such-folder/v.mp4",
+       {"no-such-folder", "does not exist"}},
+      {"render to .txt", "",
+       "render " + std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json --output " + dir() + "/v.txt",
+       {"v.txt", "*.mp4"}},
+      {"snapshot to .jpg", "",
+       "snapshot " + std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json --time 1 --output " +
+           dir() + "/s.jpg",
+       {"s.jpg", "*.png"}},
   };
   int i = 0;
   for (const Case& c : cases) {
@@ -152,6 +170,11 @@ TEST(BadInput, EachIsRefusedWithOneClearMessage) {
     for (const std::string& w : c.says) EXPECT_NE(r.out.find(w), std::string::npos) << c.what << ": " << r.out;
     // One message: a single line.
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << c.what << ": " << r.out;
+    // A file cut short names no key and gives no hint about numbers.
+    if (std::string(c.what) == "truncated JSON") {
+      EXPECT_EQ(r.out.find("key '"), std::string::npos) << r.out;
+      EXPECT_EQ(r.out.find("NaN"), std::string::npos) << r.out;
+    }
   }
   std::remove(big.c_str());
 }
@@ -223,4 +246,18 @@ TEST(InterruptedWrites, CtrlCDuringARenderLeavesNoFile) {
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 128 + SIGINT) << status;
   EXPECT_FALSE(exists(out));
   EXPECT_FALSE(leftover(dir() + "/interrupted.tmp.*")) << "a temporary video was left behind";
+}
+
+// Without an X server a render says so in one line, exits 2 and leaves no file behind.
+TEST(BadInput, RenderWithoutAnXServerSaysSoAndWritesNothing) {
+  const std::string out = dir() + "/nox.mp4";
+  const Result r = agewalk::test::shell("env -u DISPLAY " + std::string(AGEWALK_CLI) + " render " +
+                                        std::string(AGEWALK_SOURCE_DIR) +
+                                        "/sample_sessions/young-vs-elderly.agewalk.json --duration 1 --output " + out);
+  EXPECT_FALSE(r.signalled) << r.out;
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("xvfb-run"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  EXPECT_FALSE(exists(out));
+  EXPECT_FALSE(leftover(dir() + "/nox.tmp.*"));
 }
