@@ -39,7 +39,8 @@ std::string metrics_json(const StudyResult& r) {
     q["height_m"] = s.subject.subject.height;
     q["leg_length_m"] = s.subject.body.leg_length();
     q["speed_law"] = r.speed_law;
-    q["pattern"] = r.pattern;
+    q["pattern"] = s.pattern;
+    q["speed"] = speed_description(s, r);
     q["speed_mps"] = m.speed_mps;
     q["cadence_spm"] = m.cadence_spm;
     q["step_length_m"] = m.step_length_m;
@@ -81,7 +82,7 @@ std::string metrics_csv(const StudyResult& r) {
     const GaitMetrics& m = s.metrics;
     const double v[] = {s.subject.subject.age, s.subject.subject.height, s.subject.body.leg_length()};
     out += s.subject.subject.label + "," + fmt("%g", v[0]) + "," + std::string(name(s.subject.subject.sex)) + "," +
-           fmt("%.3f", v[1]) + "," + fmt("%.4f", v[2]) + "," + r.speed_law + "," + r.pattern;
+           fmt("%.3f", v[1]) + "," + fmt("%.4f", v[2]) + "," + r.speed_law + "," + s.pattern;
     for (double x : {m.speed_mps, m.cadence_spm, m.step_length_m, m.stride_length_m, m.stride_time_s, m.stance_pct,
                      m.swing_pct, m.double_support_pct, m.stride_time_cv_pct, m.rom_hip, m.rom_knee, m.rom_ankle,
                      m.rom_pelvis_tilt, m.rom_pelvis_obliquity, m.rom_pelvis_rotation, m.rom_shoulder, m.rom_elbow,
@@ -95,9 +96,19 @@ std::string metrics_csv(const StudyResult& r) {
 }
 
 std::string metrics_table(const StudyResult& r) {
-  std::string out = r.title + "\npattern: " + r.pattern + "; speed law: " + r.speed_law +
-                    (r.speed_matched ? "; speed-matched" : "; preferred speeds") +
-                    "; measured from gait events detected in the kinematics\n\n";
+  // What each subject walked: one pattern for all or each its own; each subject's speed.
+  std::string patterns, speeds;
+  bool one_pattern = true;
+  for (const SubjectResult& s : r.subjects) one_pattern = one_pattern && s.pattern == r.subjects.front().pattern;
+  for (std::size_t i = 0; i < r.subjects.size(); ++i) {
+    const SubjectResult& s = r.subjects[i];
+    const std::string sep = i ? ", " : "";
+    patterns += sep + s.subject.subject.label + " = " + s.pattern;
+    speeds += sep + s.subject.subject.label + " = " + speed_description(s, r);
+  }
+  if (one_pattern && !r.subjects.empty()) patterns = r.subjects.front().pattern;
+  std::string out = r.title + "\npattern" + (one_pattern ? ": " : "s: ") + patterns + "; speed law: " + r.speed_law +
+                    "\nspeeds: " + speeds + "\nmeasured from gait events detected in the kinematics\n\n";
   char line[512];
   std::snprintf(line, sizeof line, "%-14s %4s %-6s %7s %9s %8s %8s %8s %7s %7s %6s %6s %6s %6s %6s\n", "subject",
                 "age", "sex", "speed", "cadence", "step", "stride", "cycle", "stance", "dbl sup", "CV", "hip", "knee",

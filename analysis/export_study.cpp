@@ -5,6 +5,7 @@
 #include "engine/error.h"
 
 #include <algorithm>
+#include <sys/stat.h>
 #include <set>
 
 namespace agewalk {
@@ -59,6 +60,9 @@ std::vector<ExportedFile> export_study(const StudyResult& study, const std::stri
   const auto& formats = export_formats();
   if (std::find(formats.begin(), formats.end(), format) == formats.end())
     throw LoadError("--to", "", "must be one of json, csv, bvh, mot, c3d, got '" + format + "'");
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw LoadError(path, "", "is a folder: name a file in it (one per subject is written beside that name)");
   const std::string ext = extension(path);
   if (!ext.empty() && ext != format && std::find(formats.begin(), formats.end(), ext) != formats.end())
     throw LoadError(path, "", "is a ." + ext + " name for a " + format + " export: name it *." + format);

@@ -96,7 +96,7 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
   if (r.has("match_speed_mps")) s.match_speed = r.at("match_speed_mps").number(L::kSpeedMin, L::kSpeedMax);
   if (r.has("seed")) s.seed = static_cast<std::uint32_t>(r.integer("seed", 0, 2147483647));
   const JsonReader subjects = r.at("subjects");
-  subjects.expect_array(1, 4);
+  subjects.expect_array(1, SubjectLimits::kSubjectsMax);
   for (std::size_t i = 0; i < subjects.size(); ++i) {
     const JsonReader q = subjects.at(i);
     q.allow_only({"label", "age", "sex", "height", "leg_length", "speed", "gait", "pattern"});

@@ -1,5 +1,7 @@
 #include "analysis/study.h"
 
+#include <cstdio>
+
 namespace agewalk {
 
 StudyResult run_study(const Session& session, const StudyOptions& options) {
@@ -22,7 +24,7 @@ SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& 
     s.speed.kind = SpeedSpec::Kind::Value;
     s.speed.value = *session.match_speed;
   }
-  SubjectResult r{resolve(s, law), {}, {}, {}, {}};
+  SubjectResult r{resolve(s, law), {}, {}, {}, {}, {}};
   if (profile) {
     r.subject.profile = *profile;
     r.subject.profile_source = "edited (" + profile->name() + ")";
@@ -32,12 +34,33 @@ SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& 
   ro.rate = options.rate;
   ro.duration = options.duration > 0 ? options.duration : (s.speed.kind == SpeedSpec::Kind::Ramp ? s.speed.duration : 0);
   ro.seed = session.seed;
-  r.trial = s.pattern.empty() ? record_trial(r.subject, pattern, ro)
-                              : record_trial(r.subject, Pattern::named_or_file(s.pattern), ro);
+  if (s.pattern.empty()) {
+    r.trial = record_trial(r.subject, pattern, ro);
+    r.pattern = pattern.name();
+  } else {
+    const Pattern own = Pattern::named_or_file(s.pattern);
+    r.trial = record_trial(r.subject, own, ro);
+    r.pattern = own.name();
+  }
   r.curves = normalise(r.trial);
   r.metrics = compute_metrics(r.trial, r.curves);
   r.com = com_path(r.trial, r.metrics.stride_time_s > 0 ? r.metrics.stride_time_s : 1.0);
   return r;
+}
+
+std::string speed_description(const SubjectResult& s, const StudyResult& study) {
+  char b[128];
+  const SpeedSpec& v = s.subject.subject.speed;
+  if (study.speed_matched && !s.trial.speed.empty()) {
+    std::snprintf(b, sizeof b, "speed-matched %.2f m/s", s.trial.speed.front());
+  } else if (v.kind == SpeedSpec::Kind::Preferred) {
+    std::snprintf(b, sizeof b, "preferred (%.2f m/s)", s.subject.preferred_speed);
+  } else if (v.kind == SpeedSpec::Kind::Ramp) {
+    std::snprintf(b, sizeof b, "ramp %.2f -> %.2f m/s over %g s", v.from, v.to, v.duration);
+  } else {
+    std::snprintf(b, sizeof b, "%.2f m/s", v.value);
+  }
+  return b;
 }
 
 }  // namespace agewalk

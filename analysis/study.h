@@ -18,7 +18,9 @@ struct SubjectResult {
   CycleCurves curves;
   GaitMetrics metrics;
   ComPath com;  // the centre of mass about its progression, per frame
+  std::string pattern;  // the walking pattern this subject walked (its own, or the session's)
 };
+
 
 // The model's normalised velocity RV = V / leg length (1/s) of a subject's measured speed, and the speed
 // in m/s that a normalised velocity (a profile's key) means for the subject's body.
@@ -26,10 +28,14 @@ inline double relative_velocity(const SubjectResult& s) { return s.metrics.speed
 inline double speed_at_relative_velocity(const SubjectResult& s, double rv) { return rv * s.subject.body.leg_length(); }
 
 struct StudyResult {
-  std::string title, pattern, speed_law;
+  std::string title, pattern, speed_law;  // pattern: the session's (each subject says which it walked)
   bool speed_matched = false;
   std::vector<SubjectResult> subjects;
 };
+
+// What a subject was asked to walk, in words: "preferred (1.34 m/s)", "1.2 m/s", "ramp 0.6 -> 1.6 m/s
+// over 10 s", or "speed-matched 1.20 m/s".
+std::string speed_description(const SubjectResult& s, const StudyResult& study);
 
 struct StudyOptions {
   int strides = 10;

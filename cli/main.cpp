@@ -165,7 +165,10 @@ Session build_session(const Common& o) {
   }
   for (std::size_t i = 0; i < o.subjects.size(); ++i)
     s.subjects.push_back(parse_subject(o.subjects[i], static_cast<int>(s.subjects.size() + 1)));
-  if (s.subjects.size() > 8) throw LoadError("--subject", "", "at most 8 subjects can be compared at once");
+  if (s.subjects.size() > static_cast<std::size_t>(SubjectLimits::kSubjectsMax))
+    throw LoadError("--subject", "",
+                    "at most " + std::to_string(SubjectLimits::kSubjectsMax) + " subjects can be compared at once (the session and --subject give " +
+                        std::to_string(s.subjects.size()) + ")");
   if (!o.pattern.empty()) s.pattern = o.pattern;
   if (!o.speed_law.empty()) s.speed_law = o.speed_law;
   if (o.match_speed > 0) s.match_speed = o.match_speed;
@@ -302,7 +305,7 @@ int main(int argc, char** argv) {
   int sw = 1280, sh = 720;
   CLI::App* snapshot = app.add_subcommand("snapshot", "Render one frame of the session as PNG (needs an X server)");
   add_common(snapshot, so);
-  snapshot->add_option("--time", snap_t, "Time on the session's clock (s)")->check(in_range(0.0, 3600.0));
+  snapshot->add_option("--time", snap_t, "Time on the session's clock (s)")->check(in_range(0.0, 3600.0))->required();
   snapshot->add_option("--output", png_out, "PNG file")->required();
   snapshot->add_option("--width", sw, "Image width")->check(in_range(320, 3840))->capture_default_str();
   snapshot->add_option("--height", sh, "Image height")->check(in_range(240, 2160))->capture_default_str();
@@ -359,6 +362,8 @@ int main(int argc, char** argv) {
       std::printf("wrote %s\n", sheet_out.c_str());
     } else if (*render || *snapshot) {
       const Common& c = *render ? ro : so;
+      if (*render && render->count("--strides") > 0 && render->count("--duration") > 0)
+        throw LoadError("--duration, --strides", "", "give one: --duration sets the video's length in seconds, --strides in strides");
       // Everything that can be known before rendering is checked first: the file's name and folder, then
       // the X server, so that a bad output writes nothing.
       const std::string& out_path = *render ? video_out : png_out;

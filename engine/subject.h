@@ -37,6 +37,8 @@ struct SubjectLimits {
   static constexpr double kHeightMin = 1.2, kHeightMax = 2.2;
   static constexpr double kLegMin = 0.55, kLegMax = 1.25;
   static constexpr double kSpeedMin = 0.3, kSpeedMax = 2.5;
+  // Subjects compared at once, in a session file, on the command line and in the app.
+  static constexpr int kSubjectsMax = 4;
 };
 
 struct ResolvedSubject {

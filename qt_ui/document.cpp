@@ -99,7 +99,7 @@ void Document::session_changed() {
 }
 
 void Document::add_subject() {
-  if (session_.subjects.size() >= 4) return;
+  if (session_.subjects.size() >= static_cast<std::size_t>(SubjectLimits::kSubjectsMax)) return;
   Subject s = session_.subjects.empty() ? Subject{} : session_.subjects.back();
   s.label = "subject " + std::to_string(session_.subjects.size() + 1);
   session_.subjects.push_back(s);

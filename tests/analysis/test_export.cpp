@@ -46,7 +46,7 @@ TEST(Export, MetricsJsonHasTheDocumentedShape) {
   const auto j = nlohmann::json::parse(metrics_json(result()));
   ASSERT_EQ(j.size(), 1u);
   ASSERT_EQ(j["subjects"].size(), 2u);
-  const std::vector<std::string> keys = {"label", "age", "sex", "height_m", "leg_length_m", "speed_law", "pattern",
+  const std::vector<std::string> keys = {"label", "age", "sex", "height_m", "leg_length_m", "speed_law", "pattern", "speed",
                                          "speed_mps", "cadence_spm", "step_length_m", "stride_length_m",
                                          "stride_time_s", "stance_pct", "swing_pct", "double_support_pct",
                                          "stride_time_cv_pct", "rom_deg", "peaks_deg", "com_vertical_excursion_m",

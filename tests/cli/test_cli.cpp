@@ -183,3 +183,21 @@ TEST(Cli, ExportFileNamesKeepUnicodeAndNeverCollide) {
   EXPECT_NE(wrong.out.find("*.csv"), std::string::npos) << wrong.out;
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.json"));
 }
+
+// Every output says what each subject walked: its own pattern and its own speed.
+TEST(Cli, OutputsSayWhatEachSubjectWalked) {
+  const CliRun t = run("metrics " + kSrc + "/sample_sessions/classic-vs-normative.agewalk.json");
+  ASSERT_EQ(t.code, 0) << t.out;
+  EXPECT_NE(t.out.find("patterns: classic = classic, normative = normative"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("speeds: classic = 1.30 m/s"), std::string::npos) << t.out;
+  EXPECT_EQ(t.out.find("preferred speeds"), std::string::npos) << t.out;
+  const CliRun j = run("metrics --format json " + kSrc + "/sample_sessions/classic-vs-normative.agewalk.json");
+  ASSERT_EQ(j.code, 0) << j.out;
+  const auto doc = nlohmann::json::parse(j.out);
+  EXPECT_EQ(doc["subjects"][0]["pattern"], "classic");
+  EXPECT_EQ(doc["subjects"][1]["pattern"], "normative");
+  const CliRun c = run("metrics --format csv " + kSrc + "/sample_sessions/classic-vs-normative.agewalk.json");
+  EXPECT_NE(c.out.find(",classic,"), std::string::npos) << c.out;
+  const CliRun ramp = run("metrics " + kSrc + "/sample_sessions/speed-ramp.agewalk.json");
+  EXPECT_NE(ramp.out.find("ramp 0.60 -> 1.60 m/s over 10 s"), std::string::npos) << ramp.out;
+}

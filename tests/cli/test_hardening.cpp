@@ -146,6 +146,16 @@ TEST(BadInput, EachIsRefusedWithOneClearMessage) {
       {"gait file as session", R"({"format": "agewalk-gait/1", "name": "x", "description": "y", "keys": [{"rv": 1}]})",
        "", {"gait file, not a session", "--subject gait=FILE"}},
       {"pattern as session", R"({"format": "agewalk-pattern/1", "name": "x"})", "", {"walking pattern, not a session"}},
+      {"five subjects", "", "metrics " + std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/four-ages.agewalk.json --subject age=30",
+       {"at most 4 subjects", "give 5"}},
+      {"export into a folder", "", "export --subject age=30 --strides 2 --to csv --output " + dir(), {"is a folder"}},
+      {"snapshot without --time", "",
+       "snapshot " + std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json --output " + dir() + "/s.png",
+       {"--time is required"}},
+      {"--duration and --strides", "",
+       "render " + std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json --duration 2 --strides 3 --output " +
+           dir() + "/v.mp4",
+       {"--duration, --strides", "give one"}},
       // Renders: the output's folder and name are checked before anything is drawn.
       {"render into a missing folder", "",
        "render " + std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json --duration 1 --output " +
@@ -228,7 +238,7 @@ TEST(Determinism, SameSessionAndSeedGiveIdenticalOutputs) {
     const std::string p1 = dir() + "/d1." + to, p2 = dir() + "/d2." + to;
     ASSERT_EQ(run(std::string("export ") + s + " --strides 3 --to " + to + " --output " + p1).code, 0);
     ASSERT_EQ(run(std::string("export ") + s + " --strides 3 --to " + to + " --output " + p2).code, 0);
-    for (const char* who : {"-25_y", "-92_y__stage_3_"}) {
+    for (const char* who : {"-25 y", "-92 y (stage 3)"}) {
       const std::string f1 = dir() + "/d1" + who + "." + to, f2 = dir() + "/d2" + who + "." + to;
       const std::string x = slurp(f1), y = slurp(f2);
       EXPECT_FALSE(x.empty()) << f1;
