@@ -1,5 +1,6 @@
 #include "analysis/study.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace agewalk {
@@ -46,6 +47,19 @@ SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& 
   r.metrics = compute_metrics(r.trial, r.curves);
   r.com = com_path(r.trial, r.metrics.stride_time_s > 0 ? r.metrics.stride_time_s : 1.0);
   return r;
+}
+
+StudyResult run_study_for_clock(const Session& session, StudyOptions options, double clock_s) {
+  options.duration = 0;
+  StudyResult study = run_study(session, options);
+  double recorded = 0;
+  for (const SubjectResult& s : study.subjects)
+    if (!s.trial.time.empty()) recorded = std::max(recorded, s.trial.time.back());
+  if (clock_s > recorded) {
+    options.duration = clock_s;
+    study = run_study(session, options);
+  }
+  return study;
 }
 
 std::string speed_description(const SubjectResult& s, const StudyResult& study) {

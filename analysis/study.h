@@ -45,6 +45,11 @@ struct StudyOptions {
 
 StudyResult run_study(const Session& session, const StudyOptions& options);
 
+// A study to be shown on a clock running to `clock_s` (a video, a snapshot): each subject's whole trial of
+// options.strides strides, as `metrics` measures it, and longer only if the clock needs more, so that a
+// clip shorter than a stride still shows whole cycles and measured speeds. options.duration is ignored.
+StudyResult run_study_for_clock(const Session& session, StudyOptions options, double clock_s);
+
 // One subject of a session (index i), optionally with a profile that replaces the one its age or gait
 // file gives (an edited profile): what a desktop app re-runs when one subject changes.
 SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& pattern, const SpeedLaw& law,

@@ -383,8 +383,9 @@ int main(int argc, char** argv) {
       opt.strides = c.strides;
       // --strides without --duration records that many strides; the video is then as long as the study.
       const bool by_strides = *render && render->count("--strides") > 0 && vdur <= 0;
-      opt.duration = by_strides ? 0.0 : *render ? (vdur > 0 ? vdur : session.duration) : snap_t + 0.5;
-      const StudyResult study = run_study(session, opt);
+      const double clock = by_strides ? 0.0 : *render ? (vdur > 0 ? vdur : session.duration) : snap_t + 0.5;
+      // The charts and labels show each subject's whole trial, as `metrics` measures it.
+      const StudyResult study = run_study_for_clock(session, opt, clock);
       if (*render) prefer_rendering_beside_encoding();
       RenderOptions ropt = render_options(session);
       ropt.width = *render ? (vw > 0 ? vw : session.video.width) : sw;
@@ -401,7 +402,7 @@ int main(int argc, char** argv) {
       } else {
         VideoOptions vo;
         vo.fps = vfps > 0 ? vfps : session.video.fps;
-        vo.duration = by_strides ? study_duration(study) : opt.duration;
+        vo.duration = by_strides ? study_duration(study) : clock;
         vo.playback_speed = vspeed > 0 ? vspeed : session.video.playback_speed;
         int shown = -1;
         const auto started = std::chrono::steady_clock::now();

@@ -88,3 +88,20 @@ TEST(SessionViews, UnknownChartCameraOrLayoutNamesAreRefusedNamingTheKey) {
   EXPECT_EQ(ok.charts.size(), 2u);
   EXPECT_EQ(ok.video.layout, "lanes");
 }
+
+// A clip shorter than a stride is still shown with each subject's whole trial (charts, measured labels).
+TEST(StudyForClock, AShortClockStillRecordsWholeTrials) {
+  Session s;
+  Subject a;
+  a.age = 25;
+  s.subjects.push_back(a);
+  StudyOptions o;
+  o.strides = 10;
+  const StudyResult shortclip = run_study_for_clock(s, o, 0.5);
+  EXPECT_GE(shortclip.subjects[0].metrics.strides, 9);
+  EXPECT_GT(shortclip.subjects[0].metrics.speed_mps, 1.0);
+  EXPECT_GT(shortclip.subjects[0].metrics.cadence_spm, 100.0);
+  // A clock longer than the strides records as long as the clock.
+  const StudyResult longclip = run_study_for_clock(s, o, 30.0);
+  EXPECT_NEAR(longclip.subjects[0].trial.time.back(), 30.0, 0.2);
+}
