@@ -49,6 +49,21 @@ SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& 
   return r;
 }
 
+SubjectResult walk_at(double age, double speed, const std::string& pattern, double height, double leg_length, int strides) {
+  Session s;
+  s.pattern = pattern;
+  Subject sub;
+  sub.age = age;
+  sub.height = height;
+  sub.leg_length = leg_length;
+  sub.speed.kind = SpeedSpec::Kind::Value;
+  sub.speed.value = speed;
+  s.subjects.push_back(sub);
+  StudyOptions o;
+  o.strides = strides;
+  return run_study(s, o).subjects.front();
+}
+
 StudyResult run_study_for_clock(const Session& session, StudyOptions options, double clock_s) {
   options.duration = 0;
   StudyResult study = run_study(session, options);

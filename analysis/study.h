@@ -45,6 +45,10 @@ struct StudyOptions {
 
 StudyResult run_study(const Session& session, const StudyOptions& options);
 
+// One subject walking at a set speed with a pattern (its age model's profile), measured over `strides`.
+SubjectResult walk_at(double age, double speed_mps, const std::string& pattern = "normative", double height = 1.70,
+                      double leg_length = 0, int strides = 10);
+
 // A study to be shown on a clock running to `clock_s` (a video, a snapshot): each subject's whole trial of
 // options.strides strides, as `metrics` measures it, and longer only if the clock needs more, so that a
 // clip shorter than a stride still shows whole cycles and measured speeds. options.duration is ignored.

@@ -23,18 +23,7 @@ std::string f(const char* fmt, double v) {
 }
 
 SubjectResult walk(double age, double height, double leg, double speed, const std::string& pattern) {
-  Session s;
-  s.pattern = pattern;
-  Subject sub;
-  sub.age = age;
-  sub.height = height;
-  sub.leg_length = leg;
-  sub.speed.kind = SpeedSpec::Kind::Value;
-  sub.speed.value = speed;
-  s.subjects.push_back(sub);
-  StudyOptions o;
-  o.strides = 10;
-  return run_study(s, o).subjects.front();
+  return walk_at(age, speed, pattern, height, leg);
 }
 
 }  // namespace

@@ -374,15 +374,19 @@ void Walker::pattern_kinematics() {
 glm::dvec2 Walker::ankle_over_floor(double pitch) const {
   const BodyDimensions& d = body_.dims();
   const double r = d.ankle_height, arc = kHeelArc * kDeg, p = pitch * kDeg;
+  if (p >= 0 && p < arc) return {-r * p, r};
+  double sp, cp;
+  sincos_fast(p, sp, cp);
   if (p >= arc) {
     // Pivot on the heel point, which lies at (-r arc, 0) from the flat-foot reference.
-    const double hx = r * std::sin(arc), hy = r * std::cos(arc);  // heel point -> ankle, foot frame
-    return {-r * arc + hx * std::cos(p) - hy * std::sin(p), hx * std::sin(p) + hy * std::cos(p)};
+    double sa, ca;
+    sincos_fast(arc, sa, ca);
+    const double hx = r * sa, hy = r * ca;  // heel point -> ankle, foot frame
+    return {-r * arc + hx * cp - hy * sp, hx * sp + hy * cp};
   }
-  if (p >= 0) return {-r * p, r};
   const glm::dvec3 m = body_.offset(Joint::RMidtarsal);  // midtarsal joint in the ankle frame
   const double rho = r + m.y;                              // its height over the sole
-  return {m.x - (m.x * std::cos(p) - m.y * std::sin(p)), rho - (m.x * std::sin(p) + m.y * std::cos(p))};
+  return {m.x - (m.x * cp - m.y * sp), rho - (m.x * sp + m.y * cp)};
 }
 
 // The lowest point of a foot (m, world height) with the ankle at `ankle`, oriented `foot`, its toes bent by
@@ -447,7 +451,7 @@ void Walker::reach(int s) {
       L.ankle = hip + (L.ankle - hip) * (lmax / glm::length(L.ankle - hip));
       return;
     }
-    for (int i = 0; i < 40; ++i) {
+    for (int i = 0; i < 24; ++i) {
       const double mid = 0.5 * (reachable + unreachable);
       (dist2(ankle_at(mid)) > lmax * lmax ? unreachable : reachable) = mid;
     }
@@ -487,11 +491,27 @@ void Walker::reach(int s) {
     place_stance_foot(s, lo);
     return;
   }
-  for (int i = 0; i < 30; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (dist2(ankle_at(mid)) > target * target ? hi : lo) = mid;
+  // Bracketed (Illinois) regula falsi: the distance is smooth and monotone in the pitch, so a few steps
+  // reach a micro-degree where bisection needs twenty.
+  const double t2 = target * target;
+  double flo = dist2(ankle_at(lo)) - t2, fhi = dist2(ankle_at(hi)) - t2;  // flo <= 0 < fhi
+  double p = lo;
+  int side = 0;
+  for (int i = 0; i < 24 && hi - lo > 1e-6; ++i) {
+    p = (lo * fhi - hi * flo) / (fhi - flo);
+    const double fp = dist2(ankle_at(p)) - t2;
+    if (std::fabs(fp) < 1e-12) break;
+    if (fp > 0) {
+      hi = p, fhi = fp;
+      if (side == -1) flo *= 0.5;
+      side = -1;
+    } else {
+      lo = p, flo = fp;
+      if (side == 1) fhi *= 0.5;
+      side = 1;
+    }
   }
-  place_stance_foot(s, lo);
+  place_stance_foot(s, p);
 }
 
 // Re-runs one leg's chain (hip, knee, ankle, midtarsal) after its local rotations changed.

@@ -8,17 +8,12 @@ using namespace agewalk;
 
 namespace {
 
-GaitMetrics walk(double age, double speed) {
-  Session s;
-  Subject sub;
-  sub.age = age;
-  sub.height = 1.70;
-  sub.speed.kind = SpeedSpec::Kind::Value;
-  sub.speed.value = speed;
-  s.subjects.push_back(sub);
-  StudyOptions o;
-  o.strides = 10;
-  return run_study(s, o).subjects.front().metrics;
+GaitMetrics walk(double age, double speed) { return walk_at(age, speed).metrics; }
+
+// value in [lo, hi], naming what is measured.
+void expect_between(const char* what, double value, double lo, double hi) {
+  EXPECT_GE(value, lo) << what;
+  EXPECT_LE(value, hi) << what;
 }
 
 }  // namespace
@@ -26,10 +21,8 @@ GaitMetrics walk(double age, double speed) {
 // Perry & Burnfield; Winter 1991: stance ~60-62 %, double support ~20-24 % at natural speed.
 TEST(RealisedGait, YoungWomanStanceAndDoubleSupportAtNaturalSpeed) {
   const GaitMetrics m = walk(25, 1.3);
-  EXPECT_GE(m.stance_pct, 59.0);
-  EXPECT_LE(m.stance_pct, 63.0);
-  EXPECT_GE(m.double_support_pct, 18.0);
-  EXPECT_LE(m.double_support_pct, 25.0);
+  expect_between("stance %", m.stance_pct, 59.0, 63.0);
+  expect_between("double support %", m.double_support_pct, 18.0, 25.0);
   // Double support measured from the events, not derived from stance: the two agree for a symmetric gait.
   EXPECT_NEAR(m.double_support_pct, 2 * (m.stance_pct - 50), 1.5);
 }
@@ -38,8 +31,7 @@ TEST(RealisedGait, YoungWomanStanceAndDoubleSupportAtNaturalSpeed) {
 TEST(RealisedGait, StanceFallsWithSpeedAndRisesWithAge) {
   const GaitMetrics slow = walk(25, 0.8), fast = walk(25, 1.6), old = walk(80, 1.3), young = walk(25, 1.3);
   EXPECT_GE(slow.stance_pct - fast.stance_pct, 2.0);
-  EXPECT_GE(old.stance_pct - young.stance_pct, 1.0);
-  EXPECT_LE(old.stance_pct - young.stance_pct, 3.5);
+  expect_between("older minus young stance", old.stance_pct - young.stance_pct, 1.0, 3.5);
 }
 
 // The body vaults over the stance leg: 3-5 cm of vertical COM excursion (Orendurff et al. 2004), growing
@@ -47,10 +39,8 @@ TEST(RealisedGait, StanceFallsWithSpeedAndRisesWithAge) {
 // known miss that docs/VALIDATION.md names with its number; the excursion must at least not fall.)
 TEST(RealisedGait, CentreOfMassMovesAsInPeople) {
   const GaitMetrics m = walk(25, 1.3);
-  EXPECT_GE(m.com_vertical_excursion_m, 0.029);
-  EXPECT_LE(m.com_vertical_excursion_m, 0.055);
-  EXPECT_GE(m.com_lateral_excursion_m, 0.030);
-  EXPECT_LE(m.com_lateral_excursion_m, 0.070);
+  expect_between("COM vertical (m)", m.com_vertical_excursion_m, 0.029, 0.055);
+  expect_between("COM lateral (m)", m.com_lateral_excursion_m, 0.030, 0.070);
   EXPECT_GT(walk(25, 1.6).com_vertical_excursion_m - walk(25, 0.8).com_vertical_excursion_m, 0.0);
 }
 

@@ -9,15 +9,7 @@ TEST(ValidRange, EveryMetricIsPhysicallyConsistentAtEveryAgeAndSpeed) {
   using L = SubjectLimits;
   for (double age : {L::kAgeMin, 40.0, 66.0, 79.0, 92.0, L::kAgeMax})
     for (double speed : {L::kSpeedMin, 0.5, 0.8, 1.3, 1.8, L::kSpeedMax}) {
-      Session s;
-      Subject sub;
-      sub.age = age;
-      sub.speed.kind = SpeedSpec::Kind::Value;
-      sub.speed.value = speed;
-      s.subjects.push_back(sub);
-      StudyOptions o;
-      o.strides = 6;
-      const GaitMetrics m = run_study(s, o).subjects.front().metrics;
+      const GaitMetrics m = walk_at(age, speed, "normative", 1.70, 0, 6).metrics;
       const std::string at = std::to_string(age) + " y at " + std::to_string(speed) + " m/s";
       EXPECT_NEAR(m.speed_mps, speed, 0.02 * speed) << at;
       EXPECT_GT(m.step_length_m, 0.1) << at;
