@@ -5,6 +5,7 @@
 #include "engine/error.h"
 
 #include <algorithm>
+#include <cctype>
 #include <sys/stat.h>
 #include <set>
 
@@ -17,7 +18,9 @@ std::string extension(const std::string& path) {
   const auto slash = path.find_last_of('/');
   const auto dot = path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot + 1 == path.size()) return "";
-  return path.substr(dot + 1);
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
 }  // namespace
@@ -33,6 +36,12 @@ std::string file_name_part(const std::string& label) {
     const bool refused = c < 0x20 || c == 0x7f || c == '/' || c == '\\' || c == ':' || c == '*' || c == '?' ||
                          c == '"' || c == '<' || c == '>' || c == '|';
     out += refused ? '_' : static_cast<char>(c);  // bytes of UTF-8 sequences (>= 0x80) are kept whole
+  }
+  // File systems take 255 bytes a name: keep the label's first 120, cut at a character boundary.
+  if (out.size() > 120) {
+    std::size_t cut = 120;
+    while (cut > 0 && (static_cast<unsigned char>(out[cut]) & 0xC0) == 0x80) --cut;
+    out.resize(cut);
   }
   // No hidden files, no "." or "..".
   while (!out.empty() && (out.front() == '.' || out.front() == ' ')) out.erase(out.begin());
@@ -51,7 +60,7 @@ std::vector<std::string> export_paths(const std::string& path, const std::vector
     std::string candidate = base;
     for (int n = 2; taken.count(candidate); ++n) candidate = base + "-" + std::to_string(n);
     taken.insert(candidate);
-    out.push_back(ext.empty() ? candidate : candidate + "." + ext);
+    out.push_back(ext.empty() ? candidate : candidate + path.substr(path.size() - ext.size() - 1));
   }
   return out;
 }

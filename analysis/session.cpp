@@ -102,8 +102,8 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
     q.allow_only({"label", "age", "sex", "height", "leg_length", "speed", "gait", "pattern"});
     Subject sub;
     sub.label = q.string_or("label", "subject " + std::to_string(i + 1));
-    if (sub.label.find_first_not_of(" \t") == std::string::npos)
-      throw LoadError(file, "subjects[" + std::to_string(i) + "].label", "must name the subject (it is empty)");
+    if (const std::string problem = label_problem(sub.label); !problem.empty())
+      throw LoadError(file, "subjects[" + std::to_string(i) + "].label", problem);
     sub.age = q.number("age", L::kAgeMin, L::kAgeMax);
     const std::string sex = q.string_or("sex", "female");
     if (sex != "female" && sex != "male") q.at("sex").fail("must be \"female\" or \"male\", got \"" + sex + "\"");

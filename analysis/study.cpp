@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
+#include <stdexcept>
 
 namespace agewalk {
 
@@ -26,6 +28,22 @@ SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& 
     s.speed.value = *session.match_speed;
   }
   SubjectResult r{resolve(s, law), {}, {}, {}, {}, {}};
+  const std::optional<Pattern> own_pattern =
+      s.pattern.empty() ? std::nullopt : std::optional<Pattern>(Pattern::named_or_file(s.pattern));
+  const Pattern& own = own_pattern ? *own_pattern : pattern;
+  // Faster than the pattern walks this body (RV above its range): people run there.
+  {
+    const double vmax = own.laws().rv_max * r.subject.body.leg_length();
+    const double fastest = s.speed.kind == SpeedSpec::Kind::Ramp ? std::max(s.speed.from, s.speed.to)
+                           : s.speed.kind == SpeedSpec::Kind::Value ? s.speed.value
+                                                                    : r.subject.preferred_speed;
+    if (fastest > vmax + 1e-9) {
+      char b[256];
+      std::snprintf(b, sizeof b, "subject '%s': %.2f m/s is faster than this body walks (legs of %.2f m walk up to %.2f m/s; above that people run)",
+                    s.label.c_str(), fastest, r.subject.body.leg_length(), vmax);
+      throw std::invalid_argument(b);
+    }
+  }
   if (profile) {
     r.subject.profile = *profile;
     r.subject.profile_source = "edited (" + profile->name() + ")";
@@ -35,14 +53,8 @@ SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& 
   ro.rate = options.rate;
   ro.duration = options.duration > 0 ? options.duration : (s.speed.kind == SpeedSpec::Kind::Ramp ? s.speed.duration : 0);
   ro.seed = session.seed;
-  if (s.pattern.empty()) {
-    r.trial = record_trial(r.subject, pattern, ro);
-    r.pattern = pattern.name();
-  } else {
-    const Pattern own = Pattern::named_or_file(s.pattern);
-    r.trial = record_trial(r.subject, own, ro);
-    r.pattern = own.name();
-  }
+  r.trial = record_trial(r.subject, own, ro);
+  r.pattern = own.name();
   r.curves = normalise(r.trial);
   r.metrics = compute_metrics(r.trial, r.curves);
   r.com = com_path(r.trial, r.metrics.stride_time_s > 0 ? r.metrics.stride_time_s : 1.0);

@@ -109,8 +109,7 @@ Subject parse_subject(const std::string& spec, int n) {
     if (eq == std::string::npos) throw LoadError("--subject " + spec, item, "must be written key=value");
     const std::string k = item.substr(0, eq), v = item.substr(eq + 1);
     if (k == "label") {
-      if (v.find_first_not_of(" \t") == std::string::npos)
-        throw LoadError("--subject " + spec, k, "must name the subject (it is empty)");
+      if (const std::string problem = label_problem(v); !problem.empty()) throw LoadError("--subject " + spec, k, problem);
       s.label = v;
     }
     else if (k == "age") s.age = parse_number(spec, k, v, L::kAgeMin, L::kAgeMax);
@@ -347,7 +346,8 @@ int main(int argc, char** argv) {
       const StudyResult r = run(co);
       std::cout << (curves_format == "json" ? curves_json(r) : curves_csv(r));
     } else if (*exp) {
-      const StudyResult r = run(eo, to == "csv" || to == "json" ? 100.0 : fps);
+      check_writable_folder(output);
+      const StudyResult r = run(eo, to == "json" ? 100.0 : fps);
       for (const ExportedFile& f : export_study(r, to, output)) {
         if (f.frames > 0) std::printf("wrote %s (%zu frames)\n", f.path.c_str(), f.frames);
         else std::printf("wrote %s\n", f.path.c_str());
@@ -355,6 +355,7 @@ int main(int argc, char** argv) {
     } else if (*sheet) {
       if (sheet_out.size() < 4 || sheet_out.compare(sheet_out.size() - 4, 4, ".png") != 0)
         throw LoadError("--output " + sheet_out, "", "a contact sheet is a PNG file: name it *.png");
+      check_writable_folder(sheet_out);
       const StudyResult r = run(cso);
       ContactSheetOptions opt;
       opt.frames = sheet_frames;

@@ -69,13 +69,15 @@ json parse_json(std::string_view text, const std::string& file) {
       if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
     }
     // Cut short: the parser ran out of text inside an object or an array.
-    if (e.byte >= text.size() || std::string(e.what()).find("end of input") != std::string::npos) {
+    if (e.byte > text.size() || std::string(e.what()).find("unexpected end of input") != std::string::npos) {
       std::size_t lines = 1;
       for (char c : text) lines += c == '\n';
       throw LoadError(file, "", "the file ends inside an object or an array (line " + std::to_string(lines) +
                                     "): it is cut short");
     }
     std::string where = "line " + std::to_string(line) + ", column " + std::to_string(col);
+    if (std::string(e.what()).find("expected end of input") != std::string::npos)
+      throw LoadError(file, "", "has text after the end of its JSON object, at " + where);
     std::string what = "is not valid JSON at " + where;
     // The usual culprit of a bad number: NaN or Infinity, which JSON has not.
     const std::string_view here = text.substr(std::min(pos, text.size()));

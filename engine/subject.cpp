@@ -3,6 +3,8 @@
 #include "engine/age_model.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <stdexcept>
 
 namespace agewalk {
 
@@ -20,6 +22,16 @@ double ResolvedSubject::speed_at(double t) const {
 }
 
 ResolvedSubject resolve(const Subject& s, const SpeedLaw& law) {
+  if (s.leg_length > 0) {
+    const double ratio = s.leg_length / s.height;
+    if (ratio < SubjectLimits::kLegRatioMin || ratio > SubjectLimits::kLegRatioMax) {
+      char b[256];
+      std::snprintf(b, sizeof b, "subject '%s': a leg length of %.2f m is %.0f %% of the height %.2f m; adults' legs are %.0f-%.0f %% of their height",
+                    s.label.c_str(), s.leg_length, 100 * ratio, s.height, 100 * SubjectLimits::kLegRatioMin,
+                    100 * SubjectLimits::kLegRatioMax);
+      throw std::invalid_argument(b);
+    }
+  }
   ResolvedSubject r{s, Body::from_height(s.height, s.leg_length), Profile::identity(), "", 0, law.name()};
   r.preferred_speed = law.speed(s.age, s.sex);
   if (s.gait.empty()) {
@@ -30,6 +42,20 @@ ResolvedSubject resolve(const Subject& s, const SpeedLaw& law) {
     r.profile_source = s.gait;
   }
   return r;
+}
+
+std::string label_problem(const std::string& label) {
+  bool named = false;
+  for (std::size_t i = 0; i < label.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(label[i]);
+    if (c < 0x20 || c == 0x7f) return "must not hold control characters (line breaks, tabs)";
+    if (c == 0xC2 && i + 1 < label.size() && static_cast<unsigned char>(label[i + 1]) == 0xA0) {
+      ++i;  // a no-break space
+      continue;
+    }
+    if (c != ' ') named = true;
+  }
+  return named ? std::string() : "must name the subject (it is empty)";
 }
 
 }  // namespace agewalk

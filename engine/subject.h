@@ -36,6 +36,7 @@ struct SubjectLimits {
   static constexpr double kAgeMin = 18, kAgeMax = 100;
   static constexpr double kHeightMin = 1.2, kHeightMax = 2.2;
   static constexpr double kLegMin = 0.55, kLegMax = 1.25;
+  static constexpr double kLegRatioMin = 0.45, kLegRatioMax = 0.58;  // leg length / height
   static constexpr double kSpeedMin = 0.3, kSpeedMax = 2.5;
   // Subjects compared at once, in a session file, on the command line and in the app.
   static constexpr int kSubjectsMax = 4;
@@ -50,6 +51,10 @@ struct ResolvedSubject {
   std::string speed_law;
   double speed_at(double t) const;  // requested speed at time t, m/s
 };
+
+// What is wrong with a subject's label, or "" if nothing: it must name the subject (not only spaces) and
+// hold no control characters (a line break would break every table it is shown in).
+std::string label_problem(const std::string& label);
 
 // Throws LoadError (from the gait file) or std::invalid_argument for impossible bodies.
 ResolvedSubject resolve(const Subject& s, const SpeedLaw& law);

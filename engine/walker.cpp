@@ -447,7 +447,9 @@ void Walker::reach(int s) {
     // On the heel and out of reach: the foot rolls forward towards flat, and on to its forefoot if that is
     // not enough (the ankle's place is continuous across flat).
     double reachable = kMaxHeelRise, unreachable = L.pitch;
-    if (dist2(ankle_at(reachable)) > lmax * lmax) {
+    // Rolling forward helps only once the hip is ahead of the ankle (it then brings the ankle nearer);
+    // early in stance the leg is stretched instead.
+    if (dist2(ankle_at(reachable)) > lmax * lmax || dist2(ankle_at(0.0)) >= dist2(L.ankle)) {
       L.ankle = hip + (L.ankle - hip) * (lmax / glm::length(L.ankle - hip));
       return;
     }
@@ -566,7 +568,9 @@ void Walker::swing_leg(int s, double tau) {
   // The swing leg reaches no further than a knee bent kLandingKnee: it lands with the knee a little
   // flexed, as people do, instead of snapping out of full extension at heel strike.
   const double l1 = body_.dims().thigh, l2 = body_.dims().shank;
-  solve_leg(s, ankle + glm::dvec3(0, lift, 0), foot, 1.0 - seek,
+  // The soft reach comes in over early swing, so that a leg that leaves stance nearly straight is not
+  // squeezed into a bent knee at once.
+  solve_leg(s, ankle + glm::dvec3(0, lift, 0), foot, (1.0 - seek) * smoothstep(0.0, kLiftBlendEnd, tau),
             std::sqrt(l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kLandingKnee * kDeg)));
   if (w < 1.0) {
     P.local_rotation[kHip[s]] = nlerp(hip0, P.local_rotation[kHip[s]], w);
@@ -669,12 +673,15 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
     // Height: the root is as high as the stance leg, keeping the pattern's hip-to-ankle distance, holds
     // it over the planted foot, wherever the pelvis has swayed to sideways (the pattern has no hip
     // abduction, so its leg hangs under the hip; the planted foot stays where it landed).
+    // A profile's scale or offset of the vertical translation moves the body by the difference from the
+    // pattern's own, before the landing approach, so that the landing leg still reaches the floor.
+    const double vertical_personification = P.dof[0][index(Dof::BodyVertical)] - pattern_vertical_;
     auto height_over = [&](int s, double root_x, const glm::dvec3& ankle) {
       const glm::dvec3 hip = P.joint_position[kHip[s]] + glm::dvec3(root_x - P.root_position.x, 0, 0);
       const glm::dvec3 leg = P.joint_position[kAnkle[s]] - P.joint_position[kHip[s]];
       const double dx = ankle.x - hip.x, dz = ankle.z - hip.z;
       const double vertical = std::sqrt(std::max(glm::dot(leg, leg) - dx * dx - dz * dz, 0.25 * leg.y * leg.y));
-      return ankle.y + vertical - (hip.y - P.root_position.y);
+      return ankle.y + vertical - (hip.y - P.root_position.y) + vertical_personification;
     };
     auto height_from = [&](int s, double root_x) { return height_over(s, root_x, lock_[s].ankle); };
     double y_legs = legs_height_;
@@ -733,7 +740,7 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
   // The legs' height (moved by a personified vertical translation, if the profile has one), but never
   // higher than the stance legs can reach with the foot pose the pattern gives them; the landing leg is
   // let down to by the landing approach (above). A soft cap keeps the height C1.
-  double y = legs_height_ + pose_.dof[0][index(Dof::BodyVertical)] - pattern_vertical_;
+  double y = legs_height_;
   const double cap_len = kReach * (body_.dims().thigh + body_.dims().shank);
   for (int s = 0; s < 2; ++s) {
     if (!P.stance[s] || struck[s]) continue;
@@ -741,7 +748,10 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
     const glm::dvec3 a = lock_[s].ankle;
     // A foot rolling on its toes can reach further by raising its heel (see reach()), so its limit is
     // let go smoothly as the heel rises over the first 15 degrees.
-    const double weight = lock_[s].ball ? 1.0 - smoothstep(0.0, 15.0, -pitch_of(lock_[s].foot)) : 1.0;
+    double weight = lock_[s].ball ? 1.0 - smoothstep(0.0, 15.0, -pitch_of(lock_[s].foot)) : 1.0;
+    // A leg that has just landed is let into the limit over the first tenth of double support.
+    const double phase_s = s == 0 ? P.phase : wrap01(P.phase + 0.5);
+    weight *= smoothstep(0.0, 0.1, phase_s / std::max(P.stance_fraction - 0.5, 1e-6));
     if (weight <= 0) continue;
     const glm::dvec3 hip = P.joint_position[kHip[s]];
     const double dxz2 = (a.x - hip.x) * (a.x - hip.x) + (a.z - hip.z) * (a.z - hip.z);
