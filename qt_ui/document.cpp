@@ -1,5 +1,7 @@
 #include "qt_ui/document.h"
 
+#include "analysis/export_study.h"
+
 #include "engine/error.h"
 #include "viz/views.h"
 
@@ -16,6 +18,7 @@ bool Document::open(const QString& path, QString* error) {
     Session s = Session::load(path.toStdString());
     set_session(std::move(s));  // validates pattern and speed law before anything is replaced
     path_ = path;
+    set_modified(false);
     return true;
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
@@ -23,7 +26,7 @@ bool Document::open(const QString& path, QString* error) {
   }
 }
 
-bool Document::save(const QString& path, QString* error) const {
+bool Document::save(const QString& path, QString* error) {
   try {
     Session s = session_;
     // Edited profiles go beside the session as gait files, which the session names.
@@ -31,11 +34,13 @@ bool Document::save(const QString& path, QString* error) const {
     const std::string stem = base.substr(0, base.find(".agewalk.json"));
     for (std::size_t i = 0; i < s.subjects.size(); ++i)
       if (overrides_[i]) {
-        const std::string gait = stem + "-" + s.subjects[i].label + ".gait.json";
+        const std::string gait = stem + "-" + file_name_part(s.subjects[i].label) + ".gait.json";
         overrides_[i]->save(gait);
         s.subjects[i].gait = gait;
       }
     s.save(base);
+    path_ = path;
+    set_modified(false);
     return true;
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
@@ -85,8 +90,15 @@ void Document::recompute(std::optional<std::size_t> only) {
   recompute_ms_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
 }
 
+void Document::set_modified(bool m) {
+  if (m == modified_) return;
+  modified_ = m;
+  emit modifiedChanged(m);
+}
+
 void Document::subject_changed(std::size_t i) {
   recompute(i);
+  set_modified(true);
   emit studyChanged();
 }
 
@@ -95,6 +107,7 @@ void Document::session_changed() {
   law_ = SpeedLaw::named_or_file(session_.speed_law);
   overrides_.resize(session_.subjects.size());
   recompute(std::nullopt);
+  set_modified(true);
   emit studyChanged();
 }
 
@@ -106,6 +119,7 @@ void Document::add_subject() {
   overrides_.push_back(std::nullopt);
   study_.subjects.push_back({});
   recompute(session_.subjects.size() - 1);
+  set_modified(true);
   emit sessionReplaced();
   emit studyChanged();
 }
@@ -115,6 +129,7 @@ void Document::remove_subject(std::size_t i) {
   session_.subjects.erase(session_.subjects.begin() + static_cast<std::ptrdiff_t>(i));
   overrides_.erase(overrides_.begin() + static_cast<std::ptrdiff_t>(i));
   study_.subjects.erase(study_.subjects.begin() + static_cast<std::ptrdiff_t>(i));
+  set_modified(true);
   emit sessionReplaced();
   emit studyChanged();
 }

@@ -23,7 +23,9 @@ class Document : public QObject {
 
   // Loads a session file; on any error returns false with the loader's message and keeps the current state.
   bool open(const QString& path, QString* error);
-  bool save(const QString& path, QString* error) const;
+  bool save(const QString& path, QString* error);
+  // Changed since it was opened or saved.
+  bool modified() const { return modified_; }
   void set_session(Session s);  // throws LoadError for a pattern or speed law that does not load
   const Session& session() const { return session_; }
   const QString& path() const { return path_; }
@@ -50,6 +52,7 @@ class Document : public QObject {
  signals:
   void studyChanged();
   void sessionReplaced();
+  void modifiedChanged(bool modified);
   void timeChanged(double t);
 
  private:
@@ -61,6 +64,8 @@ class Document : public QObject {
   std::optional<SpeedLaw> law_;
   StudyResult study_;
   double t_ = 0, recompute_ms_ = 0;
+  bool modified_ = false;
+  void set_modified(bool m);
 };
 
 }  // namespace agewalk

@@ -105,7 +105,7 @@ diagram and the metrics table move together.</p>)";
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-  setWindowTitle("AgeWalk");
+  setWindowTitle("AgeWalk[*]");
   setAcceptDrops(true);
   setDockNestingEnabled(true);
   QSettings settings;
@@ -131,6 +131,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&doc_, &Document::studyChanged, this, &MainWindow::refresh_after_study);
   connect(&doc_, &Document::sessionReplaced, this, &MainWindow::rebuild_subject_rows);
   connect(&doc_, &Document::timeChanged, this, &MainWindow::on_time);
+  // The title shows '*' while the session has unsaved changes.
+  connect(&doc_, &Document::modifiedChanged, this, [this](bool m) { setWindowModified(m); });
   resize(1600, 1000);
   // Room for every column of the A-versus-B table (metric, A, B, B - A, %) beside the 3D view.
   if (auto* m = findChild<QDockWidget*>("metrics")) resizeDocks({m}, {410}, Qt::Horizontal);
@@ -658,17 +660,11 @@ void MainWindow::build_transport() {
 void MainWindow::build_menus() {
   QMenu* file = menuBar()->addMenu("&File");
   file->addAction("&Open session...", this, [this] {
+    if (!maybe_save()) return;
     const QString f = ask_path(false, "Open session", "Sessions (*.agewalk.json);;All files (*)");
     if (!f.isEmpty()) open_session(f);
   }, QKeySequence::Open);
-  file->addAction("&Save session as...", this, [this] {
-    QString f = ask_path(true, "Save session", "Sessions (*.agewalk.json)");
-    if (f.isEmpty()) return;
-    if (!f.endsWith(".agewalk.json")) f += ".agewalk.json";
-    QString err;
-    if (!doc_.save(f, &err)) show_error("Save session", err);
-    else add_recent(f);
-  }, QKeySequence::SaveAs);
+  file->addAction("&Save session as...", this, [this] { save_session_as(); }, QKeySequence::SaveAs);
   recent_menu_ = file->addMenu("Recent sessions");
   add_recent({});
   file->addSeparator();
@@ -719,7 +715,36 @@ void MainWindow::add_recent(const QString& path) {
     st.setValue("files/last_folder", QFileInfo(path).absolutePath());
   }
   recent_menu_->clear();
-  for (const QString& f : recent) recent_menu_->addAction(f, this, [this, f] { open_session(f); });
+  for (const QString& f : recent) recent_menu_->addAction(f, this, [this, f] {
+      if (maybe_save()) open_session(f);
+    });
+}
+
+bool MainWindow::save_session_as() {
+  QString f = ask_path(true, "Save session", "Sessions (*.agewalk.json)");
+  if (f.isEmpty()) return false;
+  if (!f.endsWith(".agewalk.json")) f += ".agewalk.json";
+  QString err;
+  if (!doc_.save(f, &err)) {
+    show_error("Save session", err);
+    return false;
+  }
+  add_recent(f);
+  return true;
+}
+
+bool MainWindow::maybe_save() {
+  if (!doc_.modified()) return true;
+  QMessageBox box(QMessageBox::Question, "Save changes?",
+                  "The session has changes that are not saved. Save them before going on?",
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setObjectName("save-changes");
+  box.setDefaultButton(QMessageBox::Save);
+  switch (box.exec()) {
+    case QMessageBox::Save: return save_session_as();
+    case QMessageBox::Discard: return true;
+    default: return false;
+  }
 }
 
 bool MainWindow::open_session(const QString& path) {
@@ -728,7 +753,8 @@ bool MainWindow::open_session(const QString& path) {
     show_error("Cannot open the session", err);
     return false;
   }
-  setWindowTitle("AgeWalk - " + QString::fromStdString(doc_.session().title));
+  setWindowTitle("AgeWalk - " + QString::fromStdString(doc_.session().title) + "[*]");
+  setWindowModified(false);
   layout_box_->setCurrentText(QString::fromStdString(doc_.session().video.layout));
   camera_box_->setCurrentText(QString::fromStdString(doc_.session().video.camera));
   add_recent(path);
@@ -1017,7 +1043,7 @@ void MainWindow::dropEvent(QDropEvent* e) {
   for (const QUrl& u : e->mimeData()->urls()) {
     const QString f = u.toLocalFile();
     if (f.endsWith(".agewalk.json")) {
-      open_session(f);
+      if (maybe_save()) open_session(f);
     } else if (f.endsWith(".gait.json")) {
       const int i = std::max(0, profile_subject_->currentIndex());
       try {
@@ -1030,6 +1056,10 @@ void MainWindow::dropEvent(QDropEvent* e) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!maybe_save()) {
+    e->ignore();
+    return;
+  }
   QSettings st;
   st.setValue("window/geometry", saveGeometry());
   st.setValue("window/state", saveState());

@@ -45,6 +45,11 @@ class MainWindow : public QMainWindow {
   // Opens a session; a bad file shows the loader's message and keeps the current session.
   bool open_session(const QString& path);
   QString last_error() const { return last_error_; }
+  // With unsaved changes, asks "Save changes?" (Save / Discard / Cancel); true when it may go on (saved
+  // or discarded, or nothing to save). Opening another session and quitting ask it.
+  bool maybe_save();
+  // Save session as (a file dialog); true when saved.
+  bool save_session_as();
 
   // Transport.
   void play(bool on);

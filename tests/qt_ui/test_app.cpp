@@ -27,6 +27,8 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <X11/Xlib.h>
 
+#include <QMessageBox>
+#include <QAbstractButton>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -359,6 +361,34 @@ TEST(App, DroppingASessionFileOpensIt) {
   QApplication::sendEvent(&app.w, &drop);
   EXPECT_EQ(app.w.document().study().subjects.size(), 4u) << app.w.last_error().toStdString();
   EXPECT_NE(app.w.age_box(3), nullptr);
+}
+
+// Answers the "Save changes?" box with `button` as soon as it is shown.
+void answer_save_changes_later(QMessageBox::StandardButton button) {
+  QTimer::singleShot(300, [button] {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(w); box && box->objectName() == "save-changes" && box->isVisible()) {
+        box->button(button)->click();
+        return;
+      }
+  });
+}
+
+TEST(App, UnsavedChangesAreAskedAboutBeforeTheyAreLost) {
+  App app;
+  EXPECT_FALSE(app.w.isWindowModified()) << "opening a session is not a change";
+  EXPECT_TRUE(app.w.windowTitle().contains("[*]"));
+  app.w.age_box(0)->setValue(60);
+  EXPECT_TRUE(app.w.isWindowModified());
+  // Cancel keeps the window and the changes.
+  answer_save_changes_later(QMessageBox::Cancel);
+  EXPECT_FALSE(app.w.close());
+  EXPECT_TRUE(app.w.isVisible());
+  EXPECT_TRUE(app.w.document().modified());
+  EXPECT_NEAR(app.w.document().session().subjects[0].age, 60, 1e-9);
+  // Discard lets it go.
+  answer_save_changes_later(QMessageBox::Discard);
+  EXPECT_TRUE(app.w.close());
 }
 
 int main(int argc, char** argv) {
