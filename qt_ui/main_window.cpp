@@ -249,6 +249,7 @@ void MainWindow::rebuild_subject_rows() {
     delete item;
   }
   age_boxes_.clear();
+  speed_boxes_.clear();
   const Session& s = doc_.session();
   pattern_box_->setCurrentText(QString::fromStdString(s.pattern));
   law_box_->setCurrentText(QString::fromStdString(s.speed_law));
@@ -313,6 +314,7 @@ void MainWindow::rebuild_subject_rows() {
     f->addRow("Gait file", gait_row);
     subject_rows_->addWidget(box);
     age_boxes_.push_back(age);
+    speed_boxes_.push_back(speed);
     auto edited = [this, i] {
       if (!updating_) {
         QElapsedTimer edit;
@@ -770,6 +772,16 @@ void MainWindow::show_error(const QString& title, const QString& message) {
 
 void MainWindow::refresh_after_study() {
   for (VtkPanel* p : {scene_, angles_, diagram_, com_}) p->set_study(doc_.study());
+  // A subject at its preferred speed shows that speed (the speed law's, for its age and sex now).
+  const bool was = updating_;
+  updating_ = true;
+  const auto& st = doc_.study().subjects;
+  for (std::size_t i = 0; i < speed_boxes_.size() && i < st.size(); ++i)
+    if (!speed_boxes_[i]->isEnabled() && st[i].subject.preferred_speed > 0) {
+      const QSignalBlocker quiet(speed_boxes_[i]);
+      speed_boxes_[i]->setValue(st[i].subject.preferred_speed);
+    }
+  updating_ = was;
   refresh_metrics();
   refresh_profile_editor();
   redraw();
@@ -818,6 +830,7 @@ int MainWindow::profile_row(Dof d) {
 std::vector<VtkPanel*> MainWindow::panels() const { return {scene_, angles_, diagram_, com_}; }
 
 QSpinBox* MainWindow::age_box(std::size_t i) const { return i < age_boxes_.size() ? age_boxes_[i] : nullptr; }
+QDoubleSpinBox* MainWindow::speed_box(std::size_t i) const { return i < speed_boxes_.size() ? speed_boxes_[i] : nullptr; }
 
 void MainWindow::redraw() { on_time(doc_.time()); }
 
@@ -847,6 +860,8 @@ void MainWindow::play(bool on) {
     timer_->start();
   } else {
     timer_->stop();
+    // The playback rate is no longer true once paused.
+    if (statusBar()->currentMessage().startsWith("playback")) statusBar()->showMessage("paused", 3000);
   }
 }
 

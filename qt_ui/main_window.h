@@ -69,6 +69,7 @@ class MainWindow : public QMainWindow {
   std::vector<VtkPanel*> panels() const;
   QTableWidget* metrics_table() const { return metrics_; }
   QSpinBox* age_box(std::size_t subject) const;
+  QDoubleSpinBox* speed_box(std::size_t subject) const;
   QTableWidget* profile_table() const { return profile_table_; }
   // The profile table's row of a degree of freedom.
   static int profile_row(Dof d);
@@ -125,6 +126,7 @@ class MainWindow : public QMainWindow {
   QWidget* subjects_widget_ = nullptr;
   QVBoxLayout* subject_rows_ = nullptr;
   std::vector<QSpinBox*> age_boxes_;
+  std::vector<QDoubleSpinBox*> speed_boxes_;  // per subject; greyed while it walks at its preferred speed
   QComboBox* pattern_box_ = nullptr;
   QComboBox* law_box_ = nullptr;
   QCheckBox* matched_ = nullptr;

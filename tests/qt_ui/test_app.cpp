@@ -28,6 +28,8 @@
 #include <X11/Xlib.h>
 
 #include <QMessageBox>
+#include <QStatusBar>
+#include <QDoubleSpinBox>
 #include <QAbstractButton>
 #include <cmath>
 #include <cstdio>
@@ -389,6 +391,21 @@ TEST(App, UnsavedChangesAreAskedAboutBeforeTheyAreLost) {
   // Discard lets it go.
   answer_save_changes_later(QMessageBox::Discard);
   EXPECT_TRUE(app.w.close());
+}
+
+// With "preferred" ticked the greyed speed box shows the preferred speed for the age now, and the status
+// bar does not keep a playback rate after pausing.
+TEST(App, PreferredSpeedBoxFollowsTheAgeAndPauseClearsThePlaybackRate) {
+  App app;
+  ASSERT_NE(app.w.speed_box(1), nullptr);
+  EXPECT_FALSE(app.w.speed_box(1)->isEnabled());  // the sample's subjects walk at their preferred speeds
+  app.w.age_box(1)->setValue(100);
+  EXPECT_NEAR(app.w.speed_box(1)->value(), app.w.document().study().subjects[1].subject.preferred_speed, 0.006);
+  EXPECT_LT(app.w.speed_box(1)->value(), 1.0);
+  app.w.play(true);
+  EXPECT_TRUE(wait_for([&] { return app.w.statusBar()->currentMessage().startsWith("playback"); }, 5000));
+  app.w.play(false);
+  EXPECT_FALSE(app.w.statusBar()->currentMessage().startsWith("playback"));
 }
 
 int main(int argc, char** argv) {
