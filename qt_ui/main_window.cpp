@@ -416,6 +416,9 @@ void MainWindow::build_profile_editor() {
   // (The speed scale below: RV is the speed divided by the leg length, the model's normalised velocity.)
   top->addRow("Subject", profile_subject_);
   top->addRow("Key velocity", key_box_);
+  key_between_ = new QLabel;
+  key_between_->setWordWrap(false);
+  top->addRow("", key_between_);
   v->addLayout(top);
   auto* scale = new SpeedScale(w);
   speed_scale_ = scale;
@@ -506,7 +509,30 @@ void MainWindow::refresh_profile_editor() {
     const SubjectResult& sr = st.subjects[static_cast<std::size_t>(i)];
     for (const ProfileKey& k : keys)
       key_box_->addItem(QString("RV %1 (%2 m/s for this body)").arg(k.rv, 0, 'f', 2).arg(speed_at_relative_velocity(sr, k.rv), 0, 'f', 2));
-    key_box_->setCurrentIndex(std::min(ki, key_box_->count() - 1));
+    // A new set of keys (another subject, or its age changed the profile): select the key nearest the
+    // subject's normalised speed, which is the one an edit there acts on most. Else keep the choice.
+    const double rv = relative_velocity(sr);
+    std::vector<double> rvs;
+    for (const ProfileKey& kk : keys) rvs.push_back(kk.rv);
+    int chosen = std::min(ki, key_box_->count() - 1);
+    if (rvs != shown_key_rvs_ || i != shown_key_subject_) {
+      chosen = 0;
+      for (int j = 1; j < static_cast<int>(rvs.size()); ++j)
+        if (std::fabs(rvs[static_cast<std::size_t>(j)] - rv) < std::fabs(rvs[static_cast<std::size_t>(chosen)] - rv)) chosen = j;
+    }
+    shown_key_rvs_ = rvs;
+    shown_key_subject_ = i;
+    key_box_->setCurrentIndex(chosen);
+    // Which keys the subject's speed lies between.
+    QString where = QString("Subject at RV %1").arg(rv, 0, 'f', 2);  // one short line: the dock is narrow
+    std::size_t above = 0;
+    while (above < rvs.size() && rvs[above] < rv) ++above;
+    if (rvs.empty()) where += "";
+    else if (above == 0) where += QString(", below key %1").arg(rvs.front(), 0, 'f', 2);
+    else if (above == rvs.size()) where += QString(", above key %1").arg(rvs.back(), 0, 'f', 2);
+    else where += QString(", between keys %1 and %2").arg(rvs[above - 1], 0, 'f', 2).arg(rvs[above], 0, 'f', 2);
+    key_box_->setToolTip(where);
+    key_between_->setText(where);
     const int k = key_box_->currentIndex();
     if (k >= 0) {
       const Personification& p = keys[static_cast<std::size_t>(k)].values;
@@ -830,6 +856,7 @@ int MainWindow::profile_row(Dof d) {
 std::vector<VtkPanel*> MainWindow::panels() const { return {scene_, angles_, diagram_, com_}; }
 
 QSpinBox* MainWindow::age_box(std::size_t i) const { return i < age_boxes_.size() ? age_boxes_[i] : nullptr; }
+QString MainWindow::profile_key_note() const { return key_between_ ? key_between_->text() : QString(); }
 QDoubleSpinBox* MainWindow::speed_box(std::size_t i) const { return i < speed_boxes_.size() ? speed_boxes_[i] : nullptr; }
 
 void MainWindow::redraw() { on_time(doc_.time()); }

@@ -74,6 +74,7 @@ class MainWindow : public QMainWindow {
   // The profile table's row of a degree of freedom.
   static int profile_row(Dof d);
   QComboBox* profile_key_box() const { return key_box_; }
+  QString profile_key_note() const;
   QComboBox* profile_subject_box() const { return profile_subject_; }
   QCheckBox* matched_box() const { return matched_; }
 
@@ -126,6 +127,9 @@ class MainWindow : public QMainWindow {
   QWidget* subjects_widget_ = nullptr;
   QVBoxLayout* subject_rows_ = nullptr;
   std::vector<QSpinBox*> age_boxes_;
+  std::vector<double> shown_key_rvs_;  // the profile editor's keys as last shown, and for which subject
+  int shown_key_subject_ = -1;
+  QLabel* key_between_ = nullptr;  // which keys the subject's speed lies between
   std::vector<QDoubleSpinBox*> speed_boxes_;  // per subject; greyed while it walks at its preferred speed
   QComboBox* pattern_box_ = nullptr;
   QComboBox* law_box_ = nullptr;

@@ -408,6 +408,24 @@ TEST(App, PreferredSpeedBoxFollowsTheAgeAndPauseClearsThePlaybackRate) {
   EXPECT_FALSE(app.w.statusBar()->currentMessage().startsWith("playback"));
 }
 
+// After an age change the profile editor shows the key nearest the subject's normalised speed, and says
+// which keys that speed lies between.
+TEST(App, ProfileEditorSelectsTheKeyNearestTheSubject) {
+  App app;
+  app.w.profile_subject_box()->setCurrentIndex(0);
+  app.w.age_box(0)->setValue(80);  // the stage profiles have several keys
+  const ResolvedSubject& r = app.w.document().study().subjects[0].subject;
+  const double rv = r.preferred_speed / r.body.leg_length();
+  const auto& keys = r.profile.keys();
+  ASSERT_GT(keys.size(), 1u);
+  std::size_t nearest = 0;
+  for (std::size_t k = 1; k < keys.size(); ++k)
+    if (std::fabs(keys[k].rv - rv) < std::fabs(keys[nearest].rv - rv)) nearest = k;
+  EXPECT_EQ(app.w.profile_key_box()->currentIndex(), static_cast<int>(nearest));
+  EXPECT_NE(nearest, 0u);
+  EXPECT_TRUE(app.w.profile_key_note().contains("between keys")) << app.w.profile_key_note().toStdString();
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   if (!std::getenv("DISPLAY")) {
