@@ -183,7 +183,9 @@ TEST(App, PlayPauseAndStepMoveTheOneClockAndEveryView) {
   EXPECT_GT(t1, t0 + 1.0);
   // The 3D view drew frame after frame; as pictures, a chart panel is drawn again only for a new page of
   // its time chart (every 3 s), its cursors are painted over the picture.
-  EXPECT_GT(app.w.panels()[0]->frames_rendered(), frames[0] + 30);
+  // (At least 10 frames in 2.5 s: under the sanitizers, beside other tests, the OpenGL widgets draw
+  // about 12-14 frames/s; a view that stopped redrawing draws none.)
+  EXPECT_GT(app.w.panels()[0]->frames_rendered(), frames[0] + 10);
   if (g_views == "pictures") {
     for (std::size_t i = 1; i < frames.size(); ++i) EXPECT_LE(app.w.panels()[i]->frames_rendered(), frames[i] + 2) << i;
   }
