@@ -1,5 +1,7 @@
 #include "analysis/spatiotemporal.h"
 
+#include "analysis/trial.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -93,15 +95,6 @@ SpatioTemporal measure_spatiotemporal(Walker& w, double speed, int strides, doub
 }
 
 PatternFidelity measure_pattern_fidelity(Walker& w, double speed, double seconds, double warmup) {
-  constexpr double kDegPerRad = 57.29577951308232;
-  auto flexion_down = [](const glm::dquat& q) {
-    const glm::dvec3 d = q * glm::dvec3(0, -1, 0);
-    return std::atan2(d.x, -d.y) * kDegPerRad;
-  };
-  auto foot_angle = [](const glm::dquat& q) {
-    const glm::dvec3 f = q * glm::dvec3(1, 0, 0);
-    return std::atan2(f.y, f.x) * kDegPerRad;
-  };
   const double dt = 0.01;
   w.step(0.0, speed);
   for (double t = 0; t < warmup; t += dt) w.step(dt, speed);

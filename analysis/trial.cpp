@@ -7,20 +7,15 @@
 
 namespace agewalk {
 
-namespace {
-constexpr double kDeg = 57.29577951308232;
-
-// Sagittal flexion of a child segment pointing down its -Y axis, in the parent's frame.
 double flexion_down(const glm::dquat& local) {
   const glm::dvec3 d = local * glm::dvec3(0, -1, 0);
-  return std::atan2(d.x, -d.y) * kDeg;
+  return std::atan2(d.x, -d.y) * 57.29577951308232;
 }
-// Dorsiflexion: the foot's forward axis in the shank frame.
+
 double foot_angle(const glm::dquat& local) {
   const glm::dvec3 f = local * glm::dvec3(1, 0, 0);
-  return std::atan2(f.y, f.x) * kDeg;
+  return std::atan2(f.y, f.x) * 57.29577951308232;
 }
-}  // namespace
 
 int angle_side(Angle a) {
   switch (a) {

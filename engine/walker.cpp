@@ -389,6 +389,12 @@ glm::dvec2 Walker::ankle_over_floor(double pitch) const {
   return {m.x - (m.x * cp - m.y * sp), rho - (m.x * sp + m.y * cp)};
 }
 
+// Where a planted foot's ankle is at a pitch: over its floor reference, along its heading.
+glm::dvec3 Walker::stance_ankle(const FootLock& L, double pitch) const {
+  const glm::dvec2 a = ankle_over_floor(pitch);
+  return L.pivot + a.x * L.heading + glm::dvec3(0, a.y, 0);
+}
+
 // The lowest point of a foot (m, world height) with the ankle at `ankle`, oriented `foot`, its toes bent by
 // `toe_bend` deg at the midtarsal joint: the heel arc, the heel point, the ball and the toe tip.
 double Walker::foot_lowest(const glm::dvec3& ankle, const glm::dquat& foot, double toe_bend) const {
@@ -419,8 +425,7 @@ void Walker::place_stance_foot(int s, double pitch) {
   FootLock& L = lock_[s];
   L.pitch = pitch;
   L.foot = L.landing * rot_z(pitch - L.landing_pitch);
-  const glm::dvec2 a = ankle_over_floor(pitch);
-  L.ankle = L.pivot + a.x * L.heading + glm::dvec3(0, a.y, 0);
+  L.ankle = stance_ankle(L, pitch);
   L.toe_bend = L.ball ? -pitch : 0.0;
 }
 
@@ -438,10 +443,7 @@ void Walker::reach(int s) {
   const double lmax = kReach * (body_.dims().thigh + body_.dims().shank);
   auto dist2 = [&](const glm::dvec3& a) { return glm::dot(a - hip, a - hip); };
   const bool too_far = dist2(L.ankle) > lmax * lmax;
-  auto ankle_at = [&](double p) {
-    const glm::dvec2 a = ankle_over_floor(p);
-    return L.pivot + a.x * L.heading + glm::dvec3(0, a.y, 0);
-  };
+  auto ankle_at = [&](double p) { return stance_ankle(L, p); };
   if (!L.ball) {
     if (!too_far) return;
     // On the heel and out of reach: the foot rolls forward towards flat, and on to its forefoot if that is
@@ -717,8 +719,7 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       // leg stretches.
       const FootLock& T = lock_[1 - lead];
       const double pp = std::min(pitch_of(pattern_foot_[1 - lead]), 0.0);
-      const glm::dvec2 a = ankle_over_floor(std::max(pp - ankle_range(pp), kMaxHeelRise));
-      const double cap = height_over(1 - lead, x, T.pivot + a.x * T.heading + glm::dvec3(0, a.y, 0));
+      const double cap = height_over(1 - lead, x, stance_ankle(T, std::max(pp - ankle_range(pp), kMaxHeelRise)));
       // The share fades out before toe off, where the trailing leg stops carrying anything.
       const double u = phase_of[lead] / std::max(P.stance_fraction - 0.5, 1e-6);
       y_legs -= kCapShare * (1.0 - smoothstep(0.6, 1.0, u)) * (y_legs - soft_cap(y_legs, cap, 0.004));

@@ -172,6 +172,7 @@ class Walker {
   void plant(int side, const glm::dvec3& ankle, const glm::dquat& foot);
   void place_stance_foot(int side, double pitch);
   glm::dvec2 ankle_over_floor(double pitch) const;
+  glm::dvec3 stance_ankle(const FootLock& lock, double pitch) const;
   static double ankle_range(double pattern_pitch);
   double foot_lowest(const glm::dvec3& ankle, const glm::dquat& foot, double toe_bend) const;
   void compute_sites();
