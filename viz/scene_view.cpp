@@ -184,7 +184,7 @@ struct SceneView::Impl {
       w.ball->SetRadius(0.032 * scale);
       w.skull->SetRadius(0.5 * s.subject.body.dims().head * 0.72);
       set_progression(w, s);
-      if (w.label) w.label->SetInput(label_text(w.subject).c_str());
+      if (w.label) w.label->SetInput(label_text(w.subject, last_t).c_str());
     }
   }
 
@@ -350,14 +350,24 @@ struct SceneView::Impl {
                              0.45 + 0.4 * sc.b / 255.0, 2);
   }
 
-  std::string label_text(std::size_t i) const {
+  // A subject's label: who, and what it walks. A ramp's speed changes, so its label says the ramp and the
+  // speed at the clock's time instead of one average over the ramp.
+  std::string label_text(std::size_t i, double t = 0) const {
     const SubjectResult& s = study->subjects[i];
     const ResolvedSubject& r = s.subject;
-    std::string t = r.subject.label;
-    if (layout == Layout::Ghost && i > 0) t += " (translucent)";
-    return t + "\n" + fmt("%.0f", r.subject.age) + " years, " + std::string(name(r.subject.sex)) + ", " +
-           fmt("%.2f m", r.subject.height) + "\n" + fmt("%.2f m/s", s.metrics.speed_mps) + ", " +
-           fmt("%.0f steps/min", s.metrics.cadence_spm);
+    std::string text = r.subject.label;
+    if (layout == Layout::Ghost && i > 0) text += " (translucent)";
+    text += "\n" + fmt("%.0f", r.subject.age) + " years, " + std::string(name(r.subject.sex)) + ", " +
+            fmt("%.2f m", r.subject.height) + "\n";
+    if (is_ramp(i)) {
+      const Trial& tr = s.trial;
+      const double now = tr.speed.empty() ? 0.0 : tr.speed[frame_at(tr, t)];
+      return text + speed_description(s, *study) + "\nnow " + fmt("%.2f m/s", now);
+    }
+    return text + fmt("%.2f m/s", s.metrics.speed_mps) + ", " + fmt("%.0f steps/min", s.metrics.cadence_spm);
+  }
+  bool is_ramp(std::size_t i) const {
+    return !study->speed_matched && study->subjects[i].subject.subject.speed.kind == SpeedSpec::Kind::Ramp;
   }
 
   void make_labels() {
@@ -414,6 +424,7 @@ struct SceneView::Impl {
       const glm::dvec3 hc = a + 0.55 * (b - a);
       w.head->SetPosition(hc.x + dx, hc.y, hc.z + w.lane_z);
       if (!w.ghost) update_marks(w, s, t, f);
+      if (w.label && is_ramp(w.subject)) w.label->SetInput(label_text(w.subject, t).c_str());
     }
     for (View& v : views) place_camera(v, t);
   }
@@ -565,6 +576,11 @@ Layout SceneView::layout() const { return impl_->layout; }
 Camera SceneView::camera() const { return impl_->camera; }
 void SceneView::update(double t) { impl_->update(t); }
 double SceneView::time() const { return impl_->last_t; }
+std::string SceneView::label(std::size_t subject) const {
+  if (subject >= impl_->walkers.size() || !impl_->walkers[subject].label) return {};
+  const char* text = impl_->walkers[subject].label->GetInput();
+  return text ? text : "";
+}
 
 // Names ------------------------------------------------------------------------------------------------
 

@@ -83,6 +83,8 @@ class SceneView {
   // Poses every walker at time t (s) and moves the cameras. Does not render.
   void update(double t);
   double time() const;  // of the last update
+  // The label drawn over a subject's walker at the last update (empty without one).
+  std::string label(std::size_t subject) const;
 
  private:
   struct Impl;

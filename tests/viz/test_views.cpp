@@ -305,3 +305,36 @@ TEST(Views, AHostPaintsTheSameChartPictureAndItsCursors) {
   for (vtkIdType i = 0; i < 800 * 300; i += 7) colours.insert(rgba->GetValue(i * 4) << 16 | rgba->GetValue(i * 4 + 1) << 8 | rgba->GetValue(i * 4 + 2));
   EXPECT_LE(colours.size(), 1u);
 }
+
+// A ramp's label says the ramp and the speed the walker has reached at the clock's time (issue: a ramp's
+// label showed one average speed for the whole ramp).
+TEST(Views, ARampsLabelFollowsTheSpeedOnTheClock) {
+  SKIP_WITHOUT_X;
+  const Session session = Session::from_json_text(
+      R"({"format": "agewalk-session/1", "subjects": [
+          {"label": "ramp", "age": 30, "speed": "ramp:0.6:1.6:8"},
+          {"label": "fixed", "age": 30, "speed": 1.2}]})",
+      "ramp.agewalk.json");
+  StudyOptions options;
+  options.duration = 8;
+  const StudyResult ramp = run_study(session, options);
+  vtkNew<vtkRenderWindow> window;
+  window->SetDisplayId(x_display());
+  window->SetOffScreenRendering(1);
+  window->SetSize(480, 270);
+  SceneView view(window, {0, 0, 1, 1}, Style{});
+  view.set_study(ramp);
+  view.update(1.0);
+  const std::string early = view.label(0);
+  view.update(7.0);
+  const std::string late = view.label(0);
+  EXPECT_NE(early.find("ramp 0.60 -> 1.60 m/s"), std::string::npos) << early;
+  auto now = [](const std::string& label) { return std::stod(label.substr(label.find("now ") + 4)); };
+  const Trial& tr = ramp.subjects[0].trial;
+  EXPECT_NEAR(now(early), tr.speed[static_cast<std::size_t>(1.0 * tr.rate)], 0.006);
+  EXPECT_NEAR(now(late), tr.speed[static_cast<std::size_t>(7.0 * tr.rate)], 0.006);
+  EXPECT_GT(now(late) - now(early), 0.6);
+  // A fixed speed keeps its measured speed and cadence, whatever the time.
+  EXPECT_EQ(view.label(1).find("now "), std::string::npos);
+  EXPECT_NE(view.label(1).find("steps/min"), std::string::npos);
+}
