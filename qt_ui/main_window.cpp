@@ -999,8 +999,11 @@ void MainWindow::export_video(const VideoExportSettings& s, std::function<void(i
   th->progress = [this, progress](int k, int n, double fps) {
     QMetaObject::invokeMethod(this, [progress, k, n, fps] { if (progress) progress(k, n, fps); }, Qt::QueuedConnection);
   };
-  connect(th, &QThread::finished, this, [this, th, done] {
+  connect(th, &QThread::finished, this, [this, th, done, path = s.path] {
     exporting_ = false;
+    // What happened, said where the user looks after the progress dialog closes.
+    if (th->ok) statusBar()->showMessage(th->message, 8000);
+    else if (cancel_) statusBar()->showMessage("Export cancelled: nothing was written to " + path, 8000);
     if (done) done(th->ok, th->message);
     th->deleteLater();
   });
@@ -1055,8 +1058,7 @@ void MainWindow::export_video_dialog() {
       },
       [this, bar](bool ok, QString msg) {
         bar->close();
-        if (ok) statusBar()->showMessage(msg, 8000);
-        else if (!cancel_) show_error("Export video", msg);
+        if (!ok && !cancel_) show_error("Export video", msg);
       });
 }
 

@@ -237,6 +237,7 @@ TEST(App, ExportDialogWritesAVideoOffTheUiThreadAndCancelLeavesNoFile) {
   app.w.step_frames(3);
   ASSERT_TRUE(wait_for([&] { return finished; }, 120000));
   EXPECT_TRUE(ok);
+  EXPECT_TRUE(app.w.statusBar()->currentMessage().startsWith("wrote ")) << app.w.statusBar()->currentMessage().toStdString();
   const VideoProbe p = probe_video(s.path.toStdString());
   EXPECT_EQ(p.width, 640);
   EXPECT_EQ(p.height, 360);
@@ -250,6 +251,8 @@ TEST(App, ExportDialogWritesAVideoOffTheUiThreadAndCancelLeavesNoFile) {
   app.w.export_video(s, [&](int k, int, double) { if (k >= 5) app.w.cancel_export(); }, [&](bool good, QString) { finished = true, ok = good; });
   ASSERT_TRUE(wait_for([&] { return finished; }, 60000));
   EXPECT_FALSE(ok);
+  // The status bar says so (a cancelled export used to confirm nothing).
+  EXPECT_EQ(app.w.statusBar()->currentMessage(), "Export cancelled: nothing was written to " + s.path);
   EXPECT_FALSE(std::filesystem::exists(s.path.toStdString()));
   for (const auto& e : std::filesystem::directory_iterator(::testing::TempDir()))
     EXPECT_EQ(e.path().filename().string().find("cancelled.tmp"), std::string::npos) << e.path();
