@@ -28,6 +28,34 @@ SubjectResult walk(double age, double height, double leg, double speed, const st
 
 }  // namespace
 
+WinterComparison compare_with_winter(const std::string& winter_path) {
+  const WinterStride w = load_winter_stride(winter_path);
+  const Pattern normative = Pattern::builtin("normative");
+  const double rv = w.speed / w.hip_height;
+  const double rds = normative.laws().relative_support(normative.laws().cycle_duration(rv));
+  // A walker built like Winter's subject (leg = hip marker height) at Winter's speed.
+  const SubjectResult ws = walk(28, w.hip_height / 0.530, w.hip_height, w.speed, "normative");
+  WinterComparison c;
+  c.speed = w.speed;
+  c.stance_pct = 100 * w.stance_fraction;
+  const Dof dofs[3] = {Dof::HipFlexion, Dof::KneeFlexion, Dof::AnkleFlexion};
+  const Angle angles[3] = {Angle::HipFlexionR, Angle::KneeFlexionR, Angle::AnkleFlexionR};
+  for (int k = 0; k < 3; ++k) {
+    for (int i = 0; i <= 100; ++i) {
+      c.pattern[k].push_back(normative.evaluate(dofs[k], rv, rds, i / 100.0));
+      c.walker[k].push_back(ws.curves.mean[index(angles[k])][static_cast<std::size_t>(i)]);
+    }
+    c.winter[k] = w.normalised[static_cast<std::size_t>(k)];
+    c.pattern_r[k] = correlation(c.pattern[k], c.winter[k]);
+    c.pattern_rms[k] = rms_difference(c.pattern[k], c.winter[k]);
+    c.walker_r[k] = correlation(c.walker[k], c.winter[k]);
+    c.walker_rms[k] = rms_difference(c.walker[k], c.winter[k]);
+  }
+  c.walker_stance_pct = ws.metrics.stance_pct;
+  c.pattern_stance_pct = 100 * rds;
+  return c;
+}
+
 std::string validation_report(const std::string& winter_path, const std::string& fukuchi_path) {
   std::string md =
       "# AgeWalk validation report\n\n"
@@ -39,9 +67,7 @@ std::string validation_report(const std::string& winter_path, const std::string&
   const WinterStride w = load_winter_stride(winter_path);
   const Pattern normative = Pattern::builtin("normative");
   const double rv = w.speed / w.hip_height;
-  const double rds = normative.laws().relative_support(normative.laws().cycle_duration(rv));
-  // A walker built like Winter's subject (leg = hip marker height) at Winter's speed.
-  const SubjectResult ws = walk(28, w.hip_height / 0.530, w.hip_height, w.speed, "normative");
+  const WinterComparison cmp = compare_with_winter(winter_path);
   md += "## 1. Sagittal angles against Winter's stride\n\n"
         "Winter (2009), Table A.1: one adult stride at natural cadence, " + f("%.3f", w.speed) + " m/s, stride " +
         f("%.3f", w.stride_length) + " m in " + f("%.3f", w.stride_time) + " s, stance " +
@@ -52,25 +78,19 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "realised angles of a walker with Winter's leg length at Winter's speed, after the foot lock.\n\n";
   md += "| joint | pattern r | pattern RMS (deg) | walker r | walker RMS (deg) |\n|---|---|---|---|---|\n";
   const Dof dofs[3] = {Dof::HipFlexion, Dof::KneeFlexion, Dof::AnkleFlexion};
-  const Angle angles[3] = {Angle::HipFlexionR, Angle::KneeFlexionR, Angle::AnkleFlexionR};
-  std::vector<double> pattern_curves[3], walker_curves[3];
-  for (int k = 0; k < 3; ++k) {
-    for (int i = 0; i <= 100; ++i) {
-      pattern_curves[k].push_back(normative.evaluate(dofs[k], rv, rds, i / 100.0));
-      walker_curves[k].push_back(ws.curves.mean[index(angles[k])][static_cast<std::size_t>(i)]);
-    }
-    const auto& ref = w.normalised[static_cast<std::size_t>(k)];
-    md += "| " + std::string(name(dofs[k])) + " | " + f("%.3f", correlation(pattern_curves[k], ref)) + " | " +
-          f("%.2f", rms_difference(pattern_curves[k], ref)) + " | " + f("%.3f", correlation(walker_curves[k], ref)) +
-          " | " + f("%.2f", rms_difference(walker_curves[k], ref)) + " |\n";
-  }
+  for (int k = 0; k < 3; ++k)
+    md += "| " + std::string(name(dofs[k])) + " | " + f("%.3f", cmp.pattern_r[k]) + " | " + f("%.2f", cmp.pattern_rms[k]) +
+          " | " + f("%.3f", cmp.walker_r[k]) + " | " + f("%.2f", cmp.walker_rms[k]) + " |\n";
+  md += "\nFigures (`agewalk-cli validate --figures docs/figures`, looked at): "
+        "[hip](figures/winter-hip.png), [knee](figures/winter-knee.png), [ankle](figures/winter-ankle.png): "
+        "Winter's curve, the pattern and the walker over the cycle, with the toe-off of each.\n\n"
+        "![hip](figures/winter-hip.png)\n![knee](figures/winter-knee.png)\n![ankle](figures/winter-ankle.png)\n";
   md += "\n| cycle % | hip Winter | hip pattern | hip walker | knee Winter | knee pattern | knee walker | ankle Winter | "
         "ankle pattern | ankle walker |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  for (int i = 0; i <= 100; i += 5) {
+  for (std::size_t i = 0; i <= 100; i += 5) {
     md += "| " + std::to_string(i);
     for (int k = 0; k < 3; ++k)
-      md += " | " + f("%.1f", w.normalised[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)]) + " | " +
-            f("%.1f", pattern_curves[k][static_cast<std::size_t>(i)]) + " | " + f("%.1f", walker_curves[k][static_cast<std::size_t>(i)]);
+      md += " | " + f("%.1f", cmp.winter[k][i]) + " | " + f("%.1f", cmp.pattern[k][i]) + " | " + f("%.1f", cmp.walker[k][i]);
     md += " |\n";
   }
 
@@ -240,24 +260,45 @@ std::string validation_report(const std::string& winter_path, const std::string&
     }
     rom_ankle_pattern = hi - lo;
   }
-  const double com_slow = walk(25, 1.70, 0.0, 0.8, "normative").metrics.com_vertical_excursion_m;
-  const double com_fast = walk(25, 1.70, 0.0, 1.6, "normative").metrics.com_vertical_excursion_m;
+  const SubjectResult slow = walk(25, 1.70, 0.0, 0.8, "normative"), fast = walk(25, 1.70, 0.0, 1.6, "normative");
+  const double com_slow = slow.metrics.com_vertical_excursion_m, com_fast = fast.metrics.com_vertical_excursion_m;
+  // The pelvis (root joint) over the same trials, after the first stride.
+  auto root_range = [](const Trial& t) {
+    double lo = 1e9, hi = -1e9;
+    for (std::size_t k = t.frames() / 10; k < t.frames(); ++k) {
+      const double y = t.joints[k][index(Joint::HumanoidRoot)].y;
+      lo = std::min(lo, y), hi = std::max(hi, y);
+    }
+    return hi - lo;
+  };
   md += "\n(hip / knee / ankle.)\n\n"
         "How the walker is realised: the stance leg carries the body at the pattern's angles over a foot that rolls "
         "without sliding (a heel arc about the ankle, then the forefoot about the midtarsal joint with the toes flat), "
         "so the body vaults over each stance leg; in double support the height passes from the trailing leg to the "
-        "leading one, the trailing ankle (up to 8 deg) and then the knees taking what the two legs disagree on; over "
+        "leading one over the first 30 % of it, and above what the trailing leg reaches with its heel raised 8 deg "
+        "further the two legs share the difference (a quarter to the leading knee, which keeps it through toe off "
+        "and lets it go over the next 10 % of the cycle: a loading-response knee peak near 12 %); over "
         "the last 15 % of each swing the body is let down to where the landing leg, knee bent 6 deg, meets the floor; "
-        "the swing foot keeps 1.2 cm above the floor in mid-swing.\n\n"
+        "the swing foot keeps 1.2 cm above the floor in mid-swing. Figures in section 1 show the result against "
+        "Winter's stride.\n\n"
         "Known departures, with their numbers and reasons:\n\n"
         "- **COM vertical excursion hardly grows with speed**: " + f("%.1f", 100 * com_slow) + " cm at 0.8 m/s, " +
         f("%.1f", 100 * com_fast) + " cm at 1.6 m/s (Orendurff et al.: about 2.1 cm more). The excursion comes from the "
-        "legs; the normative pattern's speed scaling of the hip and knee ranges is not enough to raise it, and the "
-        "landing approach takes the height the faster pattern's stance leg would add.\n"
+        "legs: the pelvis (root) moves " + f("%.1f", 100 * root_range(slow.trial)) + " cm at 0.8 m/s and " +
+        f("%.1f", 100 * root_range(fast.trial)) + " cm at 1.6 m/s, and the swinging limbs, which rise "
+        "while the pelvis is low, take about half of that growth out of the whole-body COM; the normative pattern's "
+        "stance knee flexes more with speed, which lowers the mid-stance peak, and the landing approach takes the "
+        "height the faster pattern's stance leg would add. (Orendurff measured with a pelvis-based estimate, which "
+        "moves more than the whole-body COM.)\n"
         "- **Realised angles depart from the personified pattern by more than 2 deg RMS** (table above), most at the "
         "ankle in pre-swing and at the knee in loading response, and most at the ends of the speed range: Winter's "
-        "angles on this body's segment proportions do not give a consistent double support (the trailing leg "
-        "is 2-4 cm short of its planted toes at toe off, the landing leg 1-3 cm short of the floor at heel strike).\n"
+        "angles on this body's segment proportions and foot rockers do not give a consistent double support. With "
+        "both feet planted, the root height each leg gives at the pattern's own angles differs: at 1.3 m/s the landing "
+        "leg is 1.8 cm lower than the trailing one at heel strike and 3.2 cm higher at toe off (0.8 m/s: -2.3 and "
+        "+1.3 cm; 1.6 m/s: -1.4 and +4.0 cm). Those centimetres are taken by the trailing leg (knee and ankle in "
+        "terminal stance and pre-swing) and the leading knee in loading response; below 0.8 and above 1.6 m/s the "
+        "pattern's own disagreement grows and so do the residuals (these disagreements were measured on the sagittal "
+        "geometry of the 25-year-old's pattern when this was written; they change with the pattern).\n"
         "- **Late-stance plantarflexion** (section 5) is larger than Judge's 17 deg in the young: the trailing ankle "
         "takes the pre-swing shortfall above.\n"
         "- **Ankle range**: " + f("%.1f", rom_ankle_young) + " deg realised for a 25-year-old woman at her preferred speed "

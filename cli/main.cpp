@@ -12,6 +12,7 @@
 #include "engine/profile.h"
 #include "engine/speed_law.h"
 #include "viz/contact_sheet.h"
+#include "viz/curve_figure.h"
 #include "viz/renderer.h"
 #include "viz/video.h"
 #include "viz/x_display.h"
@@ -20,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <csignal>
 #include <chrono>
 #include <cstdio>
@@ -329,6 +331,9 @@ int main(int argc, char** argv) {
   validate->add_option("--winter", winter, "Winter's Table A.1 marker file")->capture_default_str();
   validate->add_option("--fukuchi", fukuchi, "Fukuchi et al. 2018 all-speeds table")->capture_default_str();
   validate->add_option("--output", validation_output, "Report to write (Markdown)")->capture_default_str();
+  std::string figures_folder;
+  validate->add_option("--figures", figures_folder,
+                       "Folder for the report's figures (PNG; default: 'figures' beside the report, created)");
 
   try {
     app.parse(argc, argv);
@@ -432,7 +437,19 @@ int main(int argc, char** argv) {
       write_file_atomic(fit_output, rep.pattern_json);
       std::printf("wrote %s\n", fit_output.c_str());
     } else if (*validate) {
-      write_file_atomic(validation_output, validation_report(winter, fukuchi));
+      const std::string report = validation_report(winter, fukuchi);
+      std::string folder = figures_folder;
+      if (folder.empty()) {
+        const std::filesystem::path beside = std::filesystem::path(validation_output).parent_path();
+        folder = (beside.empty() ? std::filesystem::path("figures") : beside / "figures").string();
+        std::error_code ec;
+        std::filesystem::create_directories(folder, ec);
+      }
+      if (!std::filesystem::is_directory(folder))
+        throw WriteError("--figures " + folder + ": the folder does not exist");
+      for (const std::string& p : write_winter_figures(compare_with_winter(winter), folder))
+        std::printf("wrote %s\n", p.c_str());
+      write_file_atomic(validation_output, report);
       std::printf("wrote %s\n", validation_output.c_str());
     }
   } catch (const LoadError& e) {

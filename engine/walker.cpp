@@ -18,10 +18,11 @@ constexpr double kLandBlendStart = 0.75;    // swing fraction where the foot sta
 constexpr double kLiftBlendEnd = 0.40;      // swing fraction where the toe-off correction has faded out
 constexpr double kToeBlendStart = 0.20;     // swing fractions over which the toes, flat at toe off, straighten
 constexpr double kToeBlendEnd = 0.70;
-constexpr double kHeightHandover = 1.0;    // fraction of double support over which the height passes to the leading leg
+constexpr double kHeightHandover = 0.3;    // fraction of double support over which the height passes to the leading leg
 constexpr double kStanceAnkleRange = 8.0;   // deg the stance ankle may depart from the pattern to fit the leg
 constexpr double kMaxHeelRise = -75.0;      // deg: the steepest a stance foot pitches on its forefoot
-constexpr double kCapShare = 0.5;           // the leading leg's share of what the two legs of double support disagree on
+constexpr double kCapShare = 0.25;           // the leading leg's share of what the two legs of double support disagree on
+constexpr double kExitFade = 0.10;          // cycle fraction after toe off over which the leading leg takes the full height
 constexpr double kLandingApproach = 0.15;   // cycle fraction before heel strike over which the body is let down onto the landing leg
 constexpr double kLandingKnee = 6.0;        // deg: the least knee flexion at heel strike
 constexpr double kSwingClearance = 0.012;   // m, the swing foot's least height over the floor in mid-swing
@@ -720,12 +721,18 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       const FootLock& T = lock_[1 - lead];
       const double pp = std::min(pitch_of(pattern_foot_[1 - lead]), 0.0);
       const double cap = height_over(1 - lead, x, stance_ankle(T, std::max(pp - ankle_range(pp), kMaxHeelRise)));
-      // The share fades out before toe off, where the trailing leg stops carrying anything.
-      const double u = phase_of[lead] / std::max(P.stance_fraction - 0.5, 1e-6);
-      y_legs -= kCapShare * (1.0 - smoothstep(0.6, 1.0, u)) * (y_legs - soft_cap(y_legs, cap, 0.004));
+      // The share holds to toe off; what it leaves the leading leg is let go over early single support.
+      y_legs -= kCapShare * (y_legs - soft_cap(y_legs, cap, 0.004));
+      exit_offset_ = y_legs - height_from(lead, x);
+      exit_lead_ = lead;
     } else if (carries[0] || carries[1]) {
       const int st = carries[0] ? 0 : 1, sw = 1 - st;
       y_legs = height_from(st, x);
+      if (st == exit_lead_) {
+        const double ds = std::max(P.stance_fraction - 0.5, 1e-6);
+        const double phase_st = st == 0 ? P.phase : wrap01(P.phase + 0.5);
+        y_legs += exit_offset_ * (1.0 - smoothstep(ds, ds + kExitFade, phase_st));
+      }
       // Late in single support the body is let down, if it must be, to where the swinging leg with the
       // pattern's angles will meet the floor at heel strike: smoothly over the last kLandingApproach of its
       // swing, so that the height passes to it without a dip.

@@ -211,6 +211,8 @@ class Walker {
 
   std::array<FootLock, 2> lock_{};
   double legs_height_ = 0;                     // root height the stance legs give, this frame
+  double exit_offset_ = 0;                     // root height below the leading leg's at the end of double support
+  int exit_lead_ = -1;                         // which leg led that double support
   double landing_root_height_ = 0;             // root height at heel strike with the pattern's pose, m
   double pattern_vertical_ = 0;                // the pattern's own vertical translation, this frame
   std::array<glm::dquat, 2> pattern_foot_{};   // foot orientation the pattern gives, this frame

@@ -1,6 +1,7 @@
 // The feet over one stride, frame by frame, for each sample subject: the sheet is written where a person
 // looks at it (build/test-output/viz), and the motion it shows is checked where a teacher would look.
 #include "viz/contact_sheet.h"
+#include "viz/curve_figure.h"
 
 #include "tests/support/sample_study.h"
 
@@ -49,4 +50,36 @@ TEST(ContactSheet, AStudyWithoutACompleteStrideIsRefused) {
   StudyResult empty = test::sample_study(12.0);
   empty.subjects.front().trial.events.clear();
   EXPECT_THROW(contact_sheet_png(empty), std::invalid_argument);
+}
+
+// The report's figure per joint (walker vs Winter): written where a person looks at it, the right size, and
+// each series drawn in its colour where its values put it.
+TEST(CurveFigure, WinterFiguresShowEachSeriesWhereItsValuesAre) {
+  const WinterComparison c = compare_with_winter(std::string(AGEWALK_REFERENCE_DIR) + "/winter-table-a1/WinterTableA1.txt");
+  const std::string out = std::string(AGEWALK_BINARY_DIR) + "/test-output/viz";
+  std::filesystem::create_directories(out);
+  const std::vector<std::string> paths = write_winter_figures(c, out);
+  ASSERT_EQ(paths.size(), 3u);
+  const std::vector<CurveFigure> figs = winter_figures(c);
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::ifstream in(paths[k], std::ios::binary);
+    const std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(png.substr(1, 3), "PNG") << paths[k];
+    EXPECT_EQ(be32(png, 16), static_cast<std::uint32_t>(figs[k].width));
+    EXPECT_EQ(be32(png, 20), static_cast<std::uint32_t>(figs[k].height));
+    EXPECT_EQ(png, curve_figure_png(figs[k]));
+    // The walker's curve differs from Winter's by its RMS, and the figure says so in its subtitle.
+    char rms[16];
+    std::snprintf(rms, sizeof rms, "RMS %.1f", c.walker_rms[k]);
+    EXPECT_NE(figs[k].subtitle.find(rms), std::string::npos) << figs[k].subtitle;
+  }
+  // Where the three series differ, the pictures do: drop the walker and the knee figure changes.
+  CurveFigure knee = figs[1];
+  const std::string with = curve_figure_png(knee);
+  knee.series.pop_back();
+  EXPECT_NE(curve_figure_png(knee), with);
+  // Nothing to draw is refused, not drawn blank.
+  CurveFigure empty;
+  empty.title = "empty";
+  EXPECT_THROW(curve_figure_png(empty), std::invalid_argument);
 }
