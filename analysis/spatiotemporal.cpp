@@ -106,9 +106,9 @@ PatternFidelity measure_pattern_fidelity(Walker& w, double speed, double seconds
     w.step(dt, speed);
     const Pose& p = w.pose();
     for (int s = 0; s < 2; ++s) {
-      const double dh = flexion_down(p.local_rotation[index(hips[s])]) - p.dof[s][index(Dof::HipFlexion)];
-      const double dk = -flexion_down(p.local_rotation[index(knees[s])]) - p.dof[s][index(Dof::KneeFlexion)];
-      const double da = foot_angle(p.local_rotation[index(ankles[s])]) - p.dof[s][index(Dof::AnkleFlexion)];
+      const double dh = flexion_down(p.local_rotation[index(hips[s])]) - p.asked[s][0];
+      const double dk = -flexion_down(p.local_rotation[index(knees[s])]) - p.asked[s][1];
+      const double da = foot_angle(p.local_rotation[index(ankles[s])]) - p.asked[s][2];
       se[0] += dh * dh, se[1] += dk * dk, se[2] += da * da;
       ++n;
     }

@@ -223,7 +223,7 @@ std::string validation_report(const std::string& winter_path, const std::string&
     }
   // Realised against personified angles.
   md += "\nThe realised hip, knee and ankle flexion against the subject's own personified pattern (RMS over both "
-        "sides and 6 s of walking, deg): what the foot lock changes.\n\n"
+        "sides and 6 s of walking, deg; the pattern's as the walker asks it of each joint before the foot lock): what the foot lock changes.\n\n"
         "| age | 0.5 m/s | 0.8 m/s | 1.3 m/s | 1.6 m/s | 2.0 m/s |\n|---|---|---|---|---|---|\n";
   {
     const SpeedLaw law = SpeedLaw::builtin("bohannon-andrews-2011");
@@ -240,6 +240,12 @@ std::string validation_report(const std::string& winter_path, const std::string&
       }
       md += " |\n";
     }
+  }
+  // The stance ankle's greatest dorsiflexion in terminal stance (30-55 % of the cycle), walker and Winter.
+  double terminal_df_walker = -1e9, terminal_df_winter = -1e9, terminal_df_at = 0;
+  for (std::size_t i = 30; i <= 55; ++i) {
+    if (cmp.walker[2][i] > terminal_df_walker) terminal_df_walker = cmp.walker[2][i], terminal_df_at = static_cast<double>(i);
+    terminal_df_winter = std::max(terminal_df_winter, cmp.winter[2][i]);
   }
   double rom_ankle_young = 0, rom_ankle_pattern = 0;
   {
@@ -275,11 +281,14 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "How the walker is realised: the stance leg carries the body at the pattern's angles over a foot that rolls "
         "without sliding (a heel arc about the ankle, then the forefoot about the midtarsal joint with the toes flat), "
         "so the body vaults over each stance leg; in double support the height passes from the trailing leg to the "
-        "leading one over the first 30 % of it, and above what the trailing leg reaches with its heel raised 8 deg "
+        "leading one over the first 30 % of it, and above what the trailing leg reaches with its heel raised 6 deg "
         "further the two legs share the difference (a quarter to the leading knee, which keeps it through toe off "
         "and lets it go over the next 10 % of the cycle: a loading-response knee peak near 12 %); over "
-        "the last 15 % of each swing the body is let down to where the landing leg, knee bent 6 deg, meets the floor; "
-        "the swing foot keeps 1.2 cm above the floor in mid-swing. Figures in section 1 show the result against "
+        "the last 9 % of the cycle before each heel strike the body is let down to where the landing leg, knee bent 6 deg, meets the floor; "
+        "the swing foot keeps 1.2 cm above the floor in mid-swing and rises off it as it leaves. The pattern's hip "
+        "flexion is the thigh's angle from the vertical (as Winter measured it), so the pelvic tilt does not swing the "
+        "thighs; the angles below are compared with what the pattern asks of each joint (the hip relative to the "
+        "pelvis: with the step-length gain and plus the tilt). Figures in section 1 show the result against "
         "Winter's stride.\n\n"
         "Known departures, with their numbers and reasons:\n\n"
         "- **COM vertical excursion hardly grows with speed**: " + f("%.1f", 100 * com_slow) + " cm at 0.8 m/s, " +
@@ -290,8 +299,10 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "stance knee flexes more with speed, which lowers the mid-stance peak, and the landing approach takes the "
         "height the faster pattern's stance leg would add. (Orendurff measured with a pelvis-based estimate, which "
         "moves more than the whole-body COM.)\n"
-        "- **Realised angles depart from the personified pattern by more than 2 deg RMS** (table above), most at the "
-        "ankle in pre-swing and at the knee in loading response, and most at the ends of the speed range: Winter's "
+        "- **Realised angles depart from the personified pattern by more than 2 deg RMS** (table above; within 2 deg "
+        "only for the hip between 1.3 and 1.6 m/s), most at the ankle in terminal stance and pre-swing, at the knee at "
+        "heel strike (it lands bent 6 deg or more) and in mid-swing (the clearance below), and most at the slow end of "
+        "the speed range: Winter's "
         "angles on this body's segment proportions and foot rockers do not give a consistent double support. With "
         "both feet planted, the root height each leg gives at the pattern's own angles differs: at 1.3 m/s the landing "
         "leg is 1.8 cm lower than the trailing one at heel strike and 3.2 cm higher at toe off (0.8 m/s: -2.3 and "
@@ -299,15 +310,17 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "terminal stance and pre-swing) and the leading knee in loading response; below 0.8 and above 1.6 m/s the "
         "pattern's own disagreement grows and so do the residuals (these disagreements were measured on the sagittal "
         "geometry of the 25-year-old's pattern when this was written; they change with the pattern).\n"
-        "- **Late-stance plantarflexion** (section 5) is larger than Judge's 17 deg in the young: the trailing ankle "
-        "takes the pre-swing shortfall above.\n"
+        "- **Late-stance plantarflexion falls with age about three times as much as Judge et al. found** (section 5: " +
+        f("%.1f", pf26) + " vs " + f("%.1f", pf79) + " deg against 17 vs 13). The young value is Winter's own (24 deg "
+        "at 64 % of his stride; Judge's marker set gives less). The drop comes mostly from the slower preferred speed "
+        "(1.06 against 1.34 m/s), at which the normative pattern plantarflexes less, and from the foot lock, which at "
+        "slow speeds lets the trailing heel rise less than the pattern asks (about 5 deg less at 79 years, about 3 deg "
+        "more at 26): the older pattern's trailing leg is long enough to reach its toes without it.\n"
         "- **Ankle range**: " + f("%.1f", rom_ankle_young) + " deg realised for a 25-year-old woman at her preferred speed "
         "against " + f("%.1f", rom_ankle_pattern) + " deg in her pattern (Winter's markers: 35 deg; clinical norms "
-        "25-30 deg): letting the body down in terminal stance bends the stance knee and dorsiflexes the ankle "
-        "(about 23 deg at 45 % of the cycle, Winter 13.5), and pre-swing plantarflexes it further.\n"
-        "- **Toe-off drag**: just after toe off the toe tip stays within 5 mm of the floor for one or two frames while "
-        "it moves forward 1-1.4 cm (foot drag column: what is beyond the 1 cm tolerance), until the swing leg's "
-        "clearance correction has lifted it. Winter's own toe marker travels about 3 cm in its first 7 mm of rise.\n"
+        "25-30 deg): letting the body down in terminal stance dorsiflexes the stance ankle (the walker built like "
+        "Winter's subject: " + f("%.1f", terminal_df_walker) + " deg at " + f("%.0f", terminal_df_at) + " % of the cycle, "
+        "Winter " + f("%.1f", terminal_df_winter) + "), and pre-swing plantarflexes it further.\n"
         "- **Swing clearance is held, not emergent**: with this body's foot (toe tip 0.75 foot lengths ahead of the "
         "ankle) Winter's mid-swing angles put the toe tip about 2.5 cm under the floor; the swing leg bends its hip and "
         "knee a little more so that the foot's lowest point stays 1.2 cm above it.\n";

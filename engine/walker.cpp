@@ -19,14 +19,14 @@ constexpr double kLiftBlendEnd = 0.40;      // swing fraction where the toe-off 
 constexpr double kToeBlendStart = 0.20;     // swing fractions over which the toes, flat at toe off, straighten
 constexpr double kToeBlendEnd = 0.70;
 constexpr double kHeightHandover = 0.3;    // fraction of double support over which the height passes to the leading leg
-constexpr double kStanceAnkleRange = 8.0;   // deg the stance ankle may depart from the pattern to fit the leg
+constexpr double kStanceAnkleRange = 6.0;   // deg the stance ankle may depart from the pattern to fit the leg
 constexpr double kMaxHeelRise = -75.0;      // deg: the steepest a stance foot pitches on its forefoot
 constexpr double kCapShare = 0.25;           // the leading leg's share of what the two legs of double support disagree on
 constexpr double kExitFade = 0.10;          // cycle fraction after toe off over which the leading leg takes the full height
-constexpr double kLandingApproach = 0.15;   // cycle fraction before heel strike over which the body is let down onto the landing leg
+constexpr double kLandingApproach = 0.09;   // cycle fraction before heel strike over which the body is let down onto the landing leg
 constexpr double kLandingKnee = 6.0;        // deg: the least knee flexion at heel strike
 constexpr double kSwingClearance = 0.012;   // m, the swing foot's least height over the floor in mid-swing
-constexpr double kClearanceRamp = 0.05;     // swing fraction over which that clearance comes in after toe off
+constexpr double kClearanceRamp = 0.06;     // swing fraction over which that clearance comes in after toe off
 constexpr double kReach = 0.9995;           // stance legs stretch to this fraction of their length at most
 constexpr double kSoftStart = 0.985;        // swing legs start to stretch softly at this fraction
 constexpr double kHeelArc = 25.0;           // deg: the heel arc's extent behind straight down (see Body)
@@ -336,7 +336,12 @@ void Walker::pattern_kinematics() {
   const Joint wrists[2] = {Joint::RWrist, Joint::LWrist};
   for (int s = 0; s < 2; ++s) {
     const auto& a = *side[s];
-    lr[kHip[s]] = rot_z(hip_mean_ + gait_.hip_gain * (v(a, Dof::HipFlexion) - hip_mean_));
+    // The pattern's hip flexion is the thigh's angle from the vertical (as Winter's and Murray's markers
+    // measure it), so the pelvis's tilt does not swing the thighs: relative to the pelvis the hip is that plus
+    // the tilt.
+    const double hip = hip_mean_ + gait_.hip_gain * (v(a, Dof::HipFlexion) - hip_mean_) + v(R, Dof::PelvisTilt);
+    P.asked[s] = {hip, v(a, Dof::KneeFlexion), v(a, Dof::AnkleFlexion)};
+    lr[kHip[s]] = rot_z(hip);
     lr[kKnee[s]] = rot_z(-v(a, Dof::KneeFlexion));
     lr[kAnkle[s]] = rot_z(v(a, Dof::AnkleFlexion));
     lr[kMid[s]] = glm::dquat(1, 0, 0, 0);
@@ -561,7 +566,10 @@ void Walker::swing_leg(int s, double tau) {
   // through mid-swing at least kSwingClearance above it (people clear the floor by about 1.3 cm at the
   // lowest, Winter 1992), by bending the hip and knee a little more. The correction starts 2 mm above the
   // limit, so that it comes in smoothly.
-  const double margin = kSwingClearance * smoothstep(0.0, kClearanceRamp, tau) * (1.0 - smoothstep(0.88, 1.0, tau));
+  // The clearance comes in at once after toe off (eased out), so that the toe rises as it leaves the floor
+  // instead of skimming it forward.
+  const double ramp = 1.0 - std::clamp(tau / kClearanceRamp, 0.0, 1.0);
+  const double margin = kSwingClearance * (1.0 - ramp * ramp) * (1.0 - smoothstep(0.88, 1.0, tau));
   const double clear = smoothstep(margin + 0.002, margin, lowest);
   const double w = std::max(seek, clear);
   if (w <= 0.0) return;

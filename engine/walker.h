@@ -54,6 +54,10 @@ struct Pose {
   double hip_gain = 1;           // step-length correction applied to the hip excursion
 
   std::array<std::array<double, kDofCount>, 2> dof{};  // [Side][Dof], personified pattern values
+  // [Side][hip, knee, ankle], deg: the sagittal leg angles the pattern asks of the legs before the foot lock
+  // (hip relative to the pelvis: the step-length gain applied, plus the pelvic tilt, since the pattern's hip
+  // is the thigh's angle from the vertical).
+  std::array<std::array<double, 3>, 2> asked{};
 
   glm::dvec3 root_position{0.0};
   glm::dquat root_rotation{1, 0, 0, 0};

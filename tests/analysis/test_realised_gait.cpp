@@ -1,8 +1,13 @@
 // The realised walker, measured as a gait lab measures a person (events from the foot kinematics, after
 // the foot lock), against the published ranges for healthy adults (docs/VALIDATION.md, section 6).
+#include "analysis/spatiotemporal.h"
 #include "analysis/study.h"
+#include "analysis/validation.h"
+#include "engine/speed_law.h"
 
 #include <gtest/gtest.h>
+
+#include <string>
 
 using namespace agewalk;
 
@@ -45,15 +50,51 @@ TEST(RealisedGait, CentreOfMassMovesAsInPeople) {
 }
 
 // The swing foot clears the floor (Winter 1992: 1.29 +- 0.45 cm at the lowest) and no foot point slides
-// along it: within 5 mm of the floor, at most the tolerance of 1 cm plus the few millimetres just after
-// toe off that docs/VALIDATION.md names.
+// along it: within 5 mm of the floor, nothing travels more than the 1 cm tolerance, at any adult age and any
+// speed of the valid range (foot_drag_m is by how much a point exceeds it; under 1 mm everywhere).
 TEST(RealisedGait, SwingFootClearsTheFloorAndNoFootDrags) {
-  for (double age : {25.0, 80.0, 95.0})
-    for (double speed : {0.5, 1.3, 2.0}) {
+  for (double age : {20.0, 25.0, 50.0, 80.0, 95.0})
+    for (double speed : {0.5, 0.8, 1.3, 1.6, 2.0}) {
       const GaitMetrics m = walk(age, speed);
       EXPECT_GE(m.min_toe_clearance_m, 0.007) << age << " y at " << speed << " m/s";
       EXPECT_LE(m.min_toe_clearance_m, 0.025) << age << " y at " << speed << " m/s";
-      EXPECT_LT(m.foot_drag_m, 0.005) << age << " y at " << speed << " m/s";
+      EXPECT_LT(m.foot_drag_m, 0.001) << age << " y at " << speed << " m/s";
       EXPECT_LT(m.foot_slip_m, 0.005) << age << " y at " << speed << " m/s";
     }
+}
+
+// The realised walker, built like Winter's subject at his speed, against his stride: r >= 0.97 and RMS
+// under 4 deg at the hip, knee and ankle (the walker columns of docs/VALIDATION.md section 1).
+TEST(RealisedGait, HipKneeAndAnkleFollowWintersStride) {
+  const WinterComparison c = compare_with_winter(std::string(AGEWALK_REFERENCE_DIR) + "/winter-table-a1/WinterTableA1.txt");
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GE(c.walker_r[k], 0.97) << WinterComparison::kJoints[k];
+    EXPECT_LT(c.walker_rms[k], 4.0) << WinterComparison::kJoints[k];
+    // The pattern itself is closer still; the foot lock is what the walker adds.
+    EXPECT_GT(c.pattern_r[k], 0.985) << WinterComparison::kJoints[k];
+    EXPECT_LT(c.pattern_rms[k], 1.5) << WinterComparison::kJoints[k];
+  }
+  // Toe off where Winter's is.
+  EXPECT_NEAR(c.walker_stance_pct, c.stance_pct, 1.0);
+}
+
+// What the foot lock changes: the realised angles against what the pattern asks of each joint (RMS over both
+// sides, deg) at natural speeds. The goal is 2 deg everywhere; docs/VALIDATION.md section 6 names what is
+// left and why (the pattern's own double support is inconsistent on this body). This holds the walker to
+// what it reaches now.
+TEST(RealisedGait, FootLockIsAResidualCorrectionAtNaturalSpeeds) {
+  const SpeedLaw law = SpeedLaw::builtin("bohannon-andrews-2011");
+  for (double age : {25.0, 80.0}) {
+    Subject sub;
+    sub.age = age;
+    sub.height = 1.70;
+    const ResolvedSubject rs = resolve(sub, law);
+    for (double speed : {1.3, 1.6}) {
+      Walker walker(rs.body, Pattern::builtin("normative"), rs.profile);
+      const PatternFidelity f = measure_pattern_fidelity(walker, speed);
+      EXPECT_LT(f.hip_rms_deg, 2.0) << age << " y at " << speed << " m/s";
+      EXPECT_LT(f.knee_rms_deg, 3.2) << age << " y at " << speed << " m/s";
+      EXPECT_LT(f.ankle_rms_deg, 3.2) << age << " y at " << speed << " m/s";
+    }
+  }
 }
