@@ -8,6 +8,7 @@ add_library(agewalk_analysis STATIC
   export.cpp
   export_study.cpp
   metrics.cpp
+  metric_table.cpp
   trial.cpp
   validation.cpp)
 target_link_libraries(agewalk_analysis PUBLIC agewalk_engine PRIVATE agewalk_warnings)

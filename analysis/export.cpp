@@ -1,9 +1,12 @@
 #include "analysis/export.h"
 
+#include "analysis/metric_table.h"
+
 #include "engine/error.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -41,55 +44,28 @@ std::string metrics_json(const StudyResult& r) {
     q["speed_law"] = r.speed_law;
     q["pattern"] = s.pattern;
     q["speed"] = speed_description(s, r);
-    q["speed_mps"] = m.speed_mps;
-    q["cadence_spm"] = m.cadence_spm;
-    q["step_length_m"] = m.step_length_m;
-    q["stride_length_m"] = m.stride_length_m;
-    q["stride_time_s"] = m.stride_time_s;
-    q["stance_pct"] = m.stance_pct;
-    q["swing_pct"] = m.swing_pct;
-    q["double_support_pct"] = m.double_support_pct;
-    q["stride_time_cv_pct"] = m.stride_time_cv_pct;
-    q["rom_deg"] = {{"hip_flexion", m.rom_hip},          {"knee_flexion", m.rom_knee},
-                    {"ankle_flexion", m.rom_ankle},      {"pelvis_tilt", m.rom_pelvis_tilt},
-                    {"pelvis_obliquity", m.rom_pelvis_obliquity}, {"pelvis_rotation", m.rom_pelvis_rotation},
-                    {"shoulder_flexion", m.rom_shoulder}, {"elbow_flexion", m.rom_elbow}};
-    q["peaks_deg"] = {{"hip_flexion_max", m.hip_flexion_max},
-                      {"hip_extension_max", m.hip_extension_max},
-                      {"knee_flexion_stance_max", m.knee_flexion_stance_max},
-                      {"knee_flexion_swing_max", m.knee_flexion_swing_max},
-                      {"ankle_dorsiflexion_max", m.ankle_dorsiflexion_max},
-                      {"ankle_plantarflexion_max", m.ankle_plantarflexion_max}};
-    q["com_vertical_excursion_m"] = m.com_vertical_excursion_m;
-    q["com_lateral_excursion_m"] = m.com_lateral_excursion_m;
-    q["foot_slip_m"] = m.foot_slip_m;
-    q["min_toe_clearance_m"] = m.min_toe_clearance_m;
-    q["foot_drag_m"] = m.foot_drag_m;
+    for (const MetricInfo& info : metric_table()) {
+      if (*info.json_group) q[info.json_group][info.json_key] = m.*info.field;
+      else q[info.json_key] = m.*info.field;
+    }
     j["subjects"].push_back(q);
   }
   return j.dump(2) + "\n";
 }
 
 std::string metrics_csv(const StudyResult& r) {
-  std::string out =
-      "label,age,sex,height_m,leg_length_m,speed_law,pattern,speed_mps,cadence_spm,step_length_m,stride_length_m,"
-      "stride_time_s,stance_pct,swing_pct,double_support_pct,stride_time_cv_pct,rom_hip_deg,rom_knee_deg,"
-      "rom_ankle_deg,rom_pelvis_tilt_deg,rom_pelvis_obliquity_deg,rom_pelvis_rotation_deg,rom_shoulder_deg,"
-      "rom_elbow_deg,hip_flexion_max_deg,hip_extension_max_deg,knee_flexion_stance_max_deg,"
-      "knee_flexion_swing_max_deg,ankle_dorsiflexion_max_deg,ankle_plantarflexion_max_deg,"
-      "com_vertical_excursion_m,com_lateral_excursion_m,foot_slip_m,min_toe_clearance_m,foot_drag_m\n";
+  std::string out = "label,age,sex,height_m,leg_length_m,speed_law,pattern";
+  for (const MetricInfo& info : metric_table()) out += std::string(",") + info.csv;
+  out += "\n";
   for (const SubjectResult& s : r.subjects) {
     const GaitMetrics& m = s.metrics;
     const double v[] = {s.subject.subject.age, s.subject.subject.height, s.subject.body.leg_length()};
     out += s.subject.subject.label + "," + fmt("%g", v[0]) + "," + std::string(name(s.subject.subject.sex)) + "," +
            fmt("%.3f", v[1]) + "," + fmt("%.4f", v[2]) + "," + r.speed_law + "," + s.pattern;
-    for (double x : {m.speed_mps, m.cadence_spm, m.step_length_m, m.stride_length_m, m.stride_time_s, m.stance_pct,
-                     m.swing_pct, m.double_support_pct, m.stride_time_cv_pct, m.rom_hip, m.rom_knee, m.rom_ankle,
-                     m.rom_pelvis_tilt, m.rom_pelvis_obliquity, m.rom_pelvis_rotation, m.rom_shoulder, m.rom_elbow,
-                     m.hip_flexion_max, m.hip_extension_max, m.knee_flexion_stance_max, m.knee_flexion_swing_max,
-                     m.ankle_dorsiflexion_max, m.ankle_plantarflexion_max, m.com_vertical_excursion_m,
-                     m.com_lateral_excursion_m, m.foot_slip_m, m.min_toe_clearance_m, m.foot_drag_m})
+    for (const MetricInfo& info : metric_table()) {
+      const double x = m.*info.field;
       out += "," + fmt("%.6g", x);
+    }
     out += "\n";
   }
   return out;
@@ -110,22 +86,33 @@ std::string metrics_table(const StudyResult& r) {
   std::string out = r.title + "\npattern" + (one_pattern ? ": " : "s: ") + patterns + "; speed law: " + r.speed_law +
                     "\nspeeds: " + speeds + "\nmeasured from gait events detected in the kinematics\n\n";
   char line[512];
-  std::snprintf(line, sizeof line, "%-14s %4s %-6s %7s %9s %8s %8s %8s %7s %7s %6s %6s %6s %6s %6s\n", "subject",
-                "age", "sex", "speed", "cadence", "step", "stride", "cycle", "stance", "dbl sup", "CV", "hip", "knee",
-                "ankle", "arm");
-  out += line;
-  std::snprintf(line, sizeof line, "%-14s %4s %-6s %7s %9s %8s %8s %8s %7s %7s %6s %6s %6s %6s %6s\n", "", "y", "",
-                "m/s", "steps/min", "m", "m", "s", "%", "%", "%", "ROM", "ROM", "ROM", "ROM");
-  out += line;
+  // One column per metric the table shows, as wide as its header or unit.
+  std::string head, units, rows;
+  std::snprintf(line, sizeof line, "%-14s %4s %-6s", "subject", "age", "sex");
+  head = line;
+  std::snprintf(line, sizeof line, "%-14s %4s %-6s", "", "y", "");
+  units = line;
+  for (const MetricInfo& info : metric_table()) {
+    if (!(info.show & MetricInfo::kTable)) continue;
+    const int w = static_cast<int>(std::max({std::strlen(info.column), std::strlen(info.unit), std::size_t{6}}));
+    std::snprintf(line, sizeof line, " %*s", w, info.column);
+    head += line;
+    std::snprintf(line, sizeof line, " %*s", w, info.unit);
+    units += line;
+  }
+  out += head + "\n" + units + "\n";
   for (const SubjectResult& s : r.subjects) {
     const GaitMetrics& m = s.metrics;
-    std::snprintf(line, sizeof line,
-                  "%-14s %4.0f %-6s %7.3f %9.1f %8.3f %8.3f %8.3f %7.1f %7.1f %6.1f %6.1f %6.1f %6.1f %6.1f\n",
-                  s.subject.subject.label.substr(0, 14).c_str(), s.subject.subject.age,
-                  std::string(name(s.subject.subject.sex)).c_str(), m.speed_mps, m.cadence_spm, m.step_length_m,
-                  m.stride_length_m, m.stride_time_s, m.stance_pct, m.double_support_pct, m.stride_time_cv_pct,
-                  m.rom_hip, m.rom_knee, m.rom_ankle, m.rom_shoulder);
+    std::snprintf(line, sizeof line, "%-14s %4.0f %-6s", s.subject.subject.label.substr(0, 14).c_str(),
+                  s.subject.subject.age, std::string(name(s.subject.subject.sex)).c_str());
     out += line;
+    for (const MetricInfo& info : metric_table()) {
+      if (!(info.show & MetricInfo::kTable)) continue;
+      const int w = static_cast<int>(std::max({std::strlen(info.column), std::strlen(info.unit), std::size_t{6}}));
+      std::snprintf(line, sizeof line, " %*s", w, format_metric(info, m.*info.field).c_str());
+      out += line;
+    }
+    out += "\n";
   }
   out += "\nprofiles: ";
   for (std::size_t i = 0; i < r.subjects.size(); ++i)
@@ -136,8 +123,10 @@ std::string metrics_table(const StudyResult& r) {
     const auto& B = r.subjects[b];
     out += "\n" + B.subject.subject.label + " vs " + A.subject.subject.label + ":\n";
     for (const MetricDifference& d : compare(A.metrics, B.metrics)) {
-      std::snprintf(line, sizeof line, "  %-24s %10.3f %10.3f %+10.3f %+8.1f %%  %s\n", d.name.c_str(), d.a, d.b,
-                    d.difference, d.percent, d.unit.c_str());
+      const MetricInfo& info = *find_metric(d.name);
+      std::snprintf(line, sizeof line, "  %-24s %10s %10s %10s %+8.1f %%  %s\n", d.name.c_str(),
+                    format_metric(info, d.a).c_str(), format_metric(info, d.b).c_str(),
+                    format_metric(info, d.difference, true).c_str(), d.percent, d.unit.c_str());
       out += line;
     }
   }

@@ -1,5 +1,7 @@
 #include "analysis/metrics.h"
 
+#include "analysis/metric_table.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -224,25 +226,11 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
 
 std::vector<MetricDifference> compare(const GaitMetrics& a, const GaitMetrics& b) {
   std::vector<MetricDifference> rows;
-  auto add = [&](const char* n, const char* u, double x, double y) {
-    rows.push_back({n, u, x, y, y - x, x != 0 ? 100.0 * (y - x) / std::fabs(x) : 0.0});
-  };
-  add("speed", "m/s", a.speed_mps, b.speed_mps);
-  add("cadence", "steps/min", a.cadence_spm, b.cadence_spm);
-  add("step length", "m", a.step_length_m, b.step_length_m);
-  add("stride length", "m", a.stride_length_m, b.stride_length_m);
-  add("stride time", "s", a.stride_time_s, b.stride_time_s);
-  add("stance", "%", a.stance_pct, b.stance_pct);
-  add("double support", "%", a.double_support_pct, b.double_support_pct);
-  add("stride time CV", "%", a.stride_time_cv_pct, b.stride_time_cv_pct);
-  add("hip ROM", "deg", a.rom_hip, b.rom_hip);
-  add("knee ROM", "deg", a.rom_knee, b.rom_knee);
-  add("ankle ROM", "deg", a.rom_ankle, b.rom_ankle);
-  add("pelvis rotation ROM", "deg", a.rom_pelvis_rotation, b.rom_pelvis_rotation);
-  add("shoulder ROM", "deg", a.rom_shoulder, b.rom_shoulder);
-  add("elbow ROM", "deg", a.rom_elbow, b.rom_elbow);
-  add("COM vertical excursion", "m", a.com_vertical_excursion_m, b.com_vertical_excursion_m);
-  add("min toe clearance", "m", a.min_toe_clearance_m, b.min_toe_clearance_m);
+  for (const MetricInfo& info : metric_table()) {
+    if (!(info.show & MetricInfo::kCompare)) continue;
+    const double x = a.*info.field, y = b.*info.field;
+    rows.push_back({info.label, info.unit, x, y, y - x, x != 0 ? 100.0 * (y - x) / std::fabs(x) : 0.0});
+  }
   return rows;
 }
 

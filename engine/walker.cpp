@@ -56,7 +56,6 @@ double soft_cap(double y, double cap, double k) {
 // max(d, 0), smoothed over a millimetre.
 double smooth_positive(double d) { return 0.5 * (d + std::sqrt(d * d + 1e-6)); }
 
-double angle_deg(const glm::dquat& q) { return 2.0 * std::acos(std::min(1.0, std::fabs(q.w))) / kDeg; }
 
 double smoothstep(double e0, double e1, double x) {
   const double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
@@ -281,15 +280,6 @@ void Walker::update_gait(double speed) {
   P.stance_fraction = gait_.stance_fraction;
   P.stride_length = gait_.stride_length;
   P.speed_saturated = gait_.saturated;
-}
-
-Walker::LegCorrection Walker::leg_correction(Side side) const {
-  const int s = static_cast<int>(side);
-  LegCorrection c;
-  c.hip_deg = angle_deg(pose_.local_rotation[kHip[s]] * glm::inverse(pattern_hip_[s]));
-  const glm::dquat k = pose_.local_rotation[kKnee[s]];
-  c.knee_deg = 2.0 * std::atan2(-k.z, k.w) / kDeg - pose_.dof[s][index(Dof::KneeFlexion)];
-  return c;
 }
 
 void Walker::evaluate_dofs() {

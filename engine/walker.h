@@ -133,11 +133,6 @@ class Walker {
   // The velocity control loop for a speed, without stepping.
   GaitSolution solve(double speed) const;
 
-  // How far the foot lock moved a leg away from the pattern this frame (diagnostics, computed on demand):
-  // the rotation of the thigh and the change of knee flexion, degrees.
-  struct LegCorrection { double hip_deg = 0, knee_deg = 0; };
-  LegCorrection leg_correction(Side side) const;
-
  private:
   // The stance foot: it lands on its heel (or forefoot), rolls on the heel to flat, then on the forefoot
   // with the toes flat on the floor (see ankle_over_floor). Rolling, not sliding: the ankle's place is a

@@ -2,6 +2,7 @@
 
 #include "analysis/export.h"
 #include "analysis/export_study.h"
+#include "analysis/metric_table.h"
 #include "engine/atomic_file.h"
 #include "engine/error.h"
 #include "qt_ui/vtk_panel.h"
@@ -55,30 +56,6 @@
 namespace agewalk {
 
 namespace {
-
-// What each metric is, for the table's tooltips.
-QString metric_tip(const std::string& name) {
-  static const std::pair<const char*, const char*> tips[] = {
-      {"speed", "Mean walking speed over the recorded strides (m/s)."},
-      {"cadence", "Steps per minute (two steps per stride)."},
-      {"step length", "Forward distance from one heel strike to the next of the other foot (m)."},
-      {"stride length", "Forward distance between two heel strikes of the same foot (m)."},
-      {"stride time", "Duration of one gait cycle, heel strike to heel strike of the same foot (s)."},
-      {"stance", "Share of the gait cycle a foot is on the ground (%). Rises with age."},
-      {"double support", "Share of the cycle both feet are on the ground (%). Rises with age: a safer, slower gait."},
-      {"stride time CV", "Stride-to-stride variability of the cycle duration (% of the mean): the arrhythmia of old age."},
-      {"hip ROM", "Range of hip flexion-extension over the cycle (deg). Reduced hip extension is the seed paper's age attribute."},
-      {"knee ROM", "Range of knee flexion over the cycle (deg)."},
-      {"ankle ROM", "Range of ankle dorsi-plantarflexion (deg). Push-off weakens with age."},
-      {"pelvis rotation ROM", "Range of pelvic rotation about the vertical (deg)."},
-      {"shoulder ROM", "Arm swing: range of shoulder flexion (deg). Much smaller in old age."},
-      {"elbow ROM", "Range of elbow flexion (deg)."},
-      {"COM vertical excursion", "Rise and fall of the centre of mass per step (m)."},
-  };
-  for (const auto& [n, t] : tips)
-    if (name == n) return t;
-  return {};
-}
 
 QString dof_tip(Dof d) {
   const QString n = QString::fromUtf8(std::string(name(d)).c_str());
@@ -824,15 +801,15 @@ void MainWindow::refresh_metrics() {
                                        QString::fromStdString(s[1].subject.subject.label), "B - A", "%"});
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const MetricDifference& m = rows[r];
-    const QString tip = metric_tip(m.name);
+    const MetricInfo* info = find_metric(m.name);
+    const QString tip = info ? QString::fromUtf8(info->description) : QString();
     auto set = [&](int c, const QString& text) {
       auto* item = new QTableWidgetItem(text);
       item->setToolTip(tip);
       if (c > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       metrics_->setItem(static_cast<int>(r), c, item);
     };
-    // Decimals by unit: lengths and times to the millimetre and millisecond, the rest to a tenth.
-    const int dp = (m.unit == "m" || m.unit == "s" || m.unit == "m/s") ? 3 : 1;
+    const int dp = info ? info->decimals : 1;
     set(0, QString::fromStdString(m.name + " (" + m.unit + ")"));
     set(1, QString::number(m.a, 'f', dp));
     set(2, QString::number(m.b, 'f', dp));
@@ -901,6 +878,7 @@ void MainWindow::tick() {
   if (last_tick_ns_ == 0) {
     last_tick_ns_ = now;
     fps_since_ns_ = now;
+    fps_shown_ns_ = now;
   }
   const double dt = static_cast<double>(now - last_tick_ns_) / 1e9;
   last_tick_ns_ = now;
@@ -917,7 +895,12 @@ void MainWindow::tick() {
   // Frames per second since playback started: pictures of the 3D view shown, not ticks.
   const int shown = scene_->frames_rendered() - fps_frames_;
   if (now > fps_since_ns_) fps_ = shown / (static_cast<double>(now - fps_since_ns_) / 1e9);
-  if (++fps_ticks_ % 60 == 0) statusBar()->showMessage(QString("playback %1 frames/s").arg(fps_, 0, 'f', 1));
+  ++fps_ticks_;
+  // Said twice a second of wall time, however slowly the frames come.
+  if (now - fps_shown_ns_ >= 500000000) {
+    fps_shown_ns_ = now;
+    statusBar()->showMessage(QString("playback %1 frames/s").arg(fps_, 0, 'f', 1));
+  }
 }
 
 void MainWindow::set_playback_speed(double x) {

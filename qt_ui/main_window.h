@@ -157,7 +157,7 @@ class MainWindow : public QMainWindow {
   QElapsedTimer replot_clock_;
   std::set<VtkPanel*> replot_waiting_;
   int fps_frames_ = 0, fps_ticks_ = 0;  // the 3D view's frames when playback started; ticks since
-  qint64 fps_since_ns_ = 0;
+  qint64 fps_since_ns_ = 0, fps_shown_ns_ = 0;  // playback start; the last time the rate was shown
   bool updating_ = false;
   std::atomic<bool> cancel_{false};
   bool exporting_ = false;

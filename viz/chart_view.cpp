@@ -3,6 +3,8 @@
 // Redrawing a chart with its text costs far more than a frame of the 3D scene in software rendering,
 // and only the cursors move while the clock runs.
 #include "viz/views.h"
+
+#include "analysis/metric_table.h"
 #include "viz/x_display.h"
 
 #include <vtkActor2D.h>
@@ -627,17 +629,10 @@ struct ChartView::Impl {
   // The A-versus-B table: one column per subject, then B - A and its percentage for two subjects.
   void draw_metrics() {
     const auto& subjects = study->subjects;
-    struct Row { const char* name; const char* unit; double GaitMetrics::*field; const char* format; };
-    const Row rows[] = {{"speed", "m/s", &GaitMetrics::speed_mps, "%.2f"},
-                        {"cadence", "steps/min", &GaitMetrics::cadence_spm, "%.1f"},
-                        {"step length", "m", &GaitMetrics::step_length_m, "%.3f"},
-                        {"stance", "%", &GaitMetrics::stance_pct, "%.1f"},
-                        {"double support", "%", &GaitMetrics::double_support_pct, "%.1f"},
-                        {"hip ROM", "deg", &GaitMetrics::rom_hip, "%.1f"},
-                        {"knee ROM", "deg", &GaitMetrics::rom_knee, "%.1f"},
-                        {"ankle ROM", "deg", &GaitMetrics::rom_ankle, "%.1f"},
-                        {"arm swing", "deg", &GaitMetrics::rom_shoulder, "%.1f"}};
-    const int nrows = static_cast<int>(sizeof rows / sizeof rows[0]) + 2;
+    std::vector<const MetricInfo*> rows;
+    for (const MetricInfo& m : metric_table())
+      if (m.show & MetricInfo::kPanel) rows.push_back(&m);
+    const int nrows = static_cast<int>(rows.size()) + 2;
     const int fs = std::min(font(), static_cast<int>(0.62 * height / nrows));
     const bool two = subjects.size() == 2;
     const std::size_t ncols = 1 + subjects.size() + (two ? 2 : 0);
@@ -650,12 +645,12 @@ struct ChartView::Impl {
       cols[3] = "B - A\n";
       cols[4] = "%\n";
     }
-    for (const Row& r : rows) {
-      cols[0] += std::string("\n") + r.name + " (" + r.unit + ")";
-      for (std::size_t i = 0; i < subjects.size(); ++i) cols[1 + i] += "\n" + fmt(r.format, subjects[i].metrics.*r.field);
+    for (const MetricInfo* r : rows) {
+      cols[0] += std::string("\n") + r->label + " (" + r->unit + ")";
+      for (std::size_t i = 0; i < subjects.size(); ++i) cols[1 + i] += "\n" + format_metric(*r, subjects[i].metrics.*r->field);
       if (two) {
-        const double a = subjects[0].metrics.*r.field, b = subjects[1].metrics.*r.field;
-        cols[3] += "\n" + fmt((std::string("%+") + (r.format + 1)).c_str(), b - a);
+        const double a = subjects[0].metrics.*r->field, b = subjects[1].metrics.*r->field;
+        cols[3] += "\n" + format_metric(*r, b - a, true);
         cols[4] += "\n" + (a != 0 ? fmt("%+.0f %%", 100.0 * (b - a) / std::fabs(a)) : std::string("-"));
       }
     }
@@ -692,10 +687,6 @@ ChartView::~ChartView() = default;
 void ChartView::set_study(const StudyResult& study) {
   impl_->study = &study;
   impl_->dirty = true;
-}
-void ChartView::set_area(Rect area) {
-  impl_->area = area;
-  impl_->overlay->SetViewport(area.x0, area.y0, area.x1, area.y1);
 }
 void ChartView::set_style(const Style& style) {
   impl_->style = style;

@@ -123,7 +123,7 @@ std::string curve_figure_png(const CurveFigure& fig) {
     if (s.y.size() < 2) continue;
     std::vector<cv::Point> pts;
     for (std::size_t i = 0; i < s.y.size(); ++i) {
-      const cv::Point p = px(100.0 * i / (s.y.size() - 1), s.y[i]);
+      const cv::Point p = px(100.0 * static_cast<double>(i) / static_cast<double>(s.y.size() - 1), s.y[i]);
       pts.emplace_back(p.x - plot.x, p.y - plot.y);
     }
     if (s.dashed) dashed_polyline(inside, pts, bgr(s.colour), 2);

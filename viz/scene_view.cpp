@@ -568,10 +568,6 @@ void SceneView::reset_view() {
   impl_->zoom = 1;
   impl_->replace_cameras();
 }
-void SceneView::set_area(Rect area) {
-  impl_->area = area;
-  impl_->set_viewports();
-}
 Layout SceneView::layout() const { return impl_->layout; }
 Camera SceneView::camera() const { return impl_->camera; }
 void SceneView::update(double t) { impl_->update(t); }

@@ -71,7 +71,6 @@ class SceneView {
   void set_study(const StudyResult& study);
   void set_layout(Layout layout);
   void set_camera(Camera camera);
-  void set_area(Rect area);
   Layout layout() const;
   Camera camera() const;
   // The viewer's turn on top of the preset, kept while the walkers move: orbit about the focal point
@@ -111,7 +110,6 @@ class ChartView {
   ChartView& operator=(const ChartView&) = delete;
 
   void set_study(const StudyResult& study);
-  void set_area(Rect area);
   Rect area() const;
   void set_style(const Style& style);
   ChartKind kind() const;

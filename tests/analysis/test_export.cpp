@@ -1,6 +1,7 @@
 // Every export read back with the project's own readers, and checked against the values written.
 #include "analysis/export.h"
 #include "analysis/export_study.h"
+#include "analysis/metric_table.h"
 #include "engine/atomic_file.h"
 #include "engine/error.h"
 
@@ -8,9 +9,11 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 using namespace agewalk;
@@ -65,6 +68,67 @@ TEST(Export, MetricsJsonHasTheDocumentedShape) {
   EXPECT_EQ(s["sex"], "female");
   EXPECT_GT(s["peaks_deg"]["hip_extension_max"].get<double>(), 0);  // positive degrees
   EXPECT_GT(s["peaks_deg"]["ankle_plantarflexion_max"].get<double>(), 0);
+}
+
+// One table of metrics: every entry appears in the JSON (in its group), as a CSV column with the same value,
+// in the comparison when it says so, and with a description for the tooltips; labels and CSV names are unique.
+TEST(Export, EveryOutputReadsTheOneMetricTable) {
+  const StudyResult& r = result();
+  const auto j = nlohmann::json::parse(metrics_json(r));
+  const std::string csv = metrics_csv(r);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  std::vector<std::string> columns;
+  for (std::stringstream ss(header); ss.good();) {
+    std::string c;
+    std::getline(ss, c, ',');
+    columns.push_back(c);
+  }
+  const std::string first_row = csv.substr(header.size() + 1, csv.find('\n', header.size() + 1) - header.size() - 1);
+  std::vector<std::string> values;
+  for (std::stringstream ss(first_row); ss.good();) {
+    std::string c;
+    std::getline(ss, c, ',');
+    values.push_back(c);
+  }
+  ASSERT_EQ(values.size(), columns.size());
+  std::set<std::string> labels, keys;
+  std::size_t compared = 0;
+  const GaitMetrics& m = r.subjects[0].metrics;
+  for (const MetricInfo& info : metric_table()) {
+    EXPECT_TRUE(labels.insert(info.label).second) << info.label;
+    EXPECT_TRUE(keys.insert(info.csv).second) << info.csv;
+    EXPECT_GT(std::strlen(info.description), 10u) << info.label;
+    EXPECT_LE(std::strlen(info.column), 9u) << info.label;
+    const auto& s = j["subjects"][0];
+    const auto& v = *info.json_group ? s[info.json_group][info.json_key] : s[info.json_key];
+    ASSERT_TRUE(v.is_number()) << info.csv;
+    EXPECT_DOUBLE_EQ(v.get<double>(), m.*info.field) << info.csv;
+    const auto at = std::find(columns.begin(), columns.end(), info.csv);
+    ASSERT_NE(at, columns.end()) << info.csv;
+    EXPECT_NEAR(std::stod(values[static_cast<std::size_t>(at - columns.begin())]), m.*info.field,
+                1e-5 * std::max(1.0, std::fabs(m.*info.field)))
+        << info.csv;
+    if (info.show & MetricInfo::kCompare) ++compared;
+    EXPECT_EQ(find_metric(info.label), &info);
+    EXPECT_EQ(find_metric(info.csv), &info);
+  }
+  EXPECT_EQ(columns.size(), 7 + metric_table().size());  // label .. pattern, then one per metric
+  const std::vector<MetricDifference> rows = compare(r.subjects[0].metrics, r.subjects[1].metrics);
+  ASSERT_EQ(rows.size(), compared);
+  for (const MetricDifference& d : rows) {
+    const MetricInfo* info = find_metric(d.name);
+    ASSERT_NE(info, nullptr) << d.name;
+    EXPECT_EQ(d.unit, info->unit);
+    EXPECT_DOUBLE_EQ(d.b - d.a, d.difference);
+  }
+  // The text table has a column for each metric it shows, headed by the table's column name.
+  const std::string table = metrics_table(r);
+  for (const MetricInfo& info : metric_table()) {
+    if (info.show & MetricInfo::kTable) EXPECT_NE(table.find(info.column), std::string::npos) << info.column;
+  }
+  EXPECT_EQ(find_metric("no such metric"), nullptr);
+  EXPECT_EQ(format_metric(*find_metric("cadence"), 121.26), "121.3");
+  EXPECT_EQ(format_metric(*find_metric("speed"), -0.0991, true), "-0.099");
 }
 
 TEST(Export, CurvesCsvHas101RowsAndPrefixedColumns) {

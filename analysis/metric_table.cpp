@@ -1,0 +1,94 @@
+#include "analysis/metric_table.h"
+
+#include <cstdio>
+
+namespace agewalk {
+
+namespace {
+
+using M = GaitMetrics;
+constexpr unsigned T = MetricInfo::kTable, C = MetricInfo::kCompare, P = MetricInfo::kPanel;
+
+const std::vector<MetricInfo> kMetrics = {
+    {"speed_mps", "", "speed_mps", "speed", "speed", "m/s", 3, "Mean walking speed over the recorded strides (m/s).",
+     &M::speed_mps, T | C | P},
+    {"cadence_spm", "", "cadence_spm", "cadence", "cadence", "steps/min", 1, "Steps per minute (two steps per stride).",
+     &M::cadence_spm, T | C | P},
+    {"step_length_m", "", "step_length_m", "step length", "step", "m", 3,
+     "Forward distance from one heel strike to the next of the other foot (m).", &M::step_length_m, T | C | P},
+    {"stride_length_m", "", "stride_length_m", "stride length", "stride", "m", 3,
+     "Forward distance between two heel strikes of the same foot (m).", &M::stride_length_m, T | C},
+    {"stride_time_s", "", "stride_time_s", "stride time", "cycle", "s", 3,
+     "Duration of one gait cycle, heel strike to heel strike of the same foot (s).", &M::stride_time_s, T | C},
+    {"stance_pct", "", "stance_pct", "stance", "stance", "%", 1,
+     "Share of the gait cycle a foot is on the ground (%). Rises with age.", &M::stance_pct, T | C | P},
+    {"swing_pct", "", "swing_pct", "swing", "swing", "%", 1, "Share of the gait cycle a foot is in the air (%).",
+     &M::swing_pct, 0},
+    {"double_support_pct", "", "double_support_pct", "double support", "dbl sup", "%", 1,
+     "Share of the cycle both feet are on the ground (%). Rises with age: a safer, slower gait.",
+     &M::double_support_pct, T | C | P},
+    {"stride_time_cv_pct", "", "stride_time_cv_pct", "stride time CV", "CV", "%", 1,
+     "Stride-to-stride variability of the cycle duration (% of the mean): the arrhythmia of old age.",
+     &M::stride_time_cv_pct, T | C},
+    {"rom_hip_deg", "rom_deg", "hip_flexion", "hip ROM", "hip", "deg", 1,
+     "Range of hip flexion-extension over the cycle (deg). Reduced hip extension is the seed paper's age attribute.",
+     &M::rom_hip, T | C | P},
+    {"rom_knee_deg", "rom_deg", "knee_flexion", "knee ROM", "knee", "deg", 1, "Range of knee flexion over the cycle (deg).",
+     &M::rom_knee, T | C | P},
+    {"rom_ankle_deg", "rom_deg", "ankle_flexion", "ankle ROM", "ankle", "deg", 1,
+     "Range of ankle dorsi-plantarflexion (deg). Push-off weakens with age.", &M::rom_ankle, T | C | P},
+    {"rom_pelvis_tilt_deg", "rom_deg", "pelvis_tilt", "pelvis tilt ROM", "tilt", "deg", 1,
+     "Range of pelvic tilt, anterior-posterior (deg).", &M::rom_pelvis_tilt, 0},
+    {"rom_pelvis_obliquity_deg", "rom_deg", "pelvis_obliquity", "pelvis obliquity ROM", "obliq", "deg", 1,
+     "Range of pelvic obliquity (list), up and down (deg).", &M::rom_pelvis_obliquity, 0},
+    {"rom_pelvis_rotation_deg", "rom_deg", "pelvis_rotation", "pelvis rotation ROM", "pelv rot", "deg", 1,
+     "Range of pelvic rotation about the vertical (deg).", &M::rom_pelvis_rotation, C},
+    {"rom_shoulder_deg", "rom_deg", "shoulder_flexion", "arm swing", "arm", "deg", 1,
+     "Arm swing: range of shoulder flexion (deg). Much smaller in old age.", &M::rom_shoulder, T | C | P},
+    {"rom_elbow_deg", "rom_deg", "elbow_flexion", "elbow ROM", "elbow", "deg", 1, "Range of elbow flexion (deg).",
+     &M::rom_elbow, C},
+    {"hip_flexion_max_deg", "peaks_deg", "hip_flexion_max", "peak hip flexion", "hip flex", "deg", 1,
+     "Greatest hip flexion over the cycle (deg), late in swing.", &M::hip_flexion_max, 0},
+    {"hip_extension_max_deg", "peaks_deg", "hip_extension_max", "peak hip extension", "hip ext", "deg", 1,
+     "Greatest hip extension over the cycle (deg), late in stance; less in old age.", &M::hip_extension_max, 0},
+    {"knee_flexion_stance_max_deg", "peaks_deg", "knee_flexion_stance_max", "peak knee flexion in stance", "knee st",
+     "deg", 1, "Greatest knee flexion in stance (deg): the loading response.", &M::knee_flexion_stance_max, 0},
+    {"knee_flexion_swing_max_deg", "peaks_deg", "knee_flexion_swing_max", "peak knee flexion in swing", "knee sw", "deg",
+     1, "Greatest knee flexion in swing (deg).", &M::knee_flexion_swing_max, 0},
+    {"ankle_dorsiflexion_max_deg", "peaks_deg", "ankle_dorsiflexion_max", "peak dorsiflexion", "dorsi", "deg", 1,
+     "Greatest ankle dorsiflexion over the cycle (deg), late in stance.", &M::ankle_dorsiflexion_max, 0},
+    {"ankle_plantarflexion_max_deg", "peaks_deg", "ankle_plantarflexion_max", "peak plantarflexion", "plantar", "deg", 1,
+     "Greatest ankle plantarflexion over the cycle (deg): push-off, just after toe off.", &M::ankle_plantarflexion_max,
+     0},
+    {"com_vertical_excursion_m", "", "com_vertical_excursion_m", "COM vertical excursion", "COM vert", "m", 3,
+     "Rise and fall of the centre of mass per step (m).", &M::com_vertical_excursion_m, C},
+    {"com_lateral_excursion_m", "", "com_lateral_excursion_m", "COM lateral excursion", "COM lat", "m", 3,
+     "Side-to-side sway of the centre of mass over a stride (m).", &M::com_lateral_excursion_m, 0},
+    {"foot_slip_m", "", "foot_slip_m", "foot slip", "slip", "m", 4,
+     "Worst travel of a planted foot point along the floor in stance (m): 0 for a foot that stays put.", &M::foot_slip_m,
+     0},
+    {"min_toe_clearance_m", "", "min_toe_clearance_m", "min toe clearance", "MTC", "m", 3,
+     "Least height of the swing foot's lowest point in mid-swing (m; Winter 1992: 0.013).", &M::min_toe_clearance_m, C},
+    {"foot_drag_m", "", "foot_drag_m", "foot drag", "drag", "m", 4,
+     "Worst travel of a heel, ball or toe point within 5 mm of the floor beyond 1 cm (m): 0 when no foot drags.",
+     &M::foot_drag_m, 0},
+};
+
+}  // namespace
+
+const std::vector<MetricInfo>& metric_table() { return kMetrics; }
+
+const MetricInfo* find_metric(const std::string& s) {
+  for (const MetricInfo& m : kMetrics)
+    if (s == m.label || s == m.csv) return &m;
+  return nullptr;
+}
+
+std::string format_metric(const MetricInfo& m, double value, bool sign) {
+  char f[16], b[64];
+  std::snprintf(f, sizeof f, sign ? "%%+.%df" : "%%.%df", m.decimals);
+  std::snprintf(b, sizeof b, f, value);
+  return b;
+}
+
+}  // namespace agewalk
