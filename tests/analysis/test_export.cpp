@@ -124,7 +124,9 @@ TEST(Export, EveryOutputReadsTheOneMetricTable) {
   // The text table has a column for each metric it shows, headed by the table's column name.
   const std::string table = metrics_table(r);
   for (const MetricInfo& info : metric_table()) {
-    if (info.show & MetricInfo::kTable) EXPECT_NE(table.find(info.column), std::string::npos) << info.column;
+    if (info.show & MetricInfo::kTable) {
+      EXPECT_NE(table.find(info.column), std::string::npos) << info.column;
+    }
   }
   EXPECT_EQ(find_metric("no such metric"), nullptr);
   EXPECT_EQ(format_metric(*find_metric("cadence"), 121.26), "121.3");
