@@ -268,6 +268,15 @@ std::string validation_report(const std::string& winter_path, const std::string&
   }
   const SubjectResult slow = walk(25, 1.70, 0.0, 0.8, "normative"), fast = walk(25, 1.70, 0.0, 1.6, "normative");
   const double com_slow = slow.metrics.com_vertical_excursion_m, com_fast = fast.metrics.com_vertical_excursion_m;
+  // The COM's largest vertical acceleration at 1.3 m/s (second differences at 100 Hz, after the first stride).
+  double com_acc_max = 0;
+  {
+    const SubjectResult natural = walk(25, 1.70, 0.0, 1.3, "normative");
+    const Trial& t = natural.trial;
+    const double h = 1.0 / t.rate;
+    for (std::size_t k = std::max<std::size_t>(t.frames() / 10, 1); k + 1 < t.frames(); ++k)
+      com_acc_max = std::max(com_acc_max, std::fabs(t.com[k + 1].y - 2 * t.com[k].y + t.com[k - 1].y) / (h * h));
+  }
   // The pelvis (root joint) over the same trials, after the first stride.
   auto root_range = [](const Trial& t) {
     double lo = 1e9, hi = -1e9;
@@ -299,6 +308,12 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "stance knee flexes more with speed, which lowers the mid-stance peak, and the landing approach takes the "
         "height the faster pattern's stance leg would add. (Orendurff measured with a pelvis-based estimate, which "
         "moves more than the whole-body COM.)\n"
+        "- **The COM's vertical path has corners**: for a 25-year-old woman at 1.3 m/s its largest vertical "
+        "acceleration is " + f("%.0f", com_acc_max) + " m/s^2 (people: about 3-5 m/s^2, the vertical ground force "
+        "staying within about 0.7-1.4 body weights), where the body is let down onto the landing leg (a fall of "
+        "about 2.5 cm over the last 9 % of the cycle) and where the landing leg lifts it after heel strike; between "
+        "them the path is smooth, highest near mid-stance and lowest at heel strike. The same geometric "
+        "disagreement as below sets it; forces estimated from this motion would show spikes there.\n"
         "- **Realised angles depart from the personified pattern by more than 2 deg RMS** (table above; within 2 deg "
         "only for the hip between 1.3 and 1.6 m/s), most at the ankle in terminal stance and pre-swing, at the knee at "
         "heel strike (it lands bent 6 deg or more) and in mid-swing (the clearance below), and most at the slow end of "
