@@ -50,6 +50,6 @@ vtk_module_autoinit(TARGETS qt_ui_tests MODULES ${VTK_LIBRARIES})
 add_dependencies(qt_ui_tests agewalk)
 # One at a time: windows of two test processes on one X server would take each other's keyboard focus.
 # The panels as pictures (the default under software OpenGL), then as QVTKOpenGLNativeWidgets (with a GPU).
-gtest_discover_tests(qt_ui_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_keyboard_focus)
+gtest_discover_tests(qt_ui_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_keyboard_focus SKIP_RETURN_CODE 77)
 gtest_discover_tests(qt_ui_tests DISCOVERY_MODE PRE_TEST TEST_PREFIX "OpenGLWidgets." EXTRA_ARGS --views=opengl
-  PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_keyboard_focus)
+  PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_keyboard_focus SKIP_RETURN_CODE 77)

@@ -433,9 +433,12 @@ TEST(App, ProfileEditorSelectsTheKeyNearestTheSubject) {
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
+  // Listing the tests needs no display (ctest discovers them so); running them does. Without one, each is
+  // reported as skipped (exit 77, ctest's SKIP_RETURN_CODE), never as passed.
+  if (::testing::GTEST_FLAG(list_tests)) return RUN_ALL_TESTS();
   if (!std::getenv("DISPLAY")) {
-    std::printf("no X server: the desktop app's tests need one (run under xvfb-run)\n");
-    return 0;
+    std::printf("[  SKIPPED ] no X server: the desktop app's tests need one (run under xvfb-run)\n");
+    return 77;
   }
   XInitThreads();
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
