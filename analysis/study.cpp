@@ -1,6 +1,7 @@
 #include "analysis/study.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -79,14 +80,24 @@ SubjectResult walk_at(double age, double speed, const std::string& pattern, doub
 StudyResult run_study_for_clock(const Session& session, StudyOptions options, double clock_s) {
   options.duration = 0;
   StudyResult study = run_study(session, options);
-  double recorded = 0;
-  for (const SubjectResult& s : study.subjects)
-    if (!s.trial.time.empty()) recorded = std::max(recorded, s.trial.time.back());
-  if (clock_s > recorded) {
+  if (clock_s > study_duration(study)) {
     options.duration = clock_s;
     study = run_study(session, options);
   }
   return study;
+}
+
+double study_duration(const StudyResult& study) {
+  double d = 0;
+  for (const SubjectResult& s : study.subjects)
+    if (!s.trial.time.empty()) d = std::max(d, s.trial.time.back());
+  return d;
+}
+
+std::size_t frame_at(const Trial& trial, double t) {
+  if (trial.frames() == 0) return 0;
+  const double f = std::max(0.0, t * trial.rate);
+  return std::min(static_cast<std::size_t>(std::lround(f)), trial.frames() - 1);
 }
 
 std::string speed_description(const SubjectResult& s, const StudyResult& study) {

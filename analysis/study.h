@@ -54,6 +54,11 @@ SubjectResult walk_at(double age, double speed_mps, const std::string& pattern =
 // clip shorter than a stride still shows whole cycles and measured speeds. options.duration is ignored.
 StudyResult run_study_for_clock(const Session& session, StudyOptions options, double clock_s);
 
+// The study's clock: it runs to the end of the longest trial; the frame of a trial nearest to time t,
+// clamped to the trial. Every view and every front end reads the time line through these.
+double study_duration(const StudyResult& study);
+std::size_t frame_at(const Trial& trial, double t);
+
 // One subject of a session (index i), optionally with a profile that replaces the one its age or gait
 // file gives (an edited profile): what a desktop app re-runs when one subject changes.
 SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& pattern, const SpeedLaw& law,

@@ -79,19 +79,6 @@ glm::dvec3 point(const Trial& t, double f, int k) {
 
 }  // namespace
 
-std::size_t frame_at(const Trial& trial, double t) {
-  if (trial.frames() == 0) return 0;
-  const double f = std::max(0.0, t * trial.rate);
-  return std::min(static_cast<std::size_t>(std::lround(f)), trial.frames() - 1);
-}
-
-double study_duration(const StudyResult& study) {
-  double d = 0;
-  for (const SubjectResult& s : study.subjects)
-    if (!s.trial.time.empty()) d = std::max(d, s.trial.time.back());
-  return d;
-}
-
 struct SceneView::Impl {
   vtkRenderWindow* window;
   Rect area;

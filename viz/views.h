@@ -139,9 +139,4 @@ class ChartView {
   std::unique_ptr<Impl> impl_;
 };
 
-// The time line of a study: the longest trial.
-double study_duration(const StudyResult& study);
-// The frame of a trial nearest to time t, clamped to the trial.
-std::size_t frame_at(const Trial& trial, double t);
-
 }  // namespace agewalk

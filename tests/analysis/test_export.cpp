@@ -307,3 +307,17 @@ TEST(ExportStudy, FileNamesKeepLettersOfAnyScriptAndNeverCollide) {
   const std::vector<std::string> bare = export_paths("out/x", {"a", "b"});
   EXPECT_EQ(bare, std::vector<std::string>({"out/x-a", "out/x-b"}));
 }
+
+// The study's clock: it runs to the end of the longest trial, and a time maps to the nearest frame, clamped.
+TEST(StudyClock, RunsToTheLongestTrialAndClampsFrames) {
+  const StudyResult& r = result();
+  double longest = 0;
+  for (const SubjectResult& s : r.subjects) longest = std::max(longest, s.trial.time.back());
+  EXPECT_DOUBLE_EQ(study_duration(r), longest);
+  const Trial& t = r.subjects[0].trial;
+  EXPECT_EQ(frame_at(t, -1.0), 0u);
+  EXPECT_EQ(frame_at(t, 0.26 / t.rate), 0u);
+  EXPECT_EQ(frame_at(t, 0.74 / t.rate), 1u);
+  EXPECT_EQ(frame_at(t, 1e6), t.frames() - 1);
+  EXPECT_EQ(frame_at(Trial{}, 1.0), 0u);
+}
