@@ -224,6 +224,35 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
   return m;
 }
 
+std::vector<TimeInterval> stance_intervals(const Trial& tr, Side side) {
+  std::vector<TimeInterval> out;
+  double hs = -1;
+  bool in_stance = false;
+  for (const GaitEventRecord& e : tr.events) {
+    if (e.side != side) continue;
+    if (e.heel_strike) {
+      hs = e.time;
+      in_stance = true;
+    } else {
+      out.push_back({in_stance ? hs : 0.0, e.time});  // a foot on the ground at the start of the trial
+      in_stance = false;
+    }
+  }
+  if (in_stance && !tr.time.empty()) out.push_back({hs, tr.time.back()});
+  return out;
+}
+
+std::vector<TimeInterval> double_support_intervals(const Trial& tr) {
+  std::vector<TimeInterval> out;
+  const std::vector<TimeInterval> r = stance_intervals(tr, Side::Right), l = stance_intervals(tr, Side::Left);
+  for (const TimeInterval& x : r)
+    for (const TimeInterval& y : l) {
+      const double lo = std::max(x.begin, y.begin), hi = std::min(x.end, y.end);
+      if (hi > lo) out.push_back({lo, hi});
+    }
+  return out;
+}
+
 std::vector<MetricDifference> compare(const GaitMetrics& a, const GaitMetrics& b) {
   std::vector<MetricDifference> rows;
   for (const MetricInfo& info : metric_table()) {

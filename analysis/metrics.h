@@ -51,6 +51,15 @@ struct ComPath {
 };
 ComPath com_path(const Trial& trial, double stride_time_s);
 
+// When each foot is on the ground (heel strike to the next toe off of that foot, from the detected events;
+// a foot on the ground at the start or the end of the trial gives an interval cut there), and when both are
+// (double support), in seconds of the trial: what the gait diagram draws.
+struct TimeInterval {
+  double begin, end;
+};
+std::vector<TimeInterval> stance_intervals(const Trial& trial, Side side);
+std::vector<TimeInterval> double_support_intervals(const Trial& trial);
+
 // The gait-cycle phases of Perry's terminology, from heel strike (0 %) to the next (100 %), scaled to a
 // subject's stance: loading response ends at the opposite toe off (stance - 50 %), terminal stance at the
 // opposite heel strike (50 %), pre-swing at toe off; swing is split in thirds. With 62 % stance this is

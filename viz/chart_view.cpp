@@ -84,39 +84,6 @@ void add_row(vtkTable* t, double x, double y) {
   vtkDoubleArray::SafeDownCast(t->GetColumn(1))->InsertNextValue(y);
 }
 
-struct Interval {
-  double begin, end;
-};
-
-// Stance intervals of one foot (heel strike to the next toe off of that foot), from the detected events.
-std::vector<Interval> stance_of(const Trial& tr, Side side) {
-  std::vector<Interval> out;
-  double hs = -1;
-  bool in_stance = false;
-  for (const GaitEventRecord& e : tr.events) {
-    if (e.side != side) continue;
-    if (e.heel_strike) {
-      hs = e.time;
-      in_stance = true;
-    } else {
-      out.push_back({in_stance ? hs : 0.0, e.time});  // a foot on the ground at the start of the trial
-      in_stance = false;
-    }
-  }
-  if (in_stance && !tr.time.empty()) out.push_back({hs, tr.time.back()});
-  return out;
-}
-
-std::vector<Interval> intersect(const std::vector<Interval>& a, const std::vector<Interval>& b) {
-  std::vector<Interval> out;
-  for (const Interval& x : a)
-    for (const Interval& y : b) {
-      const double lo = std::max(x.begin, y.begin), hi = std::min(x.end, y.end);
-      if (hi > lo) out.push_back({lo, hi});
-    }
-  return out;
-}
-
 }  // namespace
 
 constexpr double kLineWidth = 2, kDotSize = 10;  // the cursors, pixels
@@ -549,10 +516,10 @@ struct ChartView::Impl {
     const Colour amber{245, 190, 60};
     for (std::size_t i = 0; i < n; ++i) {
       const Trial& tr = subjects[i].trial;
-      const std::vector<Interval> r = stance_of(tr, Side::Right), l = stance_of(tr, Side::Left);
+      const std::vector<TimeInterval> r = stance_intervals(tr, Side::Right), l = stance_intervals(tr, Side::Left);
       // Double support behind both of the subject's rows.
       auto ds = xy_table("t", "double support");
-      for (const Interval& iv : intersect(r, l)) {
+      for (const TimeInterval& iv : double_support_intervals(tr)) {
         add_row(ds, iv.begin, row_y(i, 0) - 0.5);
         add_row(ds, iv.end, row_y(i, 0) - 0.5);
       }
@@ -569,7 +536,7 @@ struct ChartView::Impl {
         add_row(track, study_duration(*study), row_y(i, side));
         line(chart, track, c, 255, 1.5f)->SetLegendVisibility(false);
         auto bars = xy_table("t", "stance");
-        for (const Interval& iv : side == 0 ? r : l) {
+        for (const TimeInterval& iv : side == 0 ? r : l) {
           add_row(bars, iv.begin, row_y(i, side));
           add_row(bars, iv.end, row_y(i, side));
         }

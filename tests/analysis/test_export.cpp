@@ -321,3 +321,22 @@ TEST(StudyClock, RunsToTheLongestTrialAndClampsFrames) {
   EXPECT_EQ(frame_at(t, 1e6), t.frames() - 1);
   EXPECT_EQ(frame_at(Trial{}, 1.0), 0u);
 }
+
+// The gait diagram's intervals: each foot's stance from its own events, double support where both are down;
+// over whole strides their shares are the measured stance and double support.
+TEST(StudyClock, StanceAndDoubleSupportIntervalsAddUpToTheMetrics) {
+  for (const SubjectResult& s : result().subjects) {
+    const Trial& t = s.trial;
+    const std::vector<TimeInterval> r = stance_intervals(t, Side::Right), ds = double_support_intervals(t);
+    ASSERT_GT(r.size(), 3u);
+    // Between the second and the last right heel strike: whole strides.
+    const double t0 = r[1].begin, t1 = r.back().begin;
+    double stance = 0, both = 0;
+    for (const TimeInterval& iv : r)
+      if (iv.begin >= t0 && iv.begin < t1) stance += iv.end - iv.begin;
+    for (const TimeInterval& iv : ds) both += std::max(0.0, std::min(iv.end, t1) - std::max(iv.begin, t0));
+    EXPECT_NEAR(100 * stance / (t1 - t0), s.metrics.stance_pct, 1.0) << s.subject.subject.label;
+    EXPECT_NEAR(100 * both / (t1 - t0), s.metrics.double_support_pct, 1.5) << s.subject.subject.label;
+    for (const TimeInterval& iv : ds) EXPECT_LT(iv.begin, iv.end);
+  }
+}
