@@ -6,6 +6,9 @@ add_library(agewalk_analysis STATIC
   spatiotemporal.cpp
   study.cpp
   export.cpp
+  export_bvh.cpp
+  export_mot.cpp
+  export_c3d.cpp
   export_study.cpp
   metrics.cpp
   metric_table.cpp

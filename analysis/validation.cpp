@@ -1,5 +1,6 @@
 #include "analysis/validation.h"
 
+#include "analysis/format.h"
 #include "analysis/normative_fit.h"
 #include "analysis/reference_data.h"
 #include "analysis/spatiotemporal.h"
@@ -16,11 +17,6 @@ namespace agewalk {
 
 namespace {
 
-std::string f(const char* fmt, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, v);
-  return b;
-}
 
 SubjectResult walk(double age, double height, double leg, double speed, const std::string& pattern) {
   return walk_at(age, speed, pattern, height, leg);
@@ -69,18 +65,18 @@ std::string validation_report(const std::string& winter_path, const std::string&
   const double rv = w.speed / w.hip_height;
   const WinterComparison cmp = compare_with_winter(winter_path);
   md += "## 1. Sagittal angles against Winter's stride\n\n"
-        "Winter (2009), Table A.1: one adult stride at natural cadence, " + f("%.3f", w.speed) + " m/s, stride " +
-        f("%.3f", w.stride_length) + " m in " + f("%.3f", w.stride_time) + " s, stance " +
-        f("%.1f", 100 * w.stance_fraction) + " % (events where the heel marker slows below 0.5 m/s and the toe marker passes it, interpolated "
-        "between frames), RV = " + f("%.2f", rv) +
+        "Winter (2009), Table A.1: one adult stride at natural cadence, " + format_number("%.3f", w.speed) + " m/s, stride " +
+        format_number("%.3f", w.stride_length) + " m in " + format_number("%.3f", w.stride_time) + " s, stance " +
+        format_number("%.1f", 100 * w.stance_fraction) + " % (events where the heel marker slows below 0.5 m/s and the toe marker passes it, interpolated "
+        "between frames), RV = " + format_number("%.2f", rv) +
         ". Angles from the markers (hip: thigh from the vertical; knee: thigh to shank; ankle: heel-toe line to "
         "the shank's perpendicular). *Pattern*: the normative pattern evaluated at Winter's RV. *Walker*: the "
         "realised angles of a walker with Winter's leg length at Winter's speed, after the foot lock.\n\n";
   md += "| joint | pattern r | pattern RMS (deg) | walker r | walker RMS (deg) |\n|---|---|---|---|---|\n";
   const Dof dofs[3] = {Dof::HipFlexion, Dof::KneeFlexion, Dof::AnkleFlexion};
   for (int k = 0; k < 3; ++k)
-    md += "| " + std::string(name(dofs[k])) + " | " + f("%.3f", cmp.pattern_r[k]) + " | " + f("%.2f", cmp.pattern_rms[k]) +
-          " | " + f("%.3f", cmp.walker_r[k]) + " | " + f("%.2f", cmp.walker_rms[k]) + " |\n";
+    md += "| " + std::string(name(dofs[k])) + " | " + format_number("%.3f", cmp.pattern_r[k]) + " | " + format_number("%.2f", cmp.pattern_rms[k]) +
+          " | " + format_number("%.3f", cmp.walker_r[k]) + " | " + format_number("%.2f", cmp.walker_rms[k]) + " |\n";
   md += "\nFigures (`agewalk-cli validate --figures docs/figures`, looked at): "
         "[hip](figures/winter-hip.png), [knee](figures/winter-knee.png), [ankle](figures/winter-ankle.png): "
         "Winter's curve, the pattern and the walker over the cycle, with the toe-off of each.\n\n"
@@ -90,7 +86,7 @@ std::string validation_report(const std::string& winter_path, const std::string&
   for (std::size_t i = 0; i <= 100; i += 5) {
     md += "| " + std::to_string(i);
     for (int k = 0; k < 3; ++k)
-      md += " | " + f("%.1f", cmp.winter[k][i]) + " | " + f("%.1f", cmp.pattern[k][i]) + " | " + f("%.1f", cmp.walker[k][i]);
+      md += " | " + format_number("%.1f", cmp.winter[k][i]) + " | " + format_number("%.1f", cmp.pattern[k][i]) + " | " + format_number("%.1f", cmp.walker[k][i]);
     md += " |\n";
   }
 
@@ -109,14 +105,14 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "Relative stride RLc = stride / leg length against RV = speed / leg length, least squares in log-log over all "
         "six treadmill speeds of Fukuchi et al. (2018).\n\n"
         "| law | coefficient | exponent | RMS error |\n|---|---|---|---|\n"
-        "| classic (Boulic 1990) | 1.346 | 0.5 | mean error on the young adults " + f("%+.1f", 100 * classic_err) + " % |\n"
-        "| normative: refitted to the " + std::to_string(fy.n) + " young-adult trials | " + f("%.4f", fy.coef) + " | " +
-        f("%.4f", fy.exponent) + " | " + f("%.1f", 100 * fy.rms_relative) + " % |\n"
-        "| (for reference: the " + std::to_string(fo.n) + " older-adult trials) | " + f("%.4f", fo.coef) + " | " +
-        f("%.4f", fo.exponent) + " | " + f("%.1f", 100 * fo.rms_relative) + " % |\n\n"
+        "| classic (Boulic 1990) | 1.346 | 0.5 | mean error on the young adults " + format_number("%+.1f", 100 * classic_err) + " % |\n"
+        "| normative: refitted to the " + std::to_string(fy.n) + " young-adult trials | " + format_number("%.4f", fy.coef) + " | " +
+        format_number("%.4f", fy.exponent) + " | " + format_number("%.1f", 100 * fy.rms_relative) + " % |\n"
+        "| (for reference: the " + std::to_string(fo.n) + " older-adult trials) | " + format_number("%.4f", fo.coef) + " | " +
+        format_number("%.4f", fo.exponent) + " | " + format_number("%.1f", 100 * fo.rms_relative) + " % |\n\n"
         "The classic law's stride is about 10 % long for these modern adults. Fukuchi's table has no stance "
         "times: the normative support law keeps the classic slope (Ds = 0.752 Dc + b) with b = " +
-        f("%.4f", normative.laws().support_intercept) + " s, through Winter's stance fraction.\n";
+        format_number("%.4f", normative.laws().support_intercept) + " s, through Winter's stance fraction.\n";
 
   // 3. Fukuchi by speed and group.
   md += "\n## 3. Spatio-temporal parameters by speed and group (Fukuchi et al. 2018)\n\n"
@@ -136,9 +132,9 @@ std::string validation_report(const std::string& winter_path, const std::string&
       age /= n, h /= n, leg /= n, sp /= n, step /= n, cad /= n;
       const SubjectResult m = walk(age, h, leg, sp, "normative");
       md += std::string("| ") + (g == 0 ? "young" : "older") + " | " + cat + " | " + std::to_string(v.size()) + " | " +
-            f("%.0f", age) + " | " + f("%.2f", sp) + " | " + f("%.3f", step) + " | " + f("%.3f", m.metrics.step_length_m) +
-            " | " + f("%+.1f %%", 100 * (m.metrics.step_length_m / step - 1)) + " | " + f("%.1f", cad) + " | " +
-            f("%.1f", m.metrics.cadence_spm) + " | " + f("%+.1f %%", 100 * (m.metrics.cadence_spm / cad - 1)) + " |\n";
+            format_number("%.0f", age) + " | " + format_number("%.2f", sp) + " | " + format_number("%.3f", step) + " | " + format_number("%.3f", m.metrics.step_length_m) +
+            " | " + format_number("%+.1f %%", 100 * (m.metrics.step_length_m / step - 1)) + " | " + format_number("%.1f", cad) + " | " +
+            format_number("%.1f", m.metrics.cadence_spm) + " | " + format_number("%+.1f %%", 100 * (m.metrics.cadence_spm / cad - 1)) + " |\n";
     }
   }
 
@@ -159,11 +155,11 @@ std::string validation_report(const std::string& winter_path, const std::string&
     const Pair pairs[] = {{"Fukuchi groups", ya, yh, yl, oa, oh, ol}, {"25 vs 80 y", 25, 1.70, 0, 80, 1.70, 0}};
     for (const Pair& p : pairs) {
       const SubjectResult a = walk(p.a1, p.h1, p.l1, v, "normative"), b = walk(p.a2, p.h2, p.l2, v, "normative");
-      md += "| " + f("%.2f", v) + " | " + p.name + " (" + f("%.0f", p.a1) + " vs " + f("%.0f", p.a2) + " y) | " +
-            f("%.3f", a.metrics.step_length_m) + " | " + f("%.3f", b.metrics.step_length_m) + " | " +
-            f("%+.1f %%", 100 * (b.metrics.step_length_m / a.metrics.step_length_m - 1)) + " | " +
-            f("%.1f", a.metrics.cadence_spm) + " | " + f("%.1f", b.metrics.cadence_spm) + " | " +
-            f("%+.1f %%", 100 * (b.metrics.cadence_spm / a.metrics.cadence_spm - 1)) + " |\n";
+      md += "| " + format_number("%.2f", v) + " | " + p.name + " (" + format_number("%.0f", p.a1) + " vs " + format_number("%.0f", p.a2) + " y) | " +
+            format_number("%.3f", a.metrics.step_length_m) + " | " + format_number("%.3f", b.metrics.step_length_m) + " | " +
+            format_number("%+.1f %%", 100 * (b.metrics.step_length_m / a.metrics.step_length_m - 1)) + " | " +
+            format_number("%.1f", a.metrics.cadence_spm) + " | " + format_number("%.1f", b.metrics.cadence_spm) + " | " +
+            format_number("%+.1f %%", 100 * (b.metrics.cadence_spm / a.metrics.cadence_spm - 1)) + " |\n";
     }
   }
 
@@ -182,14 +178,14 @@ std::string validation_report(const std::string& winter_path, const std::string&
     const double ratio = r.metrics.step_length_m / r.subject.body.leg_length();
     if (age == 26) sl26 = ratio, pf26 = r.metrics.ankle_plantarflexion_max;
     if (age == 79) sl79 = ratio, pf79 = r.metrics.ankle_plantarflexion_max;
-    md += "| " + f("%.0f", age) + " | " + f("%.3f", ba.speed(age, Sex::Female)) + " | " + f("%.3f", ba.speed(age, Sex::Male)) +
-          " | " + f("%.3f", ie.speed(age, Sex::Female)) + " | " + f("%.2f", ratio) + " |\n";
+    md += "| " + format_number("%.0f", age) + " | " + format_number("%.3f", ba.speed(age, Sex::Female)) + " | " + format_number("%.3f", ba.speed(age, Sex::Male)) +
+          " | " + format_number("%.3f", ie.speed(age, Sex::Female)) + " | " + format_number("%.2f", ratio) + " |\n";
   }
   md += "\n| figure | literature | model |\n|---|---|---|\n"
         "| step length / leg length at usual pace, 26 vs 79 years (Judge et al. 1996) | 0.74 vs 0.65 | " +
-        f("%.2f", sl26) + " vs " + f("%.2f", sl79) + " |\n"
-        "| late-stance plantarflexion, 26 vs 79 years (Judge et al. 1996) | 17 vs 13 deg | " + f("%.1f", pf26) + " vs " +
-        f("%.1f", pf79) + " deg |\n";
+        format_number("%.2f", sl26) + " vs " + format_number("%.2f", sl79) + " |\n"
+        "| late-stance plantarflexion, 26 vs 79 years (Judge et al. 1996) | 17 vs 13 deg | " + format_number("%.1f", pf26) + " vs " +
+        format_number("%.1f", pf79) + " deg |\n";
   {
     Session s;
     for (double age : {65.0, 92.0}) {
@@ -199,7 +195,7 @@ std::string validation_report(const std::string& winter_path, const std::string&
     }
     const StudyResult r = run_study(s, StudyOptions{});
     md += "| stride-time CV, healthy older adults (Gabell & Nayak 1984) and stage 3 | below 6 %, higher in frail gait | " +
-          f("%.1f", r.subjects[0].metrics.stride_time_cv_pct) + " % at 65 y, " + f("%.1f", r.subjects[1].metrics.stride_time_cv_pct) +
+          format_number("%.1f", r.subjects[0].metrics.stride_time_cv_pct) + " % at 65 y, " + format_number("%.1f", r.subjects[1].metrics.stride_time_cv_pct) +
           " % at 92 y |\n";
   }
   // 6. The realised walker: what a gait lab would measure of it, against the literature.
@@ -216,10 +212,10 @@ std::string validation_report(const std::string& winter_path, const std::string&
     for (double speed : {0.8, 1.3, 1.6}) {
       const SubjectResult r = walk(age, 1.70, 0.0, speed, "normative");
       const GaitMetrics& m = r.metrics;
-      md += "| " + f("%.0f", age) + " | " + f("%.2f", speed) + " | " + f("%.1f", m.stance_pct) + " | " +
-            f("%.1f", m.double_support_pct) + " | " + f("%.1f", 100 * m.com_vertical_excursion_m) + " | " +
-            f("%.1f", 100 * m.com_lateral_excursion_m) + " | " + f("%.2f", 100 * m.min_toe_clearance_m) + " | " +
-            f("%.1f", 1000 * m.foot_drag_m) + " | " + f("%.1f", 1000 * m.foot_slip_m) + " |\n";
+      md += "| " + format_number("%.0f", age) + " | " + format_number("%.2f", speed) + " | " + format_number("%.1f", m.stance_pct) + " | " +
+            format_number("%.1f", m.double_support_pct) + " | " + format_number("%.1f", 100 * m.com_vertical_excursion_m) + " | " +
+            format_number("%.1f", 100 * m.com_lateral_excursion_m) + " | " + format_number("%.2f", 100 * m.min_toe_clearance_m) + " | " +
+            format_number("%.1f", 1000 * m.foot_drag_m) + " | " + format_number("%.1f", 1000 * m.foot_slip_m) + " |\n";
     }
   // Realised against personified angles.
   md += "\nThe realised hip, knee and ankle flexion against the subject's own personified pattern (RMS over both "
@@ -232,11 +228,11 @@ std::string validation_report(const std::string& winter_path, const std::string&
       sub.age = age;
       sub.height = 1.70;
       const ResolvedSubject rs = resolve(sub, law);
-      md += "| " + f("%.0f", age);
+      md += "| " + format_number("%.0f", age);
       for (double speed : {0.5, 0.8, 1.3, 1.6, 2.0}) {
         Walker walker(rs.body, normative, rs.profile);
         const PatternFidelity fid = measure_pattern_fidelity(walker, speed);
-        md += " | " + f("%.1f", fid.hip_rms_deg) + " / " + f("%.1f", fid.knee_rms_deg) + " / " + f("%.1f", fid.ankle_rms_deg);
+        md += " | " + format_number("%.1f", fid.hip_rms_deg) + " / " + format_number("%.1f", fid.knee_rms_deg) + " / " + format_number("%.1f", fid.ankle_rms_deg);
       }
       md += " |\n";
     }
@@ -300,16 +296,16 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "pelvis: with the step-length gain and plus the tilt). Figures in section 1 show the result against "
         "Winter's stride.\n\n"
         "Known departures, with their numbers and reasons:\n\n"
-        "- **COM vertical excursion hardly grows with speed**: " + f("%.1f", 100 * com_slow) + " cm at 0.8 m/s, " +
-        f("%.1f", 100 * com_fast) + " cm at 1.6 m/s (Orendurff et al.: about 2.1 cm more). The excursion comes from the "
-        "legs: the pelvis (root) moves " + f("%.1f", 100 * root_range(slow.trial)) + " cm at 0.8 m/s and " +
-        f("%.1f", 100 * root_range(fast.trial)) + " cm at 1.6 m/s, and the swinging limbs, which rise "
+        "- **COM vertical excursion hardly grows with speed**: " + format_number("%.1f", 100 * com_slow) + " cm at 0.8 m/s, " +
+        format_number("%.1f", 100 * com_fast) + " cm at 1.6 m/s (Orendurff et al.: about 2.1 cm more). The excursion comes from the "
+        "legs: the pelvis (root) moves " + format_number("%.1f", 100 * root_range(slow.trial)) + " cm at 0.8 m/s and " +
+        format_number("%.1f", 100 * root_range(fast.trial)) + " cm at 1.6 m/s, and the swinging limbs, which rise "
         "while the pelvis is low, take about half of that growth out of the whole-body COM; the normative pattern's "
         "stance knee flexes more with speed, which lowers the mid-stance peak, and the landing approach takes the "
         "height the faster pattern's stance leg would add. (Orendurff measured with a pelvis-based estimate, which "
         "moves more than the whole-body COM.)\n"
         "- **The COM's vertical path has corners**: for a 25-year-old woman at 1.3 m/s its largest vertical "
-        "acceleration is " + f("%.0f", com_acc_max) + " m/s^2 (people: about 3-5 m/s^2, the vertical ground force "
+        "acceleration is " + format_number("%.0f", com_acc_max) + " m/s^2 (people: about 3-5 m/s^2, the vertical ground force "
         "staying within about 0.7-1.4 body weights), where the body is let down onto the landing leg (a fall of "
         "about 2.5 cm over the last 9 % of the cycle) and where the landing leg lifts it after heel strike; between "
         "them the path is smooth, highest near mid-stance and lowest at heel strike. The same geometric "
@@ -326,16 +322,16 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "pattern's own disagreement grows and so do the residuals (these disagreements were measured on the sagittal "
         "geometry of the 25-year-old's pattern when this was written; they change with the pattern).\n"
         "- **Late-stance plantarflexion falls with age about three times as much as Judge et al. found** (section 5: " +
-        f("%.1f", pf26) + " vs " + f("%.1f", pf79) + " deg against 17 vs 13). The young value is Winter's own (24 deg "
+        format_number("%.1f", pf26) + " vs " + format_number("%.1f", pf79) + " deg against 17 vs 13). The young value is Winter's own (24 deg "
         "at 64 % of his stride; Judge's marker set gives less). The drop comes mostly from the slower preferred speed "
         "(1.06 against 1.34 m/s), at which the normative pattern plantarflexes less, and from the foot lock, which at "
         "slow speeds lets the trailing heel rise less than the pattern asks (about 5 deg less at 79 years, about 3 deg "
         "more at 26): the older pattern's trailing leg is long enough to reach its toes without it.\n"
-        "- **Ankle range**: " + f("%.1f", rom_ankle_young) + " deg realised for a 25-year-old woman at her preferred speed "
-        "against " + f("%.1f", rom_ankle_pattern) + " deg in her pattern (Winter's markers: 35 deg; clinical norms "
+        "- **Ankle range**: " + format_number("%.1f", rom_ankle_young) + " deg realised for a 25-year-old woman at her preferred speed "
+        "against " + format_number("%.1f", rom_ankle_pattern) + " deg in her pattern (Winter's markers: 35 deg; clinical norms "
         "25-30 deg): letting the body down in terminal stance dorsiflexes the stance ankle (the walker built like "
-        "Winter's subject: " + f("%.1f", terminal_df_walker) + " deg at " + f("%.0f", terminal_df_at) + " % of the cycle, "
-        "Winter " + f("%.1f", terminal_df_winter) + "), and pre-swing plantarflexes it further.\n"
+        "Winter's subject: " + format_number("%.1f", terminal_df_walker) + " deg at " + format_number("%.0f", terminal_df_at) + " % of the cycle, "
+        "Winter " + format_number("%.1f", terminal_df_winter) + "), and pre-swing plantarflexes it further.\n"
         "- **Swing clearance is held, not emergent**: with this body's foot (toe tip 0.75 foot lengths ahead of the "
         "ankle) Winter's mid-swing angles put the toe tip about 2.5 cm under the floor; the swing leg bends its hip and "
         "knee a little more so that the foot's lowest point stays 1.2 cm above it.\n";

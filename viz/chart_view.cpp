@@ -4,6 +4,7 @@
 // and only the cursors move while the clock runs.
 #include "viz/views.h"
 
+#include "analysis/format.h"
 #include "analysis/metric_table.h"
 #include "viz/x_display.h"
 
@@ -63,11 +64,6 @@ Angle angle_of(ChartKind k) {
   }
 }
 
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 vtkSmartPointer<vtkTable> xy_table(const char* xname, const char* yname) {
   auto t = vtkSmartPointer<vtkTable>::New();
@@ -618,7 +614,7 @@ struct ChartView::Impl {
       if (two) {
         const double a = subjects[0].metrics.*r->field, b = subjects[1].metrics.*r->field;
         cols[3] += "\n" + format_metric(*r, b - a, true);
-        cols[4] += "\n" + (a != 0 ? fmt("%+.0f %%", 100.0 * (b - a) / std::fabs(a)) : std::string("-"));
+        cols[4] += "\n" + (a != 0 ? format_number("%+.0f %%", 100.0 * (b - a) / std::fabs(a)) : std::string("-"));
       }
     }
     // Column positions: the names take the first 40 %, the numbers share the rest, right-aligned.

@@ -3,6 +3,7 @@
 // set_study(); update(t) only moves points, actors and cameras.
 #include "viz/views.h"
 
+#include "analysis/format.h"
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -58,11 +59,6 @@ const Bone kBones[] = {
 };
 constexpr int kBoneCount = sizeof(kBones) / sizeof(kBones[0]);
 
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 // Position of joint or site k at fractional frame f of a trial.
 glm::dvec3 point(const Trial& t, double f, int k) {
@@ -344,14 +340,14 @@ struct SceneView::Impl {
     const ResolvedSubject& r = s.subject;
     std::string text = r.subject.label;
     if (layout == Layout::Ghost && i > 0) text += " (translucent)";
-    text += "\n" + fmt("%.0f", r.subject.age) + " years, " + std::string(name(r.subject.sex)) + ", " +
-            fmt("%.2f m", r.subject.height) + "\n";
+    text += "\n" + format_number("%.0f", r.subject.age) + " years, " + std::string(name(r.subject.sex)) + ", " +
+            format_number("%.2f m", r.subject.height) + "\n";
     if (is_ramp(i)) {
       const Trial& tr = s.trial;
       const double now = tr.speed.empty() ? 0.0 : tr.speed[frame_at(tr, t)];
-      return text + speed_description(s, *study) + "\nnow " + fmt("%.2f m/s", now);
+      return text + speed_description(s, *study) + "\nnow " + format_number("%.2f m/s", now);
     }
-    return text + fmt("%.2f m/s", s.metrics.speed_mps) + ", " + fmt("%.0f steps/min", s.metrics.cadence_spm);
+    return text + format_number("%.2f m/s", s.metrics.speed_mps) + ", " + format_number("%.0f steps/min", s.metrics.cadence_spm);
   }
   bool is_ramp(std::size_t i) const {
     return !study->speed_matched && study->subjects[i].subject.subject.speed.kind == SpeedSpec::Kind::Ramp;

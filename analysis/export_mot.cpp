@@ -1,0 +1,83 @@
+// OpenSim .mot: writer and reader.
+#include "analysis/export.h"
+
+#include "analysis/format.h"
+#include "engine/error.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace agewalk {
+
+// ---------------------------------------------------------------------------------------------------
+// OpenSim .mot
+
+std::string mot(const SubjectResult& s) {
+  const Trial& t = s.trial;
+  const std::vector<std::string> cols = {"time", "pelvis_tilt", "pelvis_list", "pelvis_rotation", "pelvis_tx",
+                                         "pelvis_ty", "pelvis_tz", "hip_flexion_r", "knee_angle_r", "ankle_angle_r",
+                                         "hip_flexion_l", "knee_angle_l", "ankle_angle_l", "lumbar_extension",
+                                         "lumbar_rotation", "arm_flex_r", "elbow_flex_r", "arm_flex_l", "elbow_flex_l"};
+  std::string out = "agewalk-" + s.subject.subject.label + "\nversion=1\nnRows=" + std::to_string(t.frames()) +
+                    "\nnColumns=" + std::to_string(cols.size()) + "\ninDegrees=yes\nendheader\n";
+  for (std::size_t i = 0; i < cols.size(); ++i) out += (i ? "\t" : "") + cols[i];
+  out += "\n";
+  auto A = [&](Angle a, std::size_t f) { return t.angle[index(a)][f]; };
+  for (std::size_t f = 0; f < t.frames(); ++f) {
+    const glm::dvec3 root = t.joints[f][0];
+    // gait2392 signs: pelvis_tilt positive backwards (anterior tilt negative), knee flexion negative.
+    const double v[] = {t.time[f], -A(Angle::PelvisTilt, f), A(Angle::PelvisObliquity, f), -A(Angle::PelvisRotation, f),
+                        root.x, root.y, root.z, A(Angle::HipFlexionR, f), -A(Angle::KneeFlexionR, f),
+                        A(Angle::AnkleFlexionR, f), A(Angle::HipFlexionL, f), -A(Angle::KneeFlexionL, f),
+                        A(Angle::AnkleFlexionL, f), -A(Angle::TrunkFlexion, f), -A(Angle::TrunkRotation, f),
+                        A(Angle::ShoulderFlexionR, f), A(Angle::ElbowFlexionR, f), A(Angle::ShoulderFlexionL, f),
+                        A(Angle::ElbowFlexionL, f)};
+    for (std::size_t i = 0; i < cols.size(); ++i) out += (i ? "\t" : "") + format_number("%.6f", v[i]);
+    out += "\n";
+  }
+  return out;
+}
+
+MotData read_mot(const std::string& text) {
+  auto fail = [](const std::string& w) { throw LoadError("mot", "", w); };
+  auto integer = [&](const std::string& v, const char* key) {
+    char* end = nullptr;
+    const long x = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || x < 0 || x > 100000000) fail(std::string("has a bad ") + key + " value '" + v + "'");
+    return static_cast<int>(x);
+  };
+  std::istringstream in(text);
+  std::string line;
+  MotData d;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (header) {
+      if (line.rfind("nRows=", 0) == 0) d.rows = integer(line.substr(6), "nRows");
+      else if (line.rfind("nColumns=", 0) == 0) d.columns = integer(line.substr(9), "nColumns");
+      else if (line.rfind("inDegrees=", 0) == 0) d.in_degrees = line.substr(10) == "yes";
+      else if (line == "endheader") {
+        header = false;
+        if (!std::getline(in, line)) break;
+        std::istringstream ls(line);
+        std::string c;
+        while (ls >> c) d.labels.push_back(c);
+      }
+      continue;
+    }
+    std::istringstream ls(line);
+    std::vector<double> row;
+    double v;
+    while (ls >> v) row.push_back(v);
+    if (!row.empty()) d.data.push_back(row);
+  }
+  if (header) fail("has no endheader line");
+  return d;
+}
+
+}  // namespace agewalk
