@@ -11,7 +11,6 @@
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
 #include <X11/Xlib.h>
 
 #include <algorithm>
@@ -76,7 +75,7 @@ class EditBenchmark {
 
 int main(int argc, char** argv) {
   XInitThreads();  // the video export renders on a thread of its own
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  agewalk::VtkPanel::prepare_surface_format();
   QApplication app(argc, argv);
   QApplication::setOrganizationName("AgeWalk");
   QApplication::setApplicationName("agewalk");

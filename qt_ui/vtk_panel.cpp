@@ -1,5 +1,7 @@
 #include "qt_ui/vtk_panel.h"
 
+#include <QSurfaceFormat>
+
 #include "viz/canvas.h"
 
 #include <QMouseEvent>
@@ -24,6 +26,8 @@ VtkPanel::Backend choose_backend(const std::string& mode) {
   if (mode == "opengl") return VtkPanel::Backend::OpenGLWidgets;
   return software_opengl(opengl_renderer()) ? VtkPanel::Backend::Pictures : VtkPanel::Backend::OpenGLWidgets;
 }
+
+void VtkPanel::prepare_surface_format() { QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat()); }
 
 void VtkPanel::set_backend(Backend b) { g_backend = b; }
 VtkPanel::Backend VtkPanel::backend() { return g_backend; }

@@ -30,6 +30,9 @@ class VtkPanel : public QWidget {
   // For panels made from now on; chosen once at start-up (main: --views).
   static void set_backend(Backend b);
   static Backend backend();
+  // Sets the application's default OpenGL surface format to the one VTK's widgets need; call it before the
+  // QApplication is made (main and the tests do), so that no other file needs a VTK header.
+  static void prepare_surface_format();
 
   explicit VtkPanel(QWidget* parent = nullptr);
   ~VtkPanel() override;

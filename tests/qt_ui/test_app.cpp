@@ -24,7 +24,6 @@
 #include <QTableWidget>
 #include <QTest>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
 #include <X11/Xlib.h>
 
 #include <QMessageBox>
@@ -441,7 +440,7 @@ int main(int argc, char** argv) {
     return 77;
   }
   XInitThreads();
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  VtkPanel::prepare_surface_format();
   QApplication::setOrganizationName("AgeWalk-tests");
   QApplication app(argc, argv);
   // The panels' way to the screen: --views=pictures (default here, as under software OpenGL) or opengl.
