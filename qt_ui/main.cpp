@@ -14,6 +14,7 @@
 #include <X11/Xlib.h>
 
 #include <algorithm>
+#include <memory>
 #include <cstdio>
 #include <vector>
 
@@ -142,15 +143,27 @@ int main(int argc, char** argv) {
   w.show();
   if (cli.isSet(shot)) {
     const QString out = cli.value(shot);
-    // After the window is laid out and every view has drawn at its final size.
-    QTimer::singleShot(800, &w, [&w, &app, out] {
+    // Once the window is laid out (the event loop has run), the clock is set and every view redrawn; the
+    // picture is taken when each panel has shown a frame since then (polled, at most 20 s).
+    QTimer::singleShot(0, &w, [&w, &app, out] {
       w.document().set_time(2.0);
       w.redraw();
-      QTimer::singleShot(400, &w, [&w, &app, out] {
-        const bool ok = w.save_screenshot(out);
-        std::fprintf(ok ? stdout : stderr, ok ? "wrote %s\n" : "agewalk: cannot write %s\n", out.toLocal8Bit().constData());
+      std::vector<int> before;
+      for (agewalk::VtkPanel* p : w.panels()) before.push_back(p->frames_rendered());
+      auto* poll = new QTimer(&w);
+      auto waited = std::make_shared<int>(0);
+      QObject::connect(poll, &QTimer::timeout, &w, [&w, &app, out, before, poll, waited] {
+        const std::vector<agewalk::VtkPanel*> panels = w.panels();
+        bool drawn = true;
+        for (std::size_t i = 0; i < panels.size(); ++i) drawn = drawn && panels[i]->frames_rendered() > before[i];
+        if (!drawn && (*waited += 50) < 20000) return;
+        poll->stop();
+        const bool ok = drawn && w.save_screenshot(out);
+        if (!drawn) std::fprintf(stderr, "agewalk: the views did not draw within 20 s; no screenshot\n");
+        else std::fprintf(ok ? stdout : stderr, ok ? "wrote %s\n" : "agewalk: cannot write %s\n", out.toLocal8Bit().constData());
         app.exit(ok ? 0 : 2);
       });
+      poll->start(50);
     });
   }
   if (cli.isSet(bench)) {
