@@ -41,8 +41,10 @@ struct MotData {
 };
 MotData read_mot(const std::string& text);
 
-// C3D (Intel, float data): joint centres as points (mm), Plug-in-Gait-style angle points (LHipAngles,
-// ...: x flexion, y abduction, z rotation, degrees) and gait events in the EVENT group.
+// C3D (Intel, float data): joint centres as points (mm), Plug-in-Gait-style angle points (degrees) and gait
+// events in the EVENT group. LPelvisAngles/RPelvisAngles carry tilt, obliquity and rotation (x, y, z); the
+// leg angles (LHipAngles, LKneeAngles, LAnkleAngles, ...) carry flexion in x only, with y and z 0: a trial
+// records the legs' sagittal angles (the model has no hip abduction or leg rotation degrees of freedom).
 std::string c3d(const SubjectResult& s);
 struct C3dData {
   int points = 0, first_frame = 0, last_frame = 0;
