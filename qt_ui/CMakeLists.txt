@@ -1,8 +1,10 @@
 # qt_ui: the desktop application `agewalk` (Qt 5 widgets over viz/analysis/engine).
 find_package(X11 REQUIRED)
 set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
 # Everything but main() in a library, which the widget tests link too.
-add_library(agewalk_qt_ui STATIC document.cpp vtk_panel.cpp main_window.cpp document.h vtk_panel.h main_window.h)
+add_library(agewalk_qt_ui STATIC document.cpp vtk_panel.cpp main_window.cpp document.h vtk_panel.h main_window.h
+  resources/qt_ui.qrc)
 target_link_libraries(agewalk_qt_ui PUBLIC agewalk_viz Qt5::Widgets Qt5::OpenGL VTK::GUISupportQt PRIVATE agewalk_warnings)
 target_include_directories(agewalk_qt_ui PUBLIC ${PROJECT_SOURCE_DIR})
 vtk_module_autoinit(TARGETS agewalk_qt_ui MODULES ${VTK_LIBRARIES})

@@ -21,6 +21,7 @@
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -53,6 +54,9 @@
 
 #include <cmath>
 
+// The library's resources (the teaching text): a static library's resources are registered by hand.
+static void init_qt_ui_resources() { Q_INIT_RESOURCE(qt_ui); }
+
 namespace agewalk {
 
 namespace {
@@ -64,20 +68,7 @@ QString dof_tip(Dof d) {
          ") at this key velocity; between keys both are interpolated linearly.";
 }
 
-const char* kAgeText = R"(<h3>What changes with age</h3>
-<p>Older adults walk <b>slower</b>, with <b>shorter steps</b> and a <b>cadence that holds up or rises</b>
-at a given speed. Hip extension, ankle push-off and arm swing shrink; stance and double support grow;
-the stride becomes less regular.</p>
-<p>The model: the walking pattern is Boulic, Magnenat-Thalmann and Thalmann's (1990), driven by the speed
-normalised by leg length. Le, Boulic and Thalmann (<i>Integrating age attributes to virtual human
-locomotion</i>) personify it with key profiles: a scale and an offset per degree of freedom at key
-speeds, and a velocity control loop that keeps the requested speed when hip flexion is reduced, which
-turns shorter steps into a higher cadence. Age stages (young, 60s, 70s-80s, beyond) interpolate those
-profiles.</p>
-<p>Calibration: Winter's normal stride (Table A.1), Fukuchi et al. 2018 (young and older adults over six
-speeds), Bohannon and Andrews 2011 (preferred speed by age and sex), Judge et al. 1996 (step length).</p>
-<p>Try it: drag a subject's age slider and watch the hip curve, the double-support shading of the gait
-diagram and the metrics table move together.</p>)";
+
 
 }  // namespace
 
@@ -586,8 +577,12 @@ void MainWindow::panel_shown(VtkPanel* panel) {
 }
 
 void MainWindow::build_teaching() {
+  init_qt_ui_resources();
   auto* text = new QTextBrowser(this);
-  text->setHtml(kAgeText);
+  text->setObjectName("teaching");
+  // The teaching text is a resource (qt_ui/resources/what-changes-with-age.html), edited as HTML.
+  QFile f(":/agewalk/what-changes-with-age.html");
+  text->setHtml(f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString("(the teaching text is missing)"));
   add_dock("What changes with age", text, Qt::RightDockWidgetArea, "age");
 }
 
@@ -842,9 +837,8 @@ void MainWindow::on_time(double t) {
   for (VtkPanel* p : {scene_, angles_, diagram_, com_}) p->show_time(t);
   const double d = doc_.duration();
   // While playing, the slider and the label follow at 10 Hz.
-  static QElapsedTimer since;
-  if (playing() && since.isValid() && since.elapsed() < 100) return;
-  since.start();
+  if (playing() && slider_clock_.isValid() && slider_clock_.elapsed() < 100) return;
+  slider_clock_.start();
   time_slider_->blockSignals(true);
   time_slider_->setValue(d > 0 ? static_cast<int>(std::lround(t / d * 10000)) : 0);
   time_slider_->blockSignals(false);
@@ -872,9 +866,8 @@ void MainWindow::play(bool on) {
 bool MainWindow::playing() const { return timer_->isActive(); }
 
 void MainWindow::tick() {
-  static QElapsedTimer clock;
-  if (!clock.isValid()) clock.start();
-  const qint64 now = clock.nsecsElapsed();
+  if (!tick_clock_.isValid()) tick_clock_.start();
+  const qint64 now = tick_clock_.nsecsElapsed();
   if (last_tick_ns_ == 0) {
     last_tick_ns_ = now;
     fps_since_ns_ = now;

@@ -155,6 +155,8 @@ class MainWindow : public QMainWindow {
   bool unpaced_ = false;
   double fps_ = 0, edit_ms_ = 0;
   QElapsedTimer replot_clock_;
+  QElapsedTimer slider_clock_;  // the time slider follows playback at 10 Hz
+  QElapsedTimer tick_clock_;    // playback's wall clock
   std::set<VtkPanel*> replot_waiting_;
   int fps_frames_ = 0, fps_ticks_ = 0;  // the 3D view's frames when playback started; ticks since
   qint64 fps_since_ns_ = 0, fps_shown_ns_ = 0;  // playback start; the last time the rate was shown

@@ -28,6 +28,7 @@
 
 #include <QMessageBox>
 #include <QStatusBar>
+#include <QTextBrowser>
 #include <QDoubleSpinBox>
 #include <QAbstractButton>
 #include <cmath>
@@ -103,6 +104,15 @@ TEST(App, ChangingAgeChangesTheSubjectsMetricsAndCurves) {
   EXPECT_EQ(app.w.metrics_table()->item(0, 2)->text(), QString::number(after.metrics.speed_mps, 'f', 3));
   std::printf("age 80 -> 40: speed %.3f -> %.3f m/s, replotted in %.1f ms\n", before.metrics.speed_mps,
               after.metrics.speed_mps, app.w.last_edit_to_replot_ms());
+}
+
+// The teaching text comes from its resource file (qt_ui/resources/what-changes-with-age.html).
+TEST(App, TheTeachingTextIsShownFromItsResource) {
+  App app;
+  auto* text = app.w.findChild<QTextBrowser*>("teaching");
+  ASSERT_NE(text, nullptr);
+  EXPECT_TRUE(text->toPlainText().startsWith("What changes with age")) << text->toPlainText().left(80).toStdString();
+  EXPECT_TRUE(text->toPlainText().contains("Bohannon and Andrews 2011"));
 }
 
 TEST(App, ProfileEditorHipScaleRaisesCadenceAtTheSameSpeed) {
