@@ -76,6 +76,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle("AgeWalk[*]");
   setAcceptDrops(true);
   setDockNestingEnabled(true);
+  exports_ = new ExportController(
+      this, doc_, [this](bool save, const QString& title, const QString& filter, QString* selected) {
+        return ask_path(save, title, filter, selected);
+      },
+      [this](const QString& title, const QString& message) { show_error(title, message); });
   QSettings settings;
   style_.font_px = 12;
   if (settings.contains("colours/right")) {
@@ -108,7 +113,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   restoreState(settings.value("window/state").toByteArray());
 }
 
-MainWindow::~MainWindow() { cancel_ = true; }
+MainWindow::~MainWindow() { exports_->cancel(); }
 
 QDockWidget* MainWindow::add_dock(const QString& title, QWidget* w, Qt::DockWidgetArea area, const char* name) {
   auto* d = new QDockWidget(title, this);
@@ -668,12 +673,12 @@ void MainWindow::build_menus() {
   recent_menu_ = file->addMenu("Recent sessions");
   add_recent({});
   file->addSeparator();
-  file->addAction("Export &video...", this, &MainWindow::export_video_dialog);
+  file->addAction("Export &video...", this, [this] { exports_->video_dialog(parse_layout(layout_box_->currentText().toStdString())); });
   file->addAction("Export screens&hot...", this, [this] {
     const QString f = ask_path(true, "Screenshot", "PNG (*.png)");
     if (!f.isEmpty() && !save_screenshot(f)) show_error("Screenshot", "Could not write " + f);
   });
-  file->addAction("Export &data...", this, &MainWindow::export_data_dialog);
+  file->addAction("Export &data...", this, [this] { exports_->data_dialog(); });
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
   QMenu* view = menuBar()->addMenu("&View");
@@ -924,137 +929,6 @@ bool MainWindow::save_screenshot(const QString& path) {
   return f.commit();
 }
 
-// A worker thread renders the video with its own offscreen renderer (its own X connection and GL
-// context), so the window stays responsive; it owns a copy of the study.
-class ExportThread : public QThread {
- public:
-  ExportThread(StudyResult study, VideoExportSettings s, std::atomic<bool>& cancel)
-      : study_(std::move(study)), s_(std::move(s)), cancel_(cancel) {}
-  std::function<void(int, int, double)> progress;
-  bool ok = false;
-  QString message;
-
- protected:
-  void run() override {
-    try {
-      RenderOptions o;
-      o.width = s_.width;
-      o.height = s_.height;
-      o.layout = s_.layout;
-      Renderer r(study_, o);
-      VideoOptions v;
-      v.fps = s_.fps;
-      v.playback_speed = s_.playback_speed;
-      QElapsedTimer timer;
-      timer.start();
-      const VideoReport rep = write_video(r, study_, s_.path.toStdString(), v, [&](int k, int n) {
-        if (progress) progress(k, n, k / std::max(1e-9, static_cast<double>(timer.nsecsElapsed()) / 1e9));
-        return !cancel_.load();
-      });
-      ok = true;
-      message = QString("wrote %1: %2 frames, %3x%4, %5 frames/s")
-                    .arg(QString::fromStdString(rep.path)).arg(rep.frames).arg(rep.width).arg(rep.height)
-                    .arg(rep.render_fps, 0, 'f', 1);
-    } catch (const std::exception& e) {
-      message = e.what();
-    }
-  }
-
- private:
-  StudyResult study_;
-  VideoExportSettings s_;
-  std::atomic<bool>& cancel_;
-};
-
-void MainWindow::export_video(const VideoExportSettings& s, std::function<void(int, int, double)> progress,
-                              std::function<void(bool, QString)> done) {
-  if (exporting_) return;
-  exporting_ = true;
-  cancel_ = false;
-  auto* th = new ExportThread(doc_.study(), s, cancel_);
-  th->progress = [this, progress](int k, int n, double fps) {
-    QMetaObject::invokeMethod(this, [progress, k, n, fps] { if (progress) progress(k, n, fps); }, Qt::QueuedConnection);
-  };
-  connect(th, &QThread::finished, this, [this, th, done, path = s.path] {
-    exporting_ = false;
-    // What happened, said where the user looks after the progress dialog closes.
-    if (th->ok) statusBar()->showMessage(th->message, 8000);
-    else if (cancel_) statusBar()->showMessage("Export cancelled: nothing was written to " + path, 8000);
-    if (done) done(th->ok, th->message);
-    th->deleteLater();
-  });
-  th->start();
-}
-
-void MainWindow::export_video_dialog() {
-  QDialog dlg(this);
-  dlg.setWindowTitle("Export video");
-  auto* f = new QFormLayout(&dlg);
-  auto* size = new QComboBox;
-  size->addItems({"1280x720", "1920x1080", "854x480"});
-  auto* fps = new QSpinBox;
-  fps->setRange(5, 60);
-  fps->setValue(30);
-  auto* layout = new QComboBox;
-  for (const char* n : kLayoutNames) layout->addItem(n);
-  layout->setCurrentText(layout_box_->currentText());
-  auto* speed = new QComboBox;
-  for (double x : {0.25, 0.5, 1.0, 2.0}) speed->addItem(QString("%1x").arg(x), x);
-  speed->setCurrentIndex(2);
-  f->addRow("Size", size);
-  f->addRow("Frames per second", fps);
-  f->addRow("Layout", layout);
-  f->addRow("Playback speed", speed);
-  auto* bb = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
-  f->addRow(bb);
-  connect(bb, &QDialogButtonBox::accepted, &dlg, &QDialog::accept);
-  connect(bb, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
-  if (dlg.exec() != QDialog::Accepted) return;
-  QString path = ask_path(true, "Export video", "MP4 video (*.mp4)");
-  if (path.isEmpty()) return;
-  if (!path.endsWith(".mp4")) path += ".mp4";
-  VideoExportSettings s;
-  s.path = path;
-  const QStringList wh = size->currentText().split('x');
-  s.width = wh[0].toInt();
-  s.height = wh[1].toInt();
-  s.fps = fps->value();
-  s.layout = parse_layout(layout->currentText().toStdString());
-  s.playback_speed = speed->currentData().toDouble();
-  auto* bar = new QProgressDialog("Rendering the video...", "Cancel", 0, 100, this);
-  bar->setWindowModality(Qt::WindowModal);
-  bar->setAttribute(Qt::WA_DeleteOnClose);
-  bar->show();
-  connect(bar, &QProgressDialog::canceled, this, [this] { cancel_export(); });
-  export_video(
-      s, [bar](int k, int n, double rate) {
-        bar->setMaximum(n);
-        bar->setValue(k);
-        bar->setLabelText(QString("Rendering the video: frame %1 of %2, %3 frames/s").arg(k).arg(n).arg(rate, 0, 'f', 1));
-      },
-      [this, bar](bool ok, QString msg) {
-        bar->close();
-        if (!ok && !cancel_) show_error("Export video", msg);
-      });
-}
-
-void MainWindow::export_data_dialog() {
-  QString filter;
-  const QString path = ask_path(true, "Export data",
-                                "Metrics JSON (*.json);;Time series CSV (*.csv);;BVH motion (*.bvh);;"
-                                "OpenSim motion (*.mot);;C3D (*.c3d)",
-                                &filter);
-  if (path.isEmpty()) return;
-  const std::string p = path.toStdString();
-  const std::string ext = p.substr(p.find_last_of('.') + 1);
-  try {
-    export_study(doc_.study(), ext, p);
-    statusBar()->showMessage("exported " + path, 5000);
-  } catch (const std::exception& e) {
-    show_error("Export data", e.what());
-  }
-}
-
 void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
   if (e->mimeData()->hasUrls()) e->acceptProposedAction();
 }
@@ -1083,7 +957,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   QSettings st;
   st.setValue("window/geometry", saveGeometry());
   st.setValue("window/state", saveState());
-  cancel_ = true;
+  exports_->cancel();
   QMainWindow::closeEvent(e);
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "qt_ui/document.h"
+#include "qt_ui/export_controller.h"
 #include "viz/views.h"
 
 #include <QElapsedTimer>
@@ -27,13 +28,6 @@ class QVBoxLayout;
 namespace agewalk {
 
 class VtkPanel;
-
-struct VideoExportSettings {
-  QString path;
-  int width = 1280, height = 720;
-  double fps = 30, playback_speed = 1;
-  Layout layout = Layout::SideBySide;
-};
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -82,8 +76,10 @@ class MainWindow : public QMainWindow {
   void redraw();
   // Exports on a worker thread; progress(frame, frames, fps) on the UI thread; done(ok, message).
   void export_video(const VideoExportSettings& s, std::function<void(int, int, double)> progress,
-                    std::function<void(bool, QString)> done);
-  void cancel_export() { cancel_ = true; }
+                    std::function<void(bool, QString)> done) {
+    exports_->export_video(s, std::move(progress), std::move(done));
+  }
+  void cancel_export() { exports_->cancel(); }
   bool save_screenshot(const QString& path);
 
  protected:
@@ -114,8 +110,6 @@ class MainWindow : public QMainWindow {
   void show_error(const QString& title, const QString& message);
   void add_recent(const QString& path);
   void apply_style();
-  void export_video_dialog();
-  void export_data_dialog();
 
   Document doc_;
   Style style_;
@@ -161,8 +155,7 @@ class MainWindow : public QMainWindow {
   int fps_frames_ = 0, fps_ticks_ = 0;  // the 3D view's frames when playback started; ticks since
   qint64 fps_since_ns_ = 0, fps_shown_ns_ = 0;  // playback start; the last time the rate was shown
   bool updating_ = false;
-  std::atomic<bool> cancel_{false};
-  bool exporting_ = false;
+  ExportController* exports_ = nullptr;  // owned by the window (a QObject child)
 };
 
 }  // namespace agewalk
