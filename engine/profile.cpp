@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace agewalk {
@@ -19,10 +20,34 @@ Profile Profile::identity() {
   return p;
 }
 
+std::string ProfileLimits::problem(const ProfileKey& key) {
+  using L = ProfileLimits;
+  auto num = [](double v) { return format_number(v); };
+  if (!(key.rv >= L::kRvMin && key.rv <= L::kRvMax))
+    return "rv: must be in [" + num(L::kRvMin) + ", " + num(L::kRvMax) + "], got " + num(key.rv);
+  for (std::size_t d = 0; d < kDofCount; ++d) {
+    const std::string dof(name(static_cast<Dof>(d)));
+    const double sc = key.values.scale[d], of = key.values.offset[d];
+    const double omax = is_translation(static_cast<Dof>(d)) ? L::kTranslationOffsetMax : L::kAngleOffsetMax;
+    if (!(sc > 0 && sc <= L::kScaleMax)) return dof + ": scale must be in (0, " + num(L::kScaleMax) + "], got " + num(sc);
+    if (!(std::fabs(of) <= omax)) return dof + ": offset must be in [-" + num(omax) + ", " + num(omax) + "], got " + num(of);
+  }
+  if (!(std::fabs(key.values.stance_offset) <= L::kStanceOffsetMax))
+    return "stance_offset: must be in [-" + num(L::kStanceOffsetMax) + ", " + num(L::kStanceOffsetMax) + "], got " +
+           num(key.values.stance_offset);
+  if (!(key.values.stride_time_cv >= 0 && key.values.stride_time_cv <= L::kStrideCvMax))
+    return "stride_time_cv: must be in [0, " + num(L::kStrideCvMax) + "], got " + num(key.values.stride_time_cv);
+  return "";
+}
+
 void Profile::set_keys(std::vector<ProfileKey> keys) {
   if (keys.empty()) throw std::invalid_argument("a profile needs at least one key velocity");
   for (std::size_t i = 1; i < keys.size(); ++i)
     if (!(keys[i].rv > keys[i - 1].rv)) throw std::invalid_argument("key velocities must be strictly increasing");
+  for (const ProfileKey& k : keys) {
+    const std::string what = ProfileLimits::problem(k);
+    if (!what.empty()) throw std::invalid_argument("key RV " + format_number(k.rv) + ": " + what);
+  }
   keys_ = std::move(keys);
 }
 

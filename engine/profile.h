@@ -38,6 +38,9 @@ struct ProfileLimits {
   static constexpr double kAngleOffsetMax = 90.0, kTranslationOffsetMax = 0.5;
   static constexpr double kStanceOffsetMax = 0.15;
   static constexpr double kStrideCvMax = 0.3;
+  // What is wrong with a key's values ("hip_flexion: scale must be in (0, 5], got 7"), or "" when all are
+  // inside these limits. Profile::set_keys refuses keys that have a problem; editors show it.
+  static std::string problem(const ProfileKey& key);
 };
 
 class Profile {

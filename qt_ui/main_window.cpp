@@ -543,25 +543,27 @@ void MainWindow::profile_cell_edited(int, int) {
   Profile p = doc_.study().subjects.at(static_cast<std::size_t>(i)).subject.profile;
   std::vector<ProfileKey> keys = p.keys();
   Personification& v = keys.at(static_cast<std::size_t>(k)).values;
+  // What is not a number is refused here; the values' ranges are the profile's to check (set_keys).
   for (std::size_t d = 0; d < kDofCount; ++d) {
     bool ok1 = false, ok2 = false;
-    const double sc = profile_table_->item(profile_row(static_cast<Dof>(d)), 0)->text().toDouble(&ok1);
-    const double of = profile_table_->item(profile_row(static_cast<Dof>(d)), 1)->text().toDouble(&ok2);
-    const double omax = is_translation(static_cast<Dof>(d)) ? ProfileLimits::kTranslationOffsetMax : ProfileLimits::kAngleOffsetMax;
-    if (!ok1 || !ok2 || !(sc > 0) || sc > ProfileLimits::kScaleMax || std::fabs(of) > omax) {
-      show_error("Profile editor", QString("%1: scale must be in (0, %2] and offset in [-%3, %3]")
-                                       .arg(QString::fromUtf8(std::string(name(static_cast<Dof>(d))).c_str()))
-                                       .arg(ProfileLimits::kScaleMax)
-                                       .arg(omax));
+    v.scale[d] = profile_table_->item(profile_row(static_cast<Dof>(d)), 0)->text().toDouble(&ok1);
+    v.offset[d] = profile_table_->item(profile_row(static_cast<Dof>(d)), 1)->text().toDouble(&ok2);
+    if (!ok1 || !ok2) {
+      show_error("Profile editor", QString("%1: the scale and the offset must be numbers")
+                                       .arg(QString::fromUtf8(std::string(name(static_cast<Dof>(d))).c_str())));
       refresh_profile_editor();
       return;
     }
-    v.scale[d] = sc;
-    v.offset[d] = of;
   }
   v.stance_offset = stance_offset_->value();
   v.stride_time_cv = stride_cv_->value();
-  p.set_keys(keys);
+  try {
+    p.set_keys(keys);
+  } catch (const std::invalid_argument& e) {
+    show_error("Profile editor", e.what());
+    refresh_profile_editor();
+    return;
+  }
   p.set_name(p.name() + (p.name().find("edited") == std::string::npos ? " (edited)" : ""));
   start_replot_timing(edit);  // an edit refused above is not timed: nothing would replot it
   doc_.set_profile(static_cast<std::size_t>(i), p);

@@ -173,3 +173,34 @@ TEST(Profile, RefusesEmptyBinaryMissingAndDirectoryFiles) {
   EXPECT_THROW(Profile::load(bin), LoadError);
   std::remove(bin.c_str());
 }
+
+// A profile checks its own values: set_keys refuses a key outside the limits the file loader enforces,
+// naming the key, the degree of freedom and the range, and keeps its keys; the editors show that message.
+TEST(Profile, SetKeysRefusesValuesOutsideTheLimitsAndKeepsItsKeys) {
+  Profile p = Profile::identity();
+  const std::vector<ProfileKey> good = p.keys();
+  std::vector<ProfileKey> bad = good;
+  bad[0].values.scale[index(Dof::HipFlexion)] = 7.0;
+  try {
+    p.set_keys(bad);
+    FAIL() << "accepted a hip scale of 7";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("hip_flexion: scale must be in (0, 5], got 7"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(p.keys().size(), good.size());
+  EXPECT_EQ(p.keys()[0].values.scale[index(Dof::HipFlexion)], good[0].values.scale[index(Dof::HipFlexion)]);
+  bad = good;
+  bad[0].values.offset[index(Dof::BodyVertical)] = 0.6;  // a translation: metres
+  EXPECT_NE(ProfileLimits::problem(bad[0]).find("body_vertical: offset must be in [-0.5, 0.5]"), std::string::npos)
+      << ProfileLimits::problem(bad[0]);
+  bad = good;
+  bad[0].values.stride_time_cv = -0.01;
+  EXPECT_NE(ProfileLimits::problem(bad[0]).find("stride_time_cv"), std::string::npos);
+  bad[0].values.stride_time_cv = 0.3;  // the limit itself is allowed
+  EXPECT_EQ(ProfileLimits::problem(bad[0]), "");
+  // Every built-in profile is inside the limits.
+  for (const char* n : {"young", "stage1", "stage2", "stage3", "identity"}) {
+    const Profile builtin = Profile::builtin(n);
+    for (const ProfileKey& k : builtin.keys()) EXPECT_EQ(ProfileLimits::problem(k), "") << n;
+  }
+}
