@@ -4,6 +4,7 @@
 
 #include "qt_ui/document.h"
 #include "qt_ui/export_controller.h"
+#include "qt_ui/profile_editor.h"
 #include "viz/views.h"
 
 #include <QElapsedTimer>
@@ -64,12 +65,12 @@ class MainWindow : public QMainWindow {
   QTableWidget* metrics_table() const { return metrics_; }
   QSpinBox* age_box(std::size_t subject) const;
   QDoubleSpinBox* speed_box(std::size_t subject) const;
-  QTableWidget* profile_table() const { return profile_table_; }
+  QTableWidget* profile_table() const { return profile_editor_->table(); }
   // The profile table's row of a degree of freedom.
-  static int profile_row(Dof d);
-  QComboBox* profile_key_box() const { return key_box_; }
-  QString profile_key_note() const;
-  QComboBox* profile_subject_box() const { return profile_subject_; }
+  static int profile_row(Dof d) { return ProfileEditor::row_of(d); }
+  QComboBox* profile_key_box() const { return profile_editor_->key_box(); }
+  QString profile_key_note() const { return profile_editor_->key_note(); }
+  QComboBox* profile_subject_box() const { return profile_editor_->subject_box(); }
   QCheckBox* matched_box() const { return matched_; }
 
   // Renders every view now (the first frame, or after a change).
@@ -96,15 +97,12 @@ class MainWindow : public QMainWindow {
   void panel_shown(VtkPanel* panel);
   void build_views();
   void build_subjects_panel();
-  void build_profile_editor();
   void build_transport();
   void build_menus();
   void build_teaching();
   void rebuild_subject_rows();
   void refresh_after_study();
   void refresh_metrics();
-  void refresh_profile_editor();
-  void profile_cell_edited(int row, int column);
   void on_time(double t);
   void tick();
   void show_error(const QString& title, const QString& message);
@@ -121,20 +119,11 @@ class MainWindow : public QMainWindow {
   QWidget* subjects_widget_ = nullptr;
   QVBoxLayout* subject_rows_ = nullptr;
   std::vector<QSpinBox*> age_boxes_;
-  std::vector<double> shown_key_rvs_;  // the profile editor's keys as last shown, and for which subject
-  int shown_key_subject_ = -1;
-  QLabel* key_between_ = nullptr;  // which keys the subject's speed lies between
   std::vector<QDoubleSpinBox*> speed_boxes_;  // per subject; greyed while it walks at its preferred speed
   QComboBox* pattern_box_ = nullptr;
   QComboBox* law_box_ = nullptr;
   QCheckBox* matched_ = nullptr;
   QDoubleSpinBox* matched_speed_ = nullptr;
-  QComboBox* profile_subject_ = nullptr;
-  QComboBox* key_box_ = nullptr;
-  QTableWidget* profile_table_ = nullptr;
-  QDoubleSpinBox* stance_offset_ = nullptr;
-  QDoubleSpinBox* stride_cv_ = nullptr;
-  QWidget* speed_scale_ = nullptr;
   QSlider* time_slider_ = nullptr;
   QLabel* time_label_ = nullptr;
   QComboBox* speed_box_ = nullptr;
@@ -156,6 +145,7 @@ class MainWindow : public QMainWindow {
   qint64 fps_since_ns_ = 0, fps_shown_ns_ = 0;  // playback start; the last time the rate was shown
   bool updating_ = false;
   ExportController* exports_ = nullptr;  // owned by the window (a QObject child)
+  ProfileEditor* profile_editor_ = nullptr;
 };
 
 }  // namespace agewalk
