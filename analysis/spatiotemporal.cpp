@@ -13,7 +13,8 @@ namespace agewalk {
 SpatioTemporal measure_spatiotemporal(Walker& w, double speed, int strides, double rate_hz, int warmup) {
   const double dt = 1.0 / rate_hz;
   struct Strike { double t; glm::dvec3 heel; };
-  std::vector<Strike> right_hs;
+  std::vector<Strike> right_hs, all_hs;  // all_hs: both feet's heel strikes in time order, for the steps
+  std::vector<int> all_side;             // the foot of each
   std::array<std::vector<double>, 2> hs_times, to_times;
   // Slip: while the heel (or the toe tip) is on the ground it must not move.
   const Site points[2][2] = {{Site::RHeel, Site::RToe}, {Site::LHeel, Site::LToe}};
@@ -42,7 +43,11 @@ SpatioTemporal measure_spatiotemporal(Walker& w, double speed, int strides, doub
           ++right_strikes;
           if (right_strikes > warmup) right_hs.push_back({p.time, p.site(Site::RHeel)});
         }
-        if (right_strikes > warmup) hs_times[s].push_back(p.time);
+        if (right_strikes > warmup) {
+          hs_times[s].push_back(p.time);
+          all_hs.push_back({p.time, p.site(s == 0 ? Site::RHeel : Site::LHeel)});
+          all_side.push_back(s);
+        }
       }
       if ((p.events & to) && right_strikes > warmup) to_times[s].push_back(p.time);
     }
@@ -58,7 +63,23 @@ SpatioTemporal measure_spatiotemporal(Walker& w, double speed, int strides, doub
   const double dist = std::sqrt(d.x * d.x + d.z * d.z);
   m.stride_time_s = time / static_cast<double>(n);
   m.stride_length_m = dist / static_cast<double>(n);
-  m.step_length_m = 0.5 * m.stride_length_m;
+  // Steps: from each heel strike to the next of the other foot, along the direction of progression, between
+  // the first and the last right heel strike (whole strides), by the foot they end on.
+  {
+    const glm::dvec3 ahead = dist > 0 ? glm::dvec3(d.x / dist, 0, d.z / dist) : glm::dvec3(1, 0, 0);
+    double sum[2] = {0, 0};
+    int count[2] = {0, 0};
+    for (std::size_t k = 1; k < all_hs.size(); ++k) {  // in time order, as they happened
+      if (all_hs[k - 1].t < right_hs.front().t - 1e-9 || all_hs[k].t > right_hs.back().t + 1e-9) continue;
+      const int side = all_side[k];
+      if (side == all_side[k - 1]) continue;
+      sum[side] += glm::dot(all_hs[k].heel - all_hs[k - 1].heel, ahead);
+      ++count[side];
+    }
+    if (count[0] > 0) m.step_length_right_m = sum[0] / count[0];
+    if (count[1] > 0) m.step_length_left_m = sum[1] / count[1];
+    m.step_length_m = count[0] + count[1] > 0 ? (sum[0] + sum[1]) / (count[0] + count[1]) : 0.0;
+  }
   m.speed_mps = dist / time;
   m.cadence_spm = 120.0 / m.stride_time_s;
 

@@ -11,7 +11,9 @@ struct SpatioTemporal {
   double speed_mps = 0;           // distance between successive footprints of one foot / time
   double cadence_spm = 0;         // steps per minute
   double stride_length_m = 0;
-  double step_length_m = 0;
+  // Steps from heel strike to heel strike of the other foot, along the progression: ending on the right foot
+  // (left heel to right heel) and on the left; their mean over whole strides is half the stride.
+  double step_length_m = 0, step_length_right_m = 0, step_length_left_m = 0;
   double stride_time_s = 0;
   double stance_pct = 0;          // of the cycle, mean of both sides
   double double_support_pct = 0;  // both double-support periods together

@@ -14,7 +14,13 @@ TEST(SpatioTemporal, MeasuresTheClassicLawsFromFootprintsAndEvents) {
   EXPECT_NEAR(m.speed_mps, v, 0.01 * v);
   EXPECT_NEAR(m.cadence_spm, 120 * 0.743 * std::sqrt(rv), 0.5);
   EXPECT_NEAR(m.stride_length_m, 1.346 * std::sqrt(rv) * ht, 0.01);
-  EXPECT_NEAR(m.step_length_m, m.stride_length_m / 2, 1e-12);
+  // Steps measured heel strike to heel strike of the other foot: over whole strides their mean is half the
+  // stride; each side's, measured on its own, is too for this symmetric gait (a limp would part them).
+  EXPECT_NEAR(m.step_length_m, m.stride_length_m / 2, 1e-9);
+  EXPECT_NEAR(m.step_length_right_m, m.stride_length_m / 2, 0.005);
+  EXPECT_NEAR(m.step_length_left_m, m.stride_length_m / 2, 0.005);
+  EXPECT_GT(m.step_length_right_m, 0.3);
+  EXPECT_GT(m.step_length_left_m, 0.3);
   const double dc = 1.346 / std::sqrt(rv);
   EXPECT_NEAR(m.stance_pct, 100 * (0.752 * dc - 0.143) / dc, 1.0);
   // Measured from the events of both feet; for a symmetric gait it comes out as 2 (stance - 50 %).
