@@ -1,7 +1,7 @@
 // The walker: steps a clock at a requested speed and produces, per frame and without allocating, the
 // full pose of one subject walking with a pattern personified by a profile.
 //
-// How the parts fit (MODEL.md section 3):
+// How the parts fit (docs/MODEL.md section 3):
 // - Every DOF except hip flexion follows the normalised requested speed RV = V / Ht.
 // - Hip flexion follows the theoretical velocity RV_t of the velocity control loop: the personified
 //   stride L'(RV_t) = RLc(RV_t) Ht E'(RV_t) / E(RV_t), where E and E' are the generic and personified

@@ -1,4 +1,4 @@
-// The age model against what it must show: MODEL.md section 4 and the calibration data.
+// The age model against what it must show: docs/MODEL.md section 4 and the calibration data.
 #include "analysis/study.h"
 #include "engine/age_model.h"
 

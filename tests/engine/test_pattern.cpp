@@ -1,4 +1,4 @@
-// The classic pattern against the formulas and control points of MODEL.md, written out here
+// The classic pattern against the formulas and control points of docs/MODEL.md, written out here
 // independently of the data file.
 #include "engine/pattern.h"
 
@@ -23,7 +23,7 @@ const Pattern& classic() {
 
 double rds_of(double rv) { return classic().laws().relative_support(classic().laws().cycle_duration(rv)); }
 
-// MODEL.md section 2, the formula DOFs.
+// docs/MODEL.md section 2, the formula DOFs.
 double vertical(double rv, double t) {
   const double av = 0.015 * rv;
   return -av + av * std::sin(kTwoPi * (2 * t - 0.35));
