@@ -115,9 +115,10 @@ std::string metrics_table(const StudyResult& r) {
     out += "\n" + B.subject.subject.label + " vs " + A.subject.subject.label + ":\n";
     for (const MetricDifference& d : compare(A.metrics, B.metrics)) {
       const MetricInfo& info = *find_metric(d.name);
-      std::snprintf(line, sizeof line, "  %-24s %10s %10s %10s %+8.1f %%  %s\n", d.name.c_str(),
+      const std::string pct = std::isnan(d.percent) ? "       -  " : format_number("%+8.1f %%", d.percent);
+      std::snprintf(line, sizeof line, "  %-24s %10s %10s %10s %s  %s\n", d.name.c_str(),
                     format_metric(info, d.a).c_str(), format_metric(info, d.b).c_str(),
-                    format_metric(info, d.difference, true).c_str(), d.percent, d.unit.c_str());
+                    format_metric(info, d.difference, true).c_str(), pct.c_str(), d.unit.c_str());
       out += line;
     }
   }

@@ -253,12 +253,17 @@ std::vector<TimeInterval> double_support_intervals(const Trial& tr) {
   return out;
 }
 
+double relative_change_pct(const std::string& unit, double a, double b) {
+  if (unit == "%" || !(std::fabs(a) > 1e-9)) return std::nan("");
+  return 100.0 * (b - a) / std::fabs(a);
+}
+
 std::vector<MetricDifference> compare(const GaitMetrics& a, const GaitMetrics& b) {
   std::vector<MetricDifference> rows;
   for (const MetricInfo& info : metric_table()) {
     if (!(info.show & MetricInfo::kCompare)) continue;
     const double x = a.*info.field, y = b.*info.field;
-    rows.push_back({info.label, info.unit, x, y, y - x, x != 0 ? 100.0 * (y - x) / std::fabs(x) : 0.0});
+    rows.push_back({info.label, info.unit, x, y, y - x, relative_change_pct(info.unit, x, y)});
   }
   return rows;
 }

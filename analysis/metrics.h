@@ -36,11 +36,14 @@ struct GaitMetrics {
 
 GaitMetrics compute_metrics(const Trial& trial, const CycleCurves& curves);
 
-// One row of an A-versus-B comparison.
+// One row of an A-versus-B comparison. `percent` is the change relative to A, or NaN where a percentage would
+// mislead: for shares already in % (stance 61.8 -> 65.6 is +3.8 points, not +6 %) and for a baseline near 0
+// (a stride-time CV of 0.4 % read +831 %).
 struct MetricDifference {
   std::string name, unit;
   double a = 0, b = 0, difference = 0, percent = 0;
 };
+double relative_change_pct(const std::string& unit, double a, double b);
 std::vector<MetricDifference> compare(const GaitMetrics& a, const GaitMetrics& b);
 
 // The centre of mass about its own progression, per frame (m): forward minus its moving average over one

@@ -596,7 +596,7 @@ void MainWindow::refresh_metrics() {
     set(1, QString::number(m.a, 'f', dp));
     set(2, QString::number(m.b, 'f', dp));
     set(3, QString::number(m.difference, 'f', dp));
-    set(4, QString::number(m.percent, 'f', 1));
+    set(4, std::isnan(m.percent) ? QString("-") : QString::number(m.percent, 'f', 1));
   }
   metrics_->resizeColumnsToContents();
 }

@@ -469,7 +469,7 @@ struct ChartView::Impl {
       chart->GetAxis(vtkAxis::LEFT)->SetRange(lo - pad, hi + 2 * pad);
       legend(chart);
     } else if (kind == ChartKind::ComTop) {
-      style_chart(chart, "ahead of steady walking (cm)", "lateral (cm)");
+      style_chart(chart, "forward sway (cm)", "lateral sway (cm)");
       double ext = 1;
       for (std::size_t i = 0; i < subjects.size(); ++i) {
         const SubjectResult& s = subjects[i];
@@ -614,7 +614,8 @@ struct ChartView::Impl {
       if (two) {
         const double a = subjects[0].metrics.*r->field, b = subjects[1].metrics.*r->field;
         cols[3] += "\n" + format_metric(*r, b - a, true);
-        cols[4] += "\n" + (a != 0 ? format_number("%+.0f %%", 100.0 * (b - a) / std::fabs(a)) : std::string("-"));
+        const double pct = relative_change_pct(r->unit, a, b);
+        cols[4] += "\n" + (std::isnan(pct) ? std::string("-") : format_number("%+.0f %%", pct));
       }
     }
     // Column positions: the names take the first 40 %, the numbers share the rest, right-aligned.

@@ -120,7 +120,15 @@ TEST(Export, EveryOutputReadsTheOneMetricTable) {
     ASSERT_NE(info, nullptr) << d.name;
     EXPECT_EQ(d.unit, info->unit);
     EXPECT_DOUBLE_EQ(d.b - d.a, d.difference);
+    // Shares in % change by points, not by a percentage of themselves.
+    if (d.unit == "%") {
+      EXPECT_TRUE(std::isnan(d.percent)) << d.name;
+    } else {
+      EXPECT_NEAR(d.percent, 100 * (d.b - d.a) / std::fabs(d.a), 1e-9) << d.name;
+    }
   }
+  EXPECT_TRUE(std::isnan(relative_change_pct("m", 0.0, 0.5)));  // no baseline, no percentage
+  EXPECT_DOUBLE_EQ(relative_change_pct("m", 0.5, 0.6), 20.0);
   // The text table has a column for each metric it shows, headed by the table's column name.
   const std::string table = metrics_table(r);
   for (const MetricInfo& info : metric_table()) {
