@@ -94,6 +94,7 @@ struct SceneView::Impl {
     vtkSmartPointer<vtkTubeFilter> tubes;
     vtkSmartPointer<vtkSphereSource> ball, skull;
     vtkSmartPointer<vtkTextActor> label;
+    vtkSmartPointer<vtkTextActor> tag;  // lanes: the subject's name over its head, in its colour
   };
   struct View {
     vtkSmartPointer<vtkRenderer> renderer;
@@ -355,24 +356,44 @@ struct SceneView::Impl {
 
   void make_labels() {
     for (View& v : views) {
-      // One label per walker in its view; in a shared view, side by side across the top.
+      // One label per walker in its view; in a shared view side by side across the top, except in lanes,
+      // where the walkers stand one behind the other: there the labels are one line each, stacked, and each
+      // walker carries its name over its head, so that a label is never over another subject's walker.
       const std::size_t k = v.walkers.size();
+      const bool stacked = layout == Layout::Lanes && k > 1;
+      const int font = std::max(11, style.font_px * 3 / 2);
       for (std::size_t j = 0; j < k; ++j) {
         const std::size_t i = v.walkers[j];
         auto label = vtkSmartPointer<vtkTextActor>::New();
         walkers[i].label = label;
+        walkers[i].tag = nullptr;
         label->SetInput(label_text(i).c_str());
-        label->GetTextProperty()->SetFontSize(std::max(11, style.font_px * 3 / 2));
+        label->GetTextProperty()->SetFontSize(stacked ? std::max(10, font * 3 / 4) : font);
         const Colour c = style.subjects[i % style.subjects.size()];
         // In the subject's chart colour: the key to the charts' curves.
         label->GetTextProperty()->SetColor(0.6 * c.r / 255.0, 0.6 * c.g / 255.0, 0.6 * c.b / 255.0);
         label->GetTextProperty()->SetVerticalJustificationToTop();
         label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-        label->SetPosition(0.02 + static_cast<double>(j) / static_cast<double>(k), 0.96);
+        if (stacked)
+          label->SetPosition(0.02 + 0.245 * static_cast<double>(j % 4), 0.96 - 0.16 * static_cast<double>(j / 4));
+        else
+          label->SetPosition(0.02 + static_cast<double>(j) / static_cast<double>(k), 0.96);
         v.renderer->AddActor2D(label);
+        if (!stacked) continue;
+        auto tag = vtkSmartPointer<vtkTextActor>::New();
+        walkers[i].tag = tag;
+        tag->SetInput(study->subjects[i].subject.subject.label.c_str());
+        tag->GetTextProperty()->SetFontSize(std::max(10, font * 3 / 4));
+        tag->GetTextProperty()->SetBold(1);
+        tag->GetTextProperty()->SetColor(0.6 * c.r / 255.0, 0.6 * c.g / 255.0, 0.6 * c.b / 255.0);
+        tag->GetTextProperty()->SetJustificationToCentered();
+        tag->GetTextProperty()->SetVerticalJustificationToBottom();
+        tag->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+        v.renderer->AddActor2D(tag);
       }
     }
   }
+
 
   double last_t = 0;
   void update(double t) {
@@ -406,6 +427,7 @@ struct SceneView::Impl {
       const glm::dvec3 b = point(tr, f, site(Site::HeadTop));
       const glm::dvec3 hc = a + 0.55 * (b - a);
       w.head->SetPosition(hc.x + dx, hc.y, hc.z + w.lane_z);
+      if (w.tag) w.tag->GetPositionCoordinate()->SetValue(b.x + dx, b.y + 0.06, b.z + w.lane_z);
       if (!w.ghost) update_marks(w, s, t, f);
       if (w.label && is_ramp(w.subject)) w.label->SetInput(label_text(w.subject, t).c_str());
     }
@@ -555,6 +577,11 @@ Layout SceneView::layout() const { return impl_->layout; }
 Camera SceneView::camera() const { return impl_->camera; }
 void SceneView::update(double t) { impl_->update(t); }
 double SceneView::time() const { return impl_->last_t; }
+bool SceneView::tag_position(std::size_t subject, double world[3]) const {
+  if (subject >= impl_->walkers.size() || !impl_->walkers[subject].tag) return false;
+  impl_->walkers[subject].tag->GetPositionCoordinate()->GetValue(world);
+  return true;
+}
 std::string SceneView::label(std::size_t subject) const {
   if (subject >= impl_->walkers.size() || !impl_->walkers[subject].label) return {};
   const char* text = impl_->walkers[subject].label->GetInput();

@@ -84,6 +84,9 @@ class SceneView {
   double time() const;  // of the last update
   // The label drawn over a subject's walker at the last update (empty without one).
   std::string label(std::size_t subject) const;
+  // In the lanes layout each walker carries its name over its head: where (world, m) at the last update, and
+  // whether it has one.
+  bool tag_position(std::size_t subject, double world[3]) const;
 
  private:
   struct Impl;

@@ -185,15 +185,18 @@ TEST(App, PlayPauseAndStepMoveTheOneClockAndEveryView) {
   QTest::keyClick(&app.w, Qt::Key_Space);
   EXPECT_TRUE(app.w.playing());
   const double t0 = app.w.document().time();
-  QTest::qWait(2500);
+  // Plays until the clock has run a second and the 3D view has drawn 10 frames more (20 s at most: under the
+  // sanitizers, beside other tests, software OpenGL widgets can draw very few frames a second).
+  EXPECT_TRUE(wait_for([&] {
+    return app.w.document().time() > t0 + 1.0 && app.w.panels()[0]->frames_rendered() > frames[0] + 10;
+  }, 20000));
   QTest::keyClick(&app.w, Qt::Key_Space);
   EXPECT_FALSE(app.w.playing());
   const double t1 = app.w.document().time();
   EXPECT_GT(t1, t0 + 1.0);
   // The 3D view drew frame after frame; as pictures, a chart panel is drawn again only for a new page of
   // its time chart (every 3 s), its cursors are painted over the picture.
-  // (At least 10 frames in 2.5 s: under the sanitizers, beside other tests, the OpenGL widgets draw
-  // about 12-14 frames/s; a view that stopped redrawing draws none.)
+  // (A view that stopped redrawing draws none.)
   EXPECT_GT(app.w.panels()[0]->frames_rendered(), frames[0] + 10);
   if (g_views == "pictures") {
     for (std::size_t i = 1; i < frames.size(); ++i) EXPECT_LE(app.w.panels()[i]->frames_rendered(), frames[i] + 2) << i;

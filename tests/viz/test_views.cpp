@@ -338,3 +338,33 @@ TEST(Views, ARampsLabelFollowsTheSpeedOnTheClock) {
   EXPECT_EQ(view.label(1).find("now "), std::string::npos);
   EXPECT_NE(view.label(1).find("steps/min"), std::string::npos);
 }
+
+// In lanes the walkers stand one behind the other, so each carries its name over its own head (its labels
+// across the top cannot say which walker is which); the other layouts have none.
+TEST(Views, InLanesEachWalkerCarriesItsNameOverItsHead) {
+  SKIP_WITHOUT_X;
+  const StudyResult& s = study();
+  vtkNew<vtkRenderWindow> window;
+  window->SetDisplayId(x_display());
+  window->SetOffScreenRendering(1);
+  window->SetSize(480, 270);
+  SceneView view(window, {0, 0, 1, 1}, Style{});
+  view.set_study(s);
+  view.set_layout(Layout::Lanes);
+  view.update(2.0);
+  double lane_z[2] = {0, 0};
+  for (std::size_t i = 0; i < s.subjects.size(); ++i) {
+    double at[3];
+    ASSERT_TRUE(view.tag_position(i, at)) << i;
+    const Trial& tr = s.subjects[i].trial;
+    const glm::dvec3 head = tr.sites[frame_at(tr, 2.0)][index(Site::HeadTop)];
+    EXPECT_GT(at[1], head.y) << i;            // above the head
+    EXPECT_LT(at[1], head.y + 0.2) << i;      // just above it
+    lane_z[i % 2] = at[2] - head.z;           // in the walker's own lane
+  }
+  EXPECT_GT(std::fabs(lane_z[0] - lane_z[1]), 0.3);  // the lanes are apart, and so are the names
+  view.set_layout(Layout::SideBySide);
+  view.update(2.0);
+  double at[3];
+  EXPECT_FALSE(view.tag_position(0, at));
+}
