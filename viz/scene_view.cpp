@@ -33,7 +33,6 @@ namespace agewalk {
 
 namespace {
 
-const unsigned char kTrunk[3] = {90, 100, 120};
 const double kGround[3] = {0.93, 0.93, 0.90};
 constexpr double kLaneWidth = 1.2;  // m between lanes
 
@@ -247,13 +246,18 @@ struct SceneView::Impl {
     vtkNew<vtkCellArray> bl;
     vtkNew<vtkUnsignedCharArray> colours;
     colours->SetNumberOfComponents(3);
+    // Limbs in the side colours (right, left); the trunk, pelvis and shoulders in the subject's own colour, so
+    // that subjects are told apart in every layout (lanes, ghost) by the same colour as their curves.
+    const Colour own = style.subjects[w.subject % style.subjects.size()];
+    const unsigned char trunk[3] = {static_cast<unsigned char>(0.8 * own.r), static_cast<unsigned char>(0.8 * own.g),
+                                    static_cast<unsigned char>(0.8 * own.b)};
     for (int b = 0; b < kBoneCount; ++b) {
       bl->InsertNextCell(2);
       bl->InsertCellPoint(2 * b);
       bl->InsertCellPoint(2 * b + 1);
       const Colour c = kBones[b].side == 0 ? style.right : style.left;
       const unsigned char rgb[3] = {c.r, c.g, c.b};
-      colours->InsertNextTypedTuple(kBones[b].side < 0 ? kTrunk : rgb);
+      colours->InsertNextTypedTuple(kBones[b].side < 0 ? trunk : rgb);
     }
     w.bones->SetPoints(bp);
     w.bones->SetLines(bl);
