@@ -62,6 +62,15 @@ std::string metrics_csv(const StudyResult& r) {
   return out;
 }
 
+namespace {
+
+// A text-table column: as wide as its header or its unit, at least 6.
+int column_width(const MetricInfo& info) {
+  return static_cast<int>(std::max({std::strlen(info.column), std::strlen(info.unit), std::size_t{6}}));
+}
+
+}  // namespace
+
 std::string metrics_table(const StudyResult& r) {
   // What each subject walked: one pattern for all or each its own; each subject's speed.
   std::string patterns, speeds;
@@ -85,7 +94,7 @@ std::string metrics_table(const StudyResult& r) {
   units = line;
   for (const MetricInfo& info : metric_table()) {
     if (!(info.show & MetricInfo::kTable)) continue;
-    const int w = static_cast<int>(std::max({std::strlen(info.column), std::strlen(info.unit), std::size_t{6}}));
+    const int w = column_width(info);
     std::snprintf(line, sizeof line, " %*s", w, info.column);
     head += line;
     std::snprintf(line, sizeof line, " %*s", w, info.unit);
@@ -99,7 +108,7 @@ std::string metrics_table(const StudyResult& r) {
     out += line;
     for (const MetricInfo& info : metric_table()) {
       if (!(info.show & MetricInfo::kTable)) continue;
-      const int w = static_cast<int>(std::max({std::strlen(info.column), std::strlen(info.unit), std::size_t{6}}));
+      const int w = column_width(info);
       std::snprintf(line, sizeof line, " %*s", w, format_metric(info, m.*info.field).c_str());
       out += line;
     }

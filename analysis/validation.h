@@ -19,6 +19,8 @@ struct WinterComparison {
 };
 WinterComparison compare_with_winter(const std::string& winter_path);
 
-std::string validation_report(const std::string& winter_path, const std::string& fukuchi_path);
+// The report, with Winter's comparison already made (the figures are drawn from the same one).
+std::string validation_report(const std::string& winter_path, const std::string& fukuchi_path,
+                              const WinterComparison& winter);
 
 }  // namespace agewalk

@@ -437,7 +437,8 @@ int main(int argc, char** argv) {
       write_file_atomic(fit_output, rep.pattern_json);
       std::printf("wrote %s\n", fit_output.c_str());
     } else if (*validate) {
-      const std::string report = validation_report(winter, fukuchi);
+      const WinterComparison comparison = compare_with_winter(winter);
+      const std::string report = validation_report(winter, fukuchi, comparison);
       std::string folder = figures_folder;
       if (folder.empty()) {
         const std::filesystem::path beside = std::filesystem::path(validation_output).parent_path();
@@ -447,7 +448,7 @@ int main(int argc, char** argv) {
       }
       if (!std::filesystem::is_directory(folder))
         throw WriteError("--figures " + folder + ": the folder does not exist");
-      for (const std::string& p : write_winter_figures(compare_with_winter(winter), folder))
+      for (const std::string& p : write_winter_figures(comparison, folder))
         std::printf("wrote %s\n", p.c_str());
       write_file_atomic(validation_output, report);
       std::printf("wrote %s\n", validation_output.c_str());

@@ -712,7 +712,8 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       const double wy = smoothstep(0.0, kHeightHandover, phase_of[lead] / std::max(P.stance_fraction - 0.5, 1e-6));
       const double trail = height_from(1 - lead, x);
       const double landed = trail - smooth_positive(trail - landing_root_height_);
-      y_legs = (1.0 - wy) * landed + wy * height_from(lead, x);
+      const double lead_height = height_from(lead, x);
+      y_legs = (1.0 - wy) * landed + wy * lead_height;
       // Above what the trailing leg reaches with its heel raised as far as reach() lets the ankle go, the
       // two legs share the difference: the leading leg's knee flexes more (loading response), the trailing
       // leg stretches.
@@ -721,7 +722,7 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       const double cap = height_over(1 - lead, x, stance_ankle(T, std::max(pp - ankle_range(pp), kMaxHeelRise)));
       // The share holds to toe off; what it leaves the leading leg is let go over early single support.
       y_legs -= kCapShare * (y_legs - soft_cap(y_legs, cap, 0.004));
-      exit_offset_ = y_legs - height_from(lead, x);
+      exit_offset_ = y_legs - lead_height;
       exit_lead_ = lead;
     } else if (carries[0] || carries[1]) {
       const int st = carries[0] ? 0 : 1, sw = 1 - st;

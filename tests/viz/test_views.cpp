@@ -31,6 +31,14 @@ double mean_abs_difference(const std::vector<unsigned char>& a, const std::vecto
   return d / static_cast<double>(a.size());
 }
 
+// An offscreen window on the test's X display.
+vtkRenderWindow* offscreen(vtkRenderWindow* w, int width, int height) {
+  w->SetDisplayId(x_display());
+  w->SetOffScreenRendering(1);
+  w->SetSize(width, height);
+  return w;
+}
+
 // An offscreen window 300 px high with the knee chart on its left half and the gait diagram on its right.
 struct KneeAndDiagram {
   vtkNew<vtkRenderWindow> window;
@@ -48,12 +56,7 @@ struct KneeAndDiagram {
     s.font_px = px;
     return s;
   }
-  static vtkRenderWindow* prepared(vtkRenderWindow* w, int width) {
-    w->SetDisplayId(x_display());
-    w->SetOffScreenRendering(1);
-    w->SetSize(width, 300);
-    return w;
-  }
+  static vtkRenderWindow* prepared(vtkRenderWindow* w, int width) { return offscreen(w, width, 300); }
 };
 
 }  // namespace
@@ -319,10 +322,7 @@ TEST(Views, ARampsLabelFollowsTheSpeedOnTheClock) {
   options.duration = 8;
   const StudyResult ramp = run_study(session, options);
   vtkNew<vtkRenderWindow> window;
-  window->SetDisplayId(x_display());
-  window->SetOffScreenRendering(1);
-  window->SetSize(480, 270);
-  SceneView view(window, {0, 0, 1, 1}, Style{});
+  SceneView view(offscreen(window, 480, 270), {0, 0, 1, 1}, Style{});
   view.set_study(ramp);
   view.update(1.0);
   const std::string early = view.label(0);
@@ -345,10 +345,7 @@ TEST(Views, InLanesEachWalkerCarriesItsNameOverItsHead) {
   SKIP_WITHOUT_X;
   const StudyResult& s = study();
   vtkNew<vtkRenderWindow> window;
-  window->SetDisplayId(x_display());
-  window->SetOffScreenRendering(1);
-  window->SetSize(480, 270);
-  SceneView view(window, {0, 0, 1, 1}, Style{});
+  SceneView view(offscreen(window, 480, 270), {0, 0, 1, 1}, Style{});
   view.set_study(s);
   view.set_layout(Layout::Lanes);
   view.update(2.0);
