@@ -145,16 +145,6 @@ double transition(double tau) {
   return 1.0 - t * t * (3.0 - 2.0 * t);
 }
 
-// Interpolates a per-frame vector series at time t.
-glm::dvec3 at_time(const Trial& tr, const std::vector<glm::dvec3>& y, double t) {
-  if (tr.frames() == 0) return glm::dvec3(0);
-  const double u = std::clamp((t - tr.time.front()) * tr.rate, 0.0, static_cast<double>(tr.frames() - 1));
-  const auto i = static_cast<std::size_t>(std::floor(u));
-  if (i + 1 >= tr.frames()) return y.back();
-  const double w = u - static_cast<double>(i);
-  return (1 - w) * y[i] + w * y[i + 1];
-}
-
 }  // namespace
 
 Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const KineticsOptions& options) {
@@ -190,8 +180,10 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
       continue;
     }
     const double t0 = lead_span.begin, t1 = std::max(trail_span.end, t0 + 1e-6);
-    const glm::dvec3 carried = at_time(tr, total, t0);
-    const glm::dvec3 trail_force = transition((tr.time[f] - t0) / (t1 - t0)) * carried;
+    // Ren et al. let the trailing foot's own force decay from its value at heel strike; here its share of the
+    // whole body's force does (the same where the total is steady), so that neither foot pulls on the floor
+    // where the total falls just after heel strike, when the body is caught.
+    const glm::dvec3 trail_force = transition((tr.time[f] - t0) / (t1 - t0)) * total[f];
     foot_force[trail][f] = trail_force;
     foot_force[1 - trail][f] = total[f] - trail_force;
   }

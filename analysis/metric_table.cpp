@@ -75,8 +75,10 @@ const std::vector<MetricInfo> kMetrics = {
     {"foot_drag_m", "", "foot_drag_m", "foot drag", "drag", "m", 4,
      "Worst travel of a heel, ball or toe point within 5 mm of the floor beyond 1 cm (m): 0 when no foot drags.",
      &M::foot_drag_m, 0},
-    // Kinetics, estimated from the motion (analysis/kinetics.h): JSON under "kinetics", and CSV. Not in the
-    // tables yet: the walker's motion still gives peaks well off the published ones (docs/VALIDATION.md).
+    // Kinetics, estimated from the motion (analysis/kinetics.h): JSON under "kinetics", and CSV; the age
+    // markers (push-off force, plantarflexor moment, A2, the hip's share of the work) in the A-versus-B
+    // comparison, marked "est." (the walker's motion still gives peaks well off the published ones:
+    // docs/VALIDATION.md, section 7).
     {"grf_vertical_peak1_bw", "kinetics", "grf_vertical_peak1_bw", "vertical force, first peak", "Fz peak1", "BW", 2,
      "First peak of one foot's vertical ground reaction force, at weight acceptance (body weights; ~1.05-1.2).",
      &M::grf_vertical_peak1_bw, 0},
@@ -89,13 +91,13 @@ const std::vector<MetricInfo> kMetrics = {
      "Mean vertical force of both feet over whole strides (body weights): 1 on level ground.", &M::grf_vertical_mean_bw, 0},
     {"grf_ap_braking_peak_bw", "kinetics", "grf_ap_braking_peak_bw", "braking force peak", "brake", "BW", 2,
      "Largest backward ground force in early stance (body weights; ~0.15-0.25).", &M::grf_ap_braking_peak_bw, 0},
-    {"grf_ap_propulsive_peak_bw", "kinetics", "grf_ap_propulsive_peak_bw", "propulsive force peak", "propel", "BW", 2,
+    {"grf_ap_propulsive_peak_bw", "kinetics", "grf_ap_propulsive_peak_bw", "push-off force (est.)", "propel", "BW", 2,
      "Largest forward ground force at push-off (body weights; ~0.15-0.25, lower in old age).",
-     &M::grf_ap_propulsive_peak_bw, 0},
+     &M::grf_ap_propulsive_peak_bw, C},
     {"ankle_plantarflexor_moment_peak_nm_per_kg", "kinetics", "ankle_plantarflexor_moment_peak_nm_per_kg",
-     "ankle plantarflexor moment peak", "ankle mom", "N m/kg", 2,
+     "ankle moment (est.)", "ankle mom", "N m/kg", 2,
      "Largest internal plantarflexor moment in stance (N m per kg; ~1.3-1.7).",
-     &M::ankle_plantarflexor_moment_peak_nm_per_kg, 0},
+     &M::ankle_plantarflexor_moment_peak_nm_per_kg, C},
     {"knee_extensor_moment_peak_nm_per_kg", "kinetics", "knee_extensor_moment_peak_nm_per_kg",
      "knee extensor moment peak", "knee mom", "N m/kg", 2, "Largest knee extensor moment in loading response (N m per kg).",
      &M::knee_extensor_moment_peak_nm_per_kg, 0},
@@ -107,8 +109,8 @@ const std::vector<MetricInfo> kMetrics = {
      &M::hip_flexor_moment_peak_nm_per_kg, 0},
     {"ankle_power_a1_w_per_kg", "kinetics", "ankle_power_a1_w_per_kg", "ankle power A1 (absorption)", "A1", "W/kg", 2,
      "Largest power the ankle absorbs in stance before push-off (W per kg).", &M::ankle_power_a1_w_per_kg, 0},
-    {"ankle_power_a2_w_per_kg", "kinetics", "ankle_power_a2_w_per_kg", "ankle push-off power A2", "A2", "W/kg", 2,
-     "Largest power the ankle generates at push-off (W per kg; ~3-4, lower in old age).", &M::ankle_power_a2_w_per_kg, 0},
+    {"ankle_power_a2_w_per_kg", "kinetics", "ankle_power_a2_w_per_kg", "push-off power A2 (est.)", "A2", "W/kg", 2,
+     "Largest power the ankle generates at push-off (W per kg; ~3-4, lower in old age).", &M::ankle_power_a2_w_per_kg, C},
     {"knee_power_k1_w_per_kg", "kinetics", "knee_power_k1_w_per_kg", "knee power K1 (absorption)", "K1", "W/kg", 2,
      "Largest power the knee absorbs in loading response (W per kg).", &M::knee_power_k1_w_per_kg, 0},
     {"knee_power_k3_w_per_kg", "kinetics", "knee_power_k3_w_per_kg", "knee power K3 (absorption)", "K3", "W/kg", 2,
@@ -124,9 +126,9 @@ const std::vector<MetricInfo> kMetrics = {
      3, "Positive work of the knee over a stride, per leg (J per kg).", &M::positive_work_knee_j_per_kg, 0},
     {"positive_work_ankle_j_per_kg", "kinetics/positive_work_j_per_kg", "ankle", "ankle positive work", "ankle W+",
      "J/kg", 3, "Positive work of the ankle over a stride, per leg (J per kg).", &M::positive_work_ankle_j_per_kg, 0},
-    {"hip_work_share_pct", "kinetics", "hip_work_share_pct", "hip share of positive work", "hip W %", "%", 1,
+    {"hip_work_share_pct", "kinetics", "hip_work_share_pct", "hip work share (est.)", "hip W %", "%", 1,
      "The hip's share of the hip, knee and ankle positive work (%): larger in old age (DeVita & Hortobagyi 2000).",
-     &M::hip_work_share_pct, 0},
+     &M::hip_work_share_pct, C},
 };
 
 }  // namespace

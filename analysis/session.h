@@ -22,6 +22,8 @@ inline constexpr std::array<const char*, 3> kBodyLookNames = {"skeleton", "solid
   X(Hip, "hip") X(Knee, "knee") X(Ankle, "ankle") /* over the gait cycle */                      \
   X(PelvisTilt, "pelvis-tilt") X(PelvisObliquity, "pelvis-obliquity")                            \
   X(PelvisRotation, "pelvis-rotation") X(Shoulder, "shoulder") X(Elbow, "elbow")                 \
+  X(Grf, "grf") X(AnkleMoment, "ankle-moment") /* kinetics over the cycle, from the motion */     \
+  X(AnklePower, "ankle-power") X(KneePower, "knee-power") X(HipPower, "hip-power")               \
   X(GaitDiagram, "gait-diagram") /* stance and swing bars over time, each foot of each subject */ \
   X(ComVertical, "com")          /* vertical centre of mass over time */                         \
   X(ComTop, "com-top")           /* lateral against forward centre of mass (the bow tie) */      \

@@ -53,8 +53,9 @@ std::string kinetics_section() {
       "\n## 7. Kinetics estimated from the motion\n\n"
       "Ground reaction forces, joint moments and powers are estimated from the realised motion alone (after Ren, "
       "Jones & Howard 2008): the whole body's external force is what its centre of mass needs, m (a + g); a foot alone "
-      "on the ground carries all of it, and across double support the trailing foot's share falls smoothly from what "
-      "it carried at the other foot's heel strike to nothing at its toe off; the centre of pressure runs along each "
+      "on the ground carries all of it, and across double support the trailing foot's share falls smoothly from "
+      "all of it at the other foot's heel strike to nothing at its toe off (Ren et al. let the trailing foot's own "
+      "force decay; a share of the whole keeps either foot from pulling on the floor where the total dips); the centre of pressure runs along each "
       "stance foot from the heel to the ball by heel off, then on under the toes. A bottom-up Newton-Euler solution "
       "of each leg in the sagittal plane then gives the moments at ankle, knee and hip (Dempster's segment masses "
       "and Winter's radii of gyration), and the moments times the joint angular velocities the powers. Positions are "
@@ -95,8 +96,9 @@ std::string kinetics_section() {
         "extensor moment 1.4 N m/kg, knee 0.7) but moves the stride off its length (the stride trim no longer "
         "settles) and the knee off Winter's (RMS 4.1 deg), so it is not in. Nothing kinetic is tuned to hide this: the fix "
         "belongs in the motion (a vertical path and a progression without corners at heel strike), and these figures "
-        "are its test. Until then the kinetic metrics are in `metrics --format json|csv` and the kinetic curves in "
-        "`curves`, but not in the tables, the charts or the videos.\n";
+        "are its test. The kinetics are shown as estimates: all the metrics in `metrics --format json|csv` and the "
+        "curves in `curves`; the charts `grf`, `ankle-moment`, `ankle-power`, `knee-power` and `hip-power` in "
+        "videos and in the app's Kinetics tab; four age markers, marked \"est.\", in the A-versus-B comparison.\n";
   return md;
 }
 

@@ -167,7 +167,8 @@ int main(int argc, char** argv) {
       QObject::connect(poll, &QTimer::timeout, &w, [&w, &app, out, before, poll, waited] {
         const std::vector<agewalk::VtkPanel*> panels = w.panels();
         bool drawn = true;
-        for (std::size_t i = 0; i < panels.size(); ++i) drawn = drawn && panels[i]->frames_rendered() > before[i];
+        for (std::size_t i = 0; i < panels.size(); ++i)
+          drawn = drawn && (!panels[i]->on_screen() || panels[i]->frames_rendered() > before[i]);
         if (!drawn && (*waited += 50) < 20000) return;
         poll->stop();
         const bool ok = drawn && w.save_screenshot(out);

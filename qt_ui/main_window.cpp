@@ -130,6 +130,12 @@ void MainWindow::build_views() {
   angles_->setMinimumHeight(220);
   diagram_ = new VtkPanel(this);
   diagram_->add_chart(ChartKind::GaitDiagram, {}, style_);
+  // The kinetics estimated from the motion, in a tab behind the joint angles (the View menu's docks).
+  kinetics_ = new VtkPanel(this);
+  const ChartKind kinetic[] = {ChartKind::Grf, ChartKind::AnkleMoment, ChartKind::AnklePower, ChartKind::KneePower,
+                               ChartKind::HipPower};
+  for (int i = 0; i < 5; ++i) kinetics_->add_chart(kinetic[i], {i / 5.0, 0, (i + 1) / 5.0, 1}, style_);
+  kinetics_->setMinimumHeight(220);
   com_ = new VtkPanel(this);
   com_->add_chart(ChartKind::ComVertical, {0, 0, 0.5, 1}, style_);
   com_->add_chart(ChartKind::ComTop, {0.5, 0, 1, 1}, style_);
@@ -142,9 +148,12 @@ void MainWindow::build_views() {
   splitDockWidget(a, g, Qt::Horizontal);
   splitDockWidget(g, c, Qt::Horizontal);
   resizeDocks({a, g, c}, {5, 3, 3}, Qt::Horizontal);  // three gait-cycle charts side by side need the room
+  auto* k = add_dock("Kinetics (estimated from the motion)", kinetics_, Qt::BottomDockWidgetArea, "kinetics");
+  tabifyDockWidget(a, k);
+  a->raise();
   add_dock("A versus B", metrics_, Qt::RightDockWidgetArea, "metrics");
   for (VtkPanel* p : panels()) connect(p, &VtkPanel::frameShown, this, [this, p] { panel_shown(p); });
-  for (VtkPanel* p : {angles_, diagram_, com_})
+  for (VtkPanel* p : {angles_, kinetics_, diagram_, com_})
     connect(p, &VtkPanel::scrubbed, this, [this](double t) {
       play(false);
       doc_.set_time(t);
@@ -155,7 +164,7 @@ void MainWindow::start_replot_timing(const QElapsedTimer& since) {
   replot_clock_ = since;
   replot_waiting_.clear();
   for (VtkPanel* p : panels())
-    if (p->isVisible()) replot_waiting_.insert(p);
+    if (p->on_screen()) replot_waiting_.insert(p);
 }
 
 void MainWindow::panel_shown(VtkPanel* panel) {
@@ -259,7 +268,7 @@ void MainWindow::set_body_look(BodyLook look) {
 }
 
 void MainWindow::apply_style() {
-  for (VtkPanel* p : {angles_, diagram_, com_}) p->set_style(style_);
+  for (VtkPanel* p : {angles_, kinetics_, diagram_, com_}) p->set_style(style_);
   // The scene's colours are built with its walkers: rebuild it.
   const Layout l = scene_->scene()->layout();
   const Camera c = scene_->scene()->camera();
@@ -334,7 +343,7 @@ void MainWindow::show_error(const QString& title, const QString& message) {
 }
 
 void MainWindow::refresh_after_study() {
-  for (VtkPanel* p : {scene_, angles_, diagram_, com_}) p->set_study(doc_.study());
+  for (VtkPanel* p : panels()) p->set_study(doc_.study());
   subjects_->show_study();
   refresh_metrics();
   profile_editor_->refresh();
@@ -370,12 +379,12 @@ void MainWindow::refresh_metrics() {
   metrics_->resizeColumnsToContents();
 }
 
-std::vector<VtkPanel*> MainWindow::panels() const { return {scene_, angles_, diagram_, com_}; }
+std::vector<VtkPanel*> MainWindow::panels() const { return {scene_, angles_, diagram_, com_, kinetics_}; }
 
 void MainWindow::redraw() { on_time(doc_.time()); }
 
 void MainWindow::on_time(double t) {
-  for (VtkPanel* p : {scene_, angles_, diagram_, com_}) p->show_time(t);
+  for (VtkPanel* p : panels()) p->show_time(t);
   transport_->show_time(t);
 }
 

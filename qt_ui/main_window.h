@@ -107,6 +107,7 @@ class MainWindow : public QMainWindow {
   Style style_;
   VtkPanel* scene_ = nullptr;
   VtkPanel* angles_ = nullptr;
+  VtkPanel* kinetics_ = nullptr;  // the kinetic charts, in a tab behind the angles
   VtkPanel* diagram_ = nullptr;
   VtkPanel* com_ = nullptr;
   QTableWidget* metrics_ = nullptr;

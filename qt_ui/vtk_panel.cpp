@@ -7,6 +7,7 @@
 #include <QMouseEvent>
 #include <QWheelEvent>
 #include <QPainter>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -92,6 +93,12 @@ void VtkPanel::set_style(const Style& style) {
 
 void VtkPanel::show_time(double t) {
   t_ = t;
+  // A panel out of sight (a dock closed or in a tab behind another) catches up when it is painted.
+  if (!on_screen()) {
+    behind_ = true;
+    return;
+  }
+  behind_ = false;
   if (scene_) scene_->update(t);
   for (auto& c : charts_) c->update(t);
   if (gl_) {
@@ -121,12 +128,29 @@ void VtkPanel::fit_canvas() {
   }
 }
 
+bool VtkPanel::on_screen() const {
+  // The OpenGL widget covers the whole panel: what of it can be seen is what of the panel can.
+  const QWidget* w = gl_ ? static_cast<const QWidget*>(gl_) : this;
+  return w->isVisible() && !w->visibleRegion().isEmpty();
+}
+
+void VtkPanel::showEvent(QShowEvent* e) {
+  QWidget::showEvent(e);
+  if (behind_) show_time(t_);
+}
+
 void VtkPanel::resizeEvent(QResizeEvent* e) {
   QWidget::resizeEvent(e);
   if (canvas_) fit_canvas();
 }
 
 void VtkPanel::paintEvent(QPaintEvent*) {
+  if (behind_) {  // brought into sight: the views catch up with the clock
+    behind_ = false;
+    if (scene_) scene_->update(t_);
+    for (auto& c : charts_) c->update(t_);
+    stale_ = true;
+  }
   if (gl_) return;
   fit_canvas();
   QPainter p(this);
@@ -232,6 +256,8 @@ void VtkPanel::wheelEvent(QWheelEvent* e) {
 bool VtkPanel::eventFilter(QObject* watched, QEvent* e) {
   // The OpenGL widget's pointer events do what they do on a picture (VTK's interactor does not see them).
   if (watched == gl_ && pointer(e)) return true;
+  // Brought into sight, the OpenGL view catches up with the clock after this paint.
+  if (watched == gl_ && e->type() == QEvent::Paint && behind_) QTimer::singleShot(0, this, [this] { show_time(t_); });
   return QWidget::eventFilter(watched, e);
 }
 

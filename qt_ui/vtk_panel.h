@@ -47,6 +47,8 @@ class VtkPanel : public QWidget {
   std::vector<ChartView*> charts() const;
   // Pictures drawn and shown.
   int frames_rendered() const { return frames_; }
+  // Visible and not covered (a dock in a tab behind another is neither drawn nor kept up to date).
+  bool on_screen() const;
   Backend panel_backend() const { return gl_ ? Backend::OpenGLWidgets : Backend::Pictures; }
 
  signals:
@@ -55,6 +57,7 @@ class VtkPanel : public QWidget {
 
  protected:
   void paintEvent(QPaintEvent* e) override;
+  void showEvent(QShowEvent* e) override;
   void resizeEvent(QResizeEvent* e) override;
   void mousePressEvent(QMouseEvent* e) override;
   void mouseMoveEvent(QMouseEvent* e) override;
@@ -75,6 +78,7 @@ class VtkPanel : public QWidget {
   QImage picture_;
   QPoint last_pos_;
   bool stale_ = true;  // the picture no longer shows the views
+  bool behind_ = false;  // out of sight when the clock last moved
   int redraws_shown_ = -1;  // the charts' image redraws when the picture was rendered
   std::unique_ptr<SceneView> scene_;
   std::vector<std::unique_ptr<ChartView>> charts_;

@@ -11,6 +11,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFile>
@@ -174,6 +175,7 @@ TEST(App, PlayPauseAndStepMoveTheOneClockAndEveryView) {
   app.w.document().set_time(1.0);
   auto every_view_at = [&](double t) {
     for (VtkPanel* p : app.w.panels()) {
+      if (!p->on_screen()) continue;  // a tab behind another catches up when it is shown (below)
       if (p->scene() && std::fabs(p->scene()->time() - t) > 1e-9) return false;
       for (ChartView* c : p->charts())
         if (std::fabs(c->time() - t) > 1e-9) return false;
@@ -337,7 +339,49 @@ TEST(App, ClickingOrDraggingInAChartScrubsTheClock) {
   QTest::mouseRelease(diagram, Qt::LeftButton, Qt::NoModifier, QPoint(mid.x() + 60, mid.y()));
   EXPECT_GT(app.w.document().time(), t_mid);
   for (VtkPanel* p : app.w.panels())
-    for (ChartView* c : p->charts()) EXPECT_DOUBLE_EQ(c->time(), app.w.document().time());
+    if (p->on_screen())
+      for (ChartView* c : p->charts()) EXPECT_DOUBLE_EQ(c->time(), app.w.document().time());
+}
+
+// The kinetics tab, behind the joint angles: out of sight it is not drawn; brought forward it draws the
+// forces, moment and powers of both subjects at the clock's time, and follows the clock from then on.
+TEST(App, TheKineticsTabDrawsBothSubjectsOnTheOneClockWhenShown) {
+  App app;
+  auto* dock = app.w.findChild<QDockWidget*>("kinetics");
+  ASSERT_NE(dock, nullptr);
+  VtkPanel* kinetics = app.w.panels().back();
+  ASSERT_EQ(kinetics->charts().size(), 5u);
+  EXPECT_EQ(kinetics->charts()[0]->kind(), ChartKind::Grf);
+  EXPECT_FALSE(kinetics->on_screen());
+  app.w.document().set_time(1.5);
+  const int frames = kinetics->frames_rendered();
+  QTest::qWait(100);
+  // Nothing drawn out of sight (OpenGL widgets may still repaint what they last drew).
+  if (g_views == "pictures") EXPECT_EQ(kinetics->frames_rendered(), frames);
+  for (ChartView* c : kinetics->charts()) EXPECT_NE(c->time(), 1.5);
+  dock->raise();
+  auto at_clock = [&] {
+    for (ChartView* c : kinetics->charts())
+      if (c->time() != 1.5) return false;
+    return true;
+  };
+  ASSERT_TRUE(wait_for([&] { return kinetics->on_screen() && at_clock() && kinetics->frames_rendered() > frames; }, 10000));
+  QTest::qWait(100);
+  const QImage img = kinetics->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  auto share = [&](QColor c) {
+    long n = 0;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) {
+        const QColor q = img.pixelColor(x, y);
+        n += std::abs(q.red() - c.red()) < 40 && std::abs(q.green() - c.green()) < 40 && std::abs(q.blue() - c.blue()) < 40;
+      }
+    return static_cast<double>(n) / (img.width() * img.height());
+  };
+  EXPECT_GT(share(QColor(31, 90, 180)), 0.002);   // the young subject's curves
+  EXPECT_GT(share(QColor(230, 120, 20)), 0.002);  // the elderly subject's
+  QTest::keyClick(&app.w, Qt::Key_Right);
+  for (ChartView* c : kinetics->charts()) EXPECT_DOUBLE_EQ(c->time(), app.w.document().time());
+  app.w.findChild<QDockWidget*>("angles")->raise();
 }
 
 TEST(App, DraggingInThe3DViewTurnsTheCameraAndADoubleClickGoesBackToThePreset) {

@@ -121,6 +121,17 @@ RenderOptions gait_diagram() {
   return o;
 }
 
+// The kinetics estimated from the motion, as the app's kinetics tab and `--charts` draw them.
+RenderOptions kinetic_panel() {
+  RenderOptions o;
+  o.width = 1280;
+  o.height = 300;
+  o.title = false;
+  o.scene = false;
+  o.charts = {ChartKind::Grf, ChartKind::AnkleMoment, ChartKind::AnklePower, ChartKind::KneePower, ChartKind::HipPower};
+  return o;
+}
+
 // Renders the case at t = 1.8 s and expects it to match its baseline; keeps the images when it does not.
 void expect_matches_baseline(const std::string& name, const RenderOptions& o) {
   const double e = check(name, o, 1.8);
@@ -138,6 +149,11 @@ TEST(Baseline, SideViewOfBothWalkers) {
 TEST(Baseline, ChartPanel) {
   SKIP_WITHOUT_X;
   expect_matches_baseline("chart-panel", chart_panel());
+}
+
+TEST(Baseline, KineticCharts) {
+  SKIP_WITHOUT_X;
+  expect_matches_baseline("kinetic-charts", kinetic_panel());
 }
 
 TEST(Baseline, GaitDiagram) {

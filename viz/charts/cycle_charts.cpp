@@ -1,10 +1,12 @@
-// The joint-angle charts over the gait cycle (hip, knee, ankle, pelvis, shoulder, elbow): each subject's
-// mean curve with its +/- SD band and its toe off, the gait phases behind them when asked for.
+// The charts over the gait cycle: the joint angles (hip, knee, ankle, pelvis, shoulder, elbow) and the
+// kinetics estimated from the motion (ground reaction force, ankle moment, joint powers). Each subject's mean
+// curve with its +/- SD band and its toe off, the gait phases behind them when asked for.
 #include "viz/chart_kind.h"
 
 #include <vtkAxis.h>
 #include <vtkChartXY.h>
 #include <vtkNew.h>
+#include <vtkPlot.h>
 #include <vtkRenderer.h>
 #include <vtkTable.h>
 #include <vtkTextActor.h>
@@ -16,33 +18,78 @@ namespace agewalk {
 
 namespace {
 
-Angle angle_of(ChartKind k) {
+// One curve over the cycle of a subject: its mean, its SD, over how many strides; a secondary curve (the
+// ground reaction force's fore-aft part beside the vertical) is drawn thinner and lighter, without a band.
+struct Series {
+  const std::array<double, 101>* mean;
+  const std::array<double, 101>* sd;
+  int strides;
+  bool primary;
+};
+
+Series angle_series(const SubjectResult& s, Angle a) {
+  const std::size_t i = index(a);
+  return {&s.curves.mean[i], &s.curves.sd[i], s.curves.strides[i], true};
+}
+Series kinetic_series(const SubjectResult& s, Kinetic q, bool primary = true) {
+  const CycleCurve& c = s.kinetics.curve[index(q)];
+  return {&c.mean, &c.sd, c.strides, primary};
+}
+
+std::vector<Series> series_of(ChartKind k, const SubjectResult& s) {
   switch (k) {
-    case ChartKind::Hip: return Angle::HipFlexionR;
-    case ChartKind::Knee: return Angle::KneeFlexionR;
-    case ChartKind::Ankle: return Angle::AnkleFlexionR;
-    case ChartKind::PelvisTilt: return Angle::PelvisTilt;
-    case ChartKind::PelvisObliquity: return Angle::PelvisObliquity;
-    case ChartKind::PelvisRotation: return Angle::PelvisRotation;
-    case ChartKind::Shoulder: return Angle::ShoulderFlexionR;
-    default: return Angle::ElbowFlexionR;
+    case ChartKind::Hip: return {angle_series(s, Angle::HipFlexionR)};
+    case ChartKind::Knee: return {angle_series(s, Angle::KneeFlexionR)};
+    case ChartKind::Ankle: return {angle_series(s, Angle::AnkleFlexionR)};
+    case ChartKind::PelvisTilt: return {angle_series(s, Angle::PelvisTilt)};
+    case ChartKind::PelvisObliquity: return {angle_series(s, Angle::PelvisObliquity)};
+    case ChartKind::PelvisRotation: return {angle_series(s, Angle::PelvisRotation)};
+    case ChartKind::Shoulder: return {angle_series(s, Angle::ShoulderFlexionR)};
+    case ChartKind::Elbow: return {angle_series(s, Angle::ElbowFlexionR)};
+    case ChartKind::Grf:
+      return {kinetic_series(s, Kinetic::GrfVerticalR), kinetic_series(s, Kinetic::GrfApR, false)};
+    case ChartKind::AnkleMoment: return {kinetic_series(s, Kinetic::AnkleMomentR)};
+    case ChartKind::AnklePower: return {kinetic_series(s, Kinetic::AnklePowerR)};
+    case ChartKind::KneePower: return {kinetic_series(s, Kinetic::KneePowerR)};
+    default: return {kinetic_series(s, Kinetic::HipPowerR)};
   }
+}
+
+const char* y_title_of(ChartKind k) {
+  switch (k) {
+    case ChartKind::Grf: return "body weights";
+    case ChartKind::AnkleMoment: return "N m/kg";
+    case ChartKind::AnklePower:
+    case ChartKind::KneePower:
+    case ChartKind::HipPower: return "W/kg";
+    default: return "deg";
+  }
+}
+
+bool kinetic(ChartKind k) {
+  return k == ChartKind::Grf || k == ChartKind::AnkleMoment || k == ChartKind::AnklePower ||
+         k == ChartKind::KneePower || k == ChartKind::HipPower;
 }
 
 void fill(vtkChartXY* chart, const ChartCanvas& c) {
   const auto& subjects = c.study.subjects;
-  const std::size_t a = index(angle_of(c.kind));
   double lo = 1e9, hi = -1e9;
   for (const SubjectResult& s : subjects)
-    for (std::size_t k = 0; k <= 100; ++k) {
-      const double sd = s.curves.strides[a] > 1 ? s.curves.sd[a][k] : 0.0;
-      lo = std::min(lo, s.curves.mean[a][k] - sd);
-      hi = std::max(hi, s.curves.mean[a][k] + sd);
+    for (const Series& v : series_of(c.kind, s)) {
+      if (v.strides < 1) continue;
+      for (std::size_t k = 0; k <= 100; ++k) {
+        const double sd = v.strides > 1 && v.primary ? (*v.sd)[k] : 0.0;
+        lo = std::min(lo, (*v.mean)[k] - sd);
+        hi = std::max(hi, (*v.mean)[k] + sd);
+      }
     }
-  const double pad = 0.08 * (hi - lo + 1);
+  if (lo > hi) lo = -1, hi = 1;  // nothing to draw: an empty plot with its axes
+  if (kinetic(c.kind)) lo = std::min(lo, 0.0), hi = std::max(hi, 0.0);  // the zero line is in view
+  // Padding in the chart's own units: a degree for the angles, a tenth of the span for the kinetics.
+  const double pad = 0.08 * (hi - lo + (kinetic(c.kind) ? 0.0 : 1.0)) + (hi - lo <= 0 ? 0.1 : 0.0);
   lo -= pad;
   hi += pad + (c.style.phases ? 0.12 * (hi - lo) : 0.0);  // room for the phase names
-  c.style_chart(chart, "gait cycle (%)", "deg");
+  c.style_chart(chart, "gait cycle (%)", y_title_of(c.kind));
   chart->GetAxis(vtkAxis::BOTTOM)->SetRange(0, 100);
   chart->GetAxis(vtkAxis::LEFT)->SetRange(lo, hi);
   if (c.style.phases && !subjects.empty()) {
@@ -53,21 +100,31 @@ void fill(vtkChartXY* chart, const ChartCanvas& c) {
       c.band(chart, {phases[p].begin_pct, mid, phases[p].end_pct}, {lo, lo, lo}, {hi, hi, hi}, Colour{230, 234, 242}, 255);
     }
   }
+  if (kinetic(c.kind)) {  // the zero line: forces, moments and powers change sign
+    auto t = xy_table("x", "zero");
+    add_row(t, 0, 0);
+    add_row(t, 100, 0);
+    c.line(chart, t, Colour{120, 124, 132}, 200, 1.0f)->SetLegendVisibility(false);
+  }
   std::vector<double> cycle(101), lower(101), upper(101);
   for (std::size_t k = 0; k <= 100; ++k) cycle[k] = static_cast<double>(k);
   for (std::size_t i = 0; i < subjects.size(); ++i) {
     const SubjectResult& s = subjects[i];
     const Colour col = c.subject_colour(i);
-    if (s.curves.strides[a] > 1) {  // mean +/- SD band
-      for (std::size_t k = 0; k <= 100; ++k) {
-        lower[k] = s.curves.mean[a][k] - s.curves.sd[a][k];
-        upper[k] = s.curves.mean[a][k] + s.curves.sd[a][k];
+    for (const Series& v : series_of(c.kind, s)) {
+      if (v.strides < 1) continue;
+      if (v.primary && v.strides > 1) {  // mean +/- SD band
+        for (std::size_t k = 0; k <= 100; ++k) {
+          lower[k] = (*v.mean)[k] - (*v.sd)[k];
+          upper[k] = (*v.mean)[k] + (*v.sd)[k];
+        }
+        c.band(chart, cycle, lower, upper, col, 60);
       }
-      c.band(chart, cycle, lower, upper, col, 60);
+      auto t = xy_table("cycle", s.subject.subject.label.c_str());
+      for (std::size_t k = 0; k <= 100; ++k) add_row(t, static_cast<double>(k), (*v.mean)[k]);
+      vtkPlot* p = c.line(chart, t, col, v.primary ? 255 : 150, v.primary ? 2.5f : 1.5f);
+      if (!v.primary) p->SetLegendVisibility(false);
     }
-    auto t = xy_table("cycle", s.subject.subject.label.c_str());
-    for (std::size_t k = 0; k <= 100; ++k) add_row(t, static_cast<double>(k), s.curves.mean[a][k]);
-    c.line(chart, t, col, 255, 2.5f);
     c.vertical(chart, s.curves.toe_off_pct[0], lo, hi, col, 170, true);  // toe off
   }
   c.legend(chart);
@@ -109,5 +166,13 @@ extern const ChartKindSpec kPelvisRotationChart{"Pelvic rotation, forward (deg)"
                                                 label_phases, cursors};
 extern const ChartKindSpec kShoulderChart{"Shoulder flexion (deg)", true, false, fill, label_phases, cursors};
 extern const ChartKindSpec kElbowChart{"Elbow flexion (deg)", true, false, fill, label_phases, cursors};
+// Estimated from the motion (analysis/kinetics.h), right foot and leg.
+extern const ChartKindSpec kGrfChart{"Ground reaction force (BW): vertical, fore-aft thin", true, false, fill,
+                                     label_phases, cursors};
+extern const ChartKindSpec kAnkleMomentChart{"Ankle moment, plantarflexor + (N m/kg)", true, false, fill, label_phases,
+                                             cursors};
+extern const ChartKindSpec kAnklePowerChart{"Ankle power, generation + (W/kg)", true, false, fill, label_phases, cursors};
+extern const ChartKindSpec kKneePowerChart{"Knee power, generation + (W/kg)", true, false, fill, label_phases, cursors};
+extern const ChartKindSpec kHipPowerChart{"Hip power, generation + (W/kg)", true, false, fill, label_phases, cursors};
 
 }  // namespace agewalk
