@@ -32,6 +32,7 @@ std::string metrics_json(const StudyResult& r) {
     q["sex"] = std::string(name(s.subject.subject.sex));
     q["height_m"] = s.subject.subject.height;
     q["leg_length_m"] = s.subject.body.leg_length();
+    q["mass_kg"] = body_mass(s.subject.subject);
     q["speed_law"] = r.speed_law;
     q["pattern"] = s.pattern;
     q["speed"] = speed_description(s, r);
@@ -45,14 +46,16 @@ std::string metrics_json(const StudyResult& r) {
 }
 
 std::string metrics_csv(const StudyResult& r) {
-  std::string out = "label,age,sex,height_m,leg_length_m,speed_law,pattern";
+  std::string out = "label,age,sex,height_m,leg_length_m,mass_kg,speed_law,pattern";
   for (const MetricInfo& info : metric_table()) out += std::string(",") + info.csv;
   out += "\n";
   for (const SubjectResult& s : r.subjects) {
     const GaitMetrics& m = s.metrics;
-    const double v[] = {s.subject.subject.age, s.subject.subject.height, s.subject.body.leg_length()};
+    const double v[] = {s.subject.subject.age, s.subject.subject.height, s.subject.body.leg_length(),
+                        body_mass(s.subject.subject)};
     out += s.subject.subject.label + "," + format_number("%g", v[0]) + "," + std::string(name(s.subject.subject.sex)) + "," +
-           format_number("%.3f", v[1]) + "," + format_number("%.4f", v[2]) + "," + r.speed_law + "," + s.pattern;
+           format_number("%.3f", v[1]) + "," + format_number("%.4f", v[2]) + "," + format_number("%.1f", v[3]) + "," +
+           r.speed_law + "," + s.pattern;
     for (const MetricInfo& info : metric_table()) {
       const double x = info.value(m);
       out += "," + format_number("%.6g", x);

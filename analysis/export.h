@@ -33,6 +33,12 @@ BvhData read_bvh(const std::string& text);
 // OpenSim motion file with gait2392 coordinate names and signs (knee_angle negative in flexion,
 // pelvis_tilt positive backwards).
 std::string mot(const SubjectResult& s);
+// OpenSim external loads (.mot): each foot's ground reaction force (N), its point of application on the
+// floor (m) and torque (N m; 0: the free moment is not estimated), per frame, in OpenSim's ground frame
+// (x forward, y up, z right), with the identifiers an ExternalLoads file names: r_ground_force_v[xyz],
+// r_ground_force_p[xyz], r_ground_torque_[xyz], and l_... for the left foot. Forces are the kinetics
+// estimated from the motion times the subject's body mass (body_mass).
+std::string grf_mot(const SubjectResult& s);
 struct MotData {
   int rows = 0, columns = 0;
   bool in_degrees = false;

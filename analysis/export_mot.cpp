@@ -45,6 +45,33 @@ std::string mot(const SubjectResult& s) {
   return out;
 }
 
+std::string grf_mot(const SubjectResult& s) {
+  const Trial& t = s.trial;
+  const Kinetics& k = s.kinetics;
+  std::vector<std::string> cols = {"time"};
+  for (const char* side : {"r", "l"})
+    for (const char* what : {"ground_force_v", "ground_force_p", "ground_torque_"})
+      for (const char* axis : {"x", "y", "z"}) cols.push_back(std::string(side) + "_" + what + axis);
+  std::string out = "agewalk-" + s.subject.subject.label + "-grf\nversion=1\nnRows=" + std::to_string(t.frames()) +
+                    "\nnColumns=" + std::to_string(cols.size()) + "\ninDegrees=no\nendheader\n";
+  for (std::size_t i = 0; i < cols.size(); ++i) out += (i ? "\t" : "") + cols[i];
+  out += "\n";
+  const double weight = body_mass(s.subject.subject) * kGravity;  // N per body weight
+  const bool has = k.cop[0].size() == t.frames() && k.frame[index(Kinetic::GrfVerticalR)].size() == t.frames();
+  for (std::size_t f = 0; f < t.frames(); ++f) {
+    out += format_number("%.6f", t.time[f]);
+    for (std::size_t side = 0; side < 2; ++side) {
+      auto bw = [&](Kinetic q) { return has ? k.frame[index(q) + side][f] : 0.0; };
+      const glm::dvec3 p = has ? k.cop[side][f] : glm::dvec3(0);
+      const double v[] = {weight * bw(Kinetic::GrfApR), weight * bw(Kinetic::GrfVerticalR), weight * bw(Kinetic::GrfMlR),
+                          p.x, p.y, p.z, 0.0, 0.0, 0.0};
+      for (double x : v) out += "\t" + format_number("%.6f", x);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 MotData read_mot(const std::string& text) {
   auto fail = [](const std::string& w) { throw LoadError("mot", "", w); };
   auto integer = [&](const std::string& v, const char* key) {

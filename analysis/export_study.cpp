@@ -26,7 +26,7 @@ std::string extension(const std::string& path) {
 }  // namespace
 
 const std::vector<std::string>& export_formats() {
-  static const std::vector<std::string> formats = {"json", "csv", "bvh", "mot", "c3d"};
+  static const std::vector<std::string> formats = {"json", "csv", "bvh", "mot", "grf", "c3d"};
   return formats;
 }
 
@@ -68,13 +68,14 @@ std::vector<std::string> export_paths(const std::string& path, const std::vector
 std::vector<ExportedFile> export_study(const StudyResult& study, const std::string& format, const std::string& path) {
   const auto& formats = export_formats();
   if (std::find(formats.begin(), formats.end(), format) == formats.end())
-    throw LoadError("--to", "", "must be one of json, csv, bvh, mot, c3d, got '" + format + "'");
+    throw LoadError("--to", "", "must be one of json, csv, bvh, mot, grf, c3d, got '" + format + "'");
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     throw LoadError(path, "", "is a folder: name a file in it (one per subject is written beside that name)");
   const std::string ext = extension(path);
-  if (!ext.empty() && ext != format && std::find(formats.begin(), formats.end(), ext) != formats.end())
-    throw LoadError(path, "", "is a ." + ext + " name for a " + format + " export: name it *." + format);
+  const std::string own = format == "grf" ? "mot" : format;  // external loads are an OpenSim .mot file
+  if (!ext.empty() && ext != own && std::find(formats.begin(), formats.end(), ext) != formats.end())
+    throw LoadError(path, "", "is a ." + ext + " name for a " + format + " export: name it *." + own);
   if (format == "json") {
     write_file_atomic(path, metrics_json(study));
     return {{path, 0}};
@@ -88,6 +89,7 @@ std::vector<ExportedFile> export_study(const StudyResult& study, const std::stri
     write_file_atomic(paths[i], format == "csv"   ? timeseries_csv(s)
                                 : format == "bvh" ? bvh(s)
                                 : format == "mot" ? mot(s)
+                                : format == "grf" ? grf_mot(s)
                                                   : c3d(s));
     written.push_back({paths[i], s.trial.frames()});
   }

@@ -10,7 +10,7 @@
 namespace agewalk {
 
 // Export formats: "json" (the metrics of every subject, one file), "csv" (time series), "bvh", "mot",
-// "c3d" (one file per subject).
+// "grf" (OpenSim external loads, a .mot file), "c3d" (one file per subject).
 const std::vector<std::string>& export_formats();
 
 // A label as part of a file name: letters of any script are kept; path separators, control characters

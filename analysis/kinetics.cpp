@@ -151,6 +151,7 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
   Kinetics k;
   const std::size_t n = tr.frames();
   for (auto& v : k.frame) v.assign(n, 0.0);
+  for (auto& c : k.cop) c.assign(n, glm::dvec3(0));
   k.total_vertical.assign(n, 0.0), k.total_ap.assign(n, 0.0), k.total_ml.assign(n, 0.0);
   if (n < 3) return k;
   // The whole body's external force per kilogram: what its centre of mass needs, m (a + g).
@@ -233,6 +234,7 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
         cop[f] = glm::dvec3(h.x + c * along.x, 0.0, h.z + c * along.y);
       }
     }
+    k.cop[side] = cop;
     // The leg in the sagittal plane, per kilogram of body mass.
     LegMotion lm;
     lm.rate = tr.rate;

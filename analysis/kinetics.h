@@ -14,6 +14,7 @@
 #include "engine/body.h"
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include <array>
 #include <vector>
@@ -70,6 +71,9 @@ struct Kinetics {
   // Per frame, both feet together (body weights): vertical, fore-aft (+ forward), mediolateral (+ right).
   std::vector<double> total_vertical, total_ap, total_ml;
   std::array<CycleCurve, kKineticCount> curve;           // over each side's own gait cycle
+  // Per side (0 right, 1 left) and frame: where the foot's force acts, on the floor (world m; the origin
+  // while the foot is off the ground).
+  std::array<std::vector<glm::dvec3>, 2> cop;
 };
 
 // Positions are low-pass filtered before they are differentiated, as a gait lab filters its marker data

@@ -98,7 +98,7 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
   subjects.expect_array(1, SubjectLimits::kSubjectsMax);
   for (std::size_t i = 0; i < subjects.size(); ++i) {
     const JsonReader q = subjects.at(i);
-    q.allow_only({"label", "age", "sex", "height", "leg_length", "speed", "gait", "pattern"});
+    q.allow_only({"label", "age", "sex", "height", "leg_length", "mass", "speed", "gait", "pattern"});
     Subject sub;
     sub.label = q.string_or("label", "subject " + std::to_string(i + 1));
     if (const std::string problem = label_problem(sub.label); !problem.empty())
@@ -109,6 +109,7 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
     sub.sex = sex == "male" ? Sex::Male : Sex::Female;
     sub.height = q.number_or("height", sub.height, L::kHeightMin, L::kHeightMax);
     if (q.has("leg_length")) sub.leg_length = q.at("leg_length").number(L::kLegMin, L::kLegMax);
+    if (q.has("mass")) sub.mass = q.at("mass").number(L::kMassMin, L::kMassMax);
     if (q.has("speed")) {
       const JsonReader sp = q.at("speed");
       if (sp.json().is_number()) {
@@ -190,6 +191,7 @@ std::string Session::to_json_text() const {
     q["sex"] = std::string(name(s.sex));
     q["height"] = s.height;
     if (s.leg_length > 0) q["leg_length"] = s.leg_length;
+    if (s.mass > 0) q["mass"] = s.mass;
     switch (s.speed.kind) {
       case SpeedSpec::Kind::Preferred: q["speed"] = "preferred"; break;
       case SpeedSpec::Kind::Value: q["speed"] = s.speed.value; break;

@@ -111,11 +111,12 @@ Subject parse_subject(const std::string& spec, int n) {
       s.sex = v == "male" ? Sex::Male : Sex::Female;
     } else if (k == "height") s.height = parse_number(spec, k, v, L::kHeightMin, L::kHeightMax);
     else if (k == "leg_length") s.leg_length = parse_number(spec, k, v, L::kLegMin, L::kLegMax);
+    else if (k == "mass") s.mass = parse_number(spec, k, v, L::kMassMin, L::kMassMax);
     else if (k == "speed") s.speed = parse_speed_spec(v, "--subject " + spec, k);
     else if (k == "gait") s.gait = v;
     else
       throw LoadError("--subject " + spec, k,
-                      "is not a known subject key; allowed: label, age, sex, height, leg_length, speed, gait");
+                      "is not a known subject key; allowed: label, age, sex, height, leg_length, mass, speed, gait");
   }
   return s;
 }
@@ -125,12 +126,14 @@ void add_common(CLI::App* c, CommonArgs& o) {
   c->add_option("SESSION", o.session_file, "A session file (*.agewalk.json); --subject adds subjects to it");
   using L = SubjectLimits;
   c->add_option("--subject", o.subjects,
-                "A subject as key=value pairs: label=NAME,age=Y,sex=female|male,height=M,leg_length=M,"
-                "speed=M/S|preferred|ramp:FROM:TO:S,gait=FILE|identity|young|stage1|stage2|stage3. The model is "
+                "A subject as key=value pairs: label=NAME,age=Y,sex=female|male,height=M,leg_length=M,mass=KG,"
+                "speed=M/S|preferred|ramp:FROM:TO:S,gait=FILE|identity|young|stage1|stage2|stage3 (mass: for forces "
+                "in newtons; a body mass index of 22 without it). The model is "
                 "valid for adults: age " + format_number(L::kAgeMin) + "-" + format_number(L::kAgeMax) + " years, height " +
                     format_number(L::kHeightMin) + "-" + format_number(L::kHeightMax) + " m, leg length " +
                     format_number(L::kLegMin) + "-" + format_number(L::kLegMax) + " m, walking speeds " +
-                    format_number(L::kSpeedMin) + "-" + format_number(L::kSpeedMax) + " m/s")
+                    format_number(L::kSpeedMin) + "-" + format_number(L::kSpeedMax) + " m/s, mass " +
+                    format_number(L::kMassMin) + "-" + format_number(L::kMassMax) + " kg")
       ->take_all();
   // The built-in names as the engine lists them, the session's default first.
   auto choices = [](std::vector<std::string> names, const std::string& first) {

@@ -44,6 +44,10 @@ ResolvedSubject resolve(const Subject& s, const SpeedLaw& law) {
   return r;
 }
 
+double body_mass(const Subject& s) {
+  return s.mass > 0 ? s.mass : SubjectLimits::kDefaultBmi * s.height * s.height;
+}
+
 std::string label_problem(const std::string& label) {
   bool named = false;
   for (std::size_t i = 0; i < label.size(); ++i) {

@@ -22,6 +22,7 @@ struct Subject {
   Sex sex = Sex::Female;
   double height = 1.70;    // m
   double leg_length = 0;   // m, 0 = 0.530 height
+  double mass = 0;         // kg, 0 = a body mass index of 22 at the height (body_mass); only forces in newtons use it
   SpeedSpec speed;
   std::string gait;        // empty: the age profile; else a built-in profile name or a gait file path
   std::string pattern;     // empty: the session's pattern
@@ -38,6 +39,8 @@ struct SubjectLimits {
   static constexpr double kLegMin = 0.55, kLegMax = 1.25;
   static constexpr double kLegRatioMin = 0.45, kLegRatioMax = 0.58;  // leg length / height
   static constexpr double kSpeedMin = 0.3, kSpeedMax = 2.5;
+  static constexpr double kMassMin = 30, kMassMax = 250;  // kg
+  static constexpr double kDefaultBmi = 22;               // kg/m^2, the middle of the normal range (WHO: 18.5-25)
   // Subjects compared at once, in a session file, on the command line and in the app.
   static constexpr int kSubjectsMax = 4;
 };
@@ -51,6 +54,9 @@ struct ResolvedSubject {
   std::string speed_law;
   double speed_at(double t) const;  // requested speed at time t, m/s
 };
+
+// The subject's body mass (kg): its own, or a body mass index of 22 at its height.
+double body_mass(const Subject& s);
 
 // What is wrong with a subject's label, or "" if nothing: it must name the subject (not only spaces) and
 // hold no control characters (a line break would break every table it is shown in).

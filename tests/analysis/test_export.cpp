@@ -1,6 +1,7 @@
 // Every export read back with the project's own readers, and checked against the values written.
 #include "analysis/export.h"
 #include "analysis/export_study.h"
+#include "analysis/kinetics.h"
 #include "analysis/metric_table.h"
 #include "engine/atomic_file.h"
 #include "engine/error.h"
@@ -49,7 +50,7 @@ TEST(Export, MetricsJsonHasTheDocumentedShape) {
   const auto j = nlohmann::json::parse(metrics_json(result()));
   ASSERT_EQ(j.size(), 1u);
   ASSERT_EQ(j["subjects"].size(), 2u);
-  const std::vector<std::string> keys = {"label", "age", "sex", "height_m", "leg_length_m", "speed_law", "pattern", "speed",
+  const std::vector<std::string> keys = {"label", "age", "sex", "height_m", "leg_length_m", "mass_kg", "speed_law", "pattern", "speed",
                                          "speed_mps", "cadence_spm", "step_length_m", "walk_ratio_m_per_spm", "stride_length_m",
                                          "stride_time_s", "stance_pct", "swing_pct", "double_support_pct",
                                          "stride_time_cv_pct", "rom_deg", "peaks_deg", "com_vertical_excursion_m",
@@ -124,7 +125,7 @@ TEST(Export, EveryOutputReadsTheOneMetricTable) {
     EXPECT_EQ(find_metric(info.label), &info);
     EXPECT_EQ(find_metric(info.csv), &info);
   }
-  EXPECT_EQ(columns.size(), 7 + metric_table().size());  // label .. pattern, then one per metric
+  EXPECT_EQ(columns.size(), 8 + metric_table().size());  // label .. pattern, then one per metric
   const std::vector<MetricDifference> rows = compare(r.subjects[0].metrics, r.subjects[1].metrics);
   ASSERT_EQ(rows.size(), compared);
   for (const MetricDifference& d : rows) {
@@ -227,6 +228,62 @@ TEST(Export, OpenSimMotionUsesItsNamesAndSigns) {
   double lowest = 0;
   for (const auto& row : m.data) lowest = std::min(lowest, row[col("knee_angle_r")]);
   EXPECT_LT(lowest, -45);
+}
+
+// External loads: each foot's force in newtons (the estimate in body weights times the subject's weight),
+// applied on the floor under that foot, with the identifiers an OpenSim ExternalLoads file names.
+TEST(Export, OpenSimExternalLoadsCarryTheBodysWeightUnderItsFeet) {
+  const SubjectResult& s = result().subjects[0];
+  const MotData m = read_mot(grf_mot(s));
+  EXPECT_FALSE(m.in_degrees);
+  EXPECT_EQ(m.columns, 19);
+  EXPECT_EQ(m.columns, static_cast<int>(m.labels.size()));
+  ASSERT_EQ(m.data.size(), s.trial.frames());
+  auto col = [&](const std::string& n) {
+    for (std::size_t i = 0; i < m.labels.size(); ++i)
+      if (m.labels[i] == n) return i;
+    ADD_FAILURE() << "no column " << n;
+    return std::size_t{0};
+  };
+  // A 1.70 m subject without a mass: a body mass index of 22, 63.6 kg.
+  const double mass = body_mass(s.subject.subject), weight = mass * kGravity;
+  EXPECT_NEAR(mass, 22 * 1.70 * 1.70, 1e-9);
+  // Over whole strides of the right foot the two feet carry the body's weight.
+  std::vector<double> hs;
+  for (const GaitEventRecord& e : s.trial.events)
+    if (e.side == Side::Right && e.heel_strike) hs.push_back(e.time);
+  ASSERT_GE(hs.size(), 3u);
+  double sum = 0;
+  int n = 0;
+  for (std::size_t f = 0; f < m.data.size(); ++f) {
+    if (s.trial.time[f] < hs.front() || s.trial.time[f] >= hs.back()) continue;
+    sum += m.data[f][col("r_ground_force_vy")] + m.data[f][col("l_ground_force_vy")];
+    ++n;
+  }
+  EXPECT_NEAR(sum / n, weight, 0.01 * weight);
+  for (std::size_t f = 0; f < m.data.size(); f += 7) {
+    for (const char* side : {"r", "l"}) {
+      const std::string p = side;
+      const double fy = m.data[f][col(p + "_ground_force_vy")];
+      EXPECT_GE(fy, -1e-6) << "a foot pulls on the floor at frame " << f;
+      EXPECT_NEAR(m.data[f][col(p + "_ground_force_vx")], weight * s.kinetics.frame[index(Kinetic::GrfApR) + (p == "l")][f], 1e-3);
+      EXPECT_EQ(m.data[f][col(p + "_ground_torque_y")], 0.0);
+      if (fy < 1.0) continue;
+      // The point of application is on the floor, between the foot's heel and toe tip.
+      const glm::dvec3 heel = s.trial.sites[f][index(p == "r" ? Site::RHeel : Site::LHeel)];
+      const glm::dvec3 toe = s.trial.sites[f][index(p == "r" ? Site::RToe : Site::LToe)];
+      EXPECT_NEAR(m.data[f][col(p + "_ground_force_py")], 0.0, 1e-9);
+      const double px = m.data[f][col(p + "_ground_force_px")];
+      EXPECT_GE(px, std::min(heel.x, toe.x) - 0.02) << p << " frame " << f;
+      EXPECT_LE(px, std::max(heel.x, toe.x) + 0.02) << p << " frame " << f;
+      EXPECT_NEAR(m.data[f][col(p + "_ground_force_pz")], 0.5 * (heel.z + toe.z), 0.06) << p << " frame " << f;
+    }
+  }
+  // A heavier subject's forces scale with the mass; the file names the format on export.
+  SubjectResult heavy = s;
+  heavy.subject.subject.mass = 2 * mass;
+  const MotData h = read_mot(grf_mot(heavy));
+  EXPECT_NEAR(h.data[100][col("r_ground_force_vy")], 2 * m.data[100][col("r_ground_force_vy")], 1e-4);
 }
 
 TEST(Export, C3dFollowsTheSpecificationAndReadsBack) {

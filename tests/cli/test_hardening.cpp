@@ -138,6 +138,10 @@ TEST(BadInput, EachIsRefusedWithOneClearMessage) {
       {"child age", session(R"({"age": 10})"), "", {"subjects[0].age", "[18, 100]"}},
       {"--subject age 0", "", "metrics --subject age=0", {"age", "[18, 100]"}},
       {"--subject height 0.5", "", "metrics --subject height=0.5", {"height", "[1.2, 2.2]"}},
+      {"mass 10 kg", session(R"({"age": 30, "mass": 10})"), "", {"subjects[0].mass", "[30, 250]"}},
+      {"--subject mass 400", "", "metrics --subject mass=400", {"mass", "[30, 250]"}},
+      {"external loads under a .csv name", "", "export --subject age=30 --strides 2 --to grf --output " + dir() + "/x.csv",
+       {"*.mot"}},
       {"empty label", session(R"({"label": "", "age": 30})"), "", {"subjects[0].label", "empty"}},
       {"--subject empty label", "", "metrics --subject label=,age=30", {"label", "empty"}},
       // Files cut short, and the project's other files opened as a session, say what they are.
