@@ -134,7 +134,7 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
   }
   if (r.has("video")) {
     const JsonReader v = r.at("video");
-    v.allow_only({"width", "height", "fps", "layout", "playback_speed", "camera", "body"});
+    v.allow_only({"width", "height", "fps", "layout", "playback_speed", "camera", "body", "forces"});
     s.video.width = v.has("width") ? v.integer("width", 320, 7680) : s.video.width;
     s.video.height = v.has("height") ? v.integer("height", 240, 4320) : s.video.height;
     s.video.fps = v.number_or("fps", s.video.fps, 1, 240);
@@ -146,6 +146,7 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
     if (!one_of(kCameraNames, s.video.camera))
       v.at("camera").fail("must be one of " + list(kCameraNames) + ", got \"" + s.video.camera + "\"");
     s.video.body = v.string_or("body", s.video.body);
+    if (v.has("forces")) s.video.forces = v.at("forces").boolean();
     if (!one_of(kBodyLookNames, s.video.body))
       v.at("body").fail("must be one of " + list(kBodyLookNames) + ", got \"" + s.video.body + "\"");
   }
@@ -204,7 +205,8 @@ std::string Session::to_json_text() const {
     j["subjects"].push_back(q);
   }
   j["video"] = {{"width", video.width}, {"height", video.height}, {"fps", video.fps}, {"layout", video.layout},
-                {"playback_speed", video.playback_speed}, {"camera", video.camera}};
+                {"playback_speed", video.playback_speed}, {"camera", video.camera}, {"body", video.body},
+                {"forces", video.forces}};
   j["charts"] = charts;
   return j.dump(2) + "\n";
 }

@@ -39,6 +39,7 @@ struct VideoSettings {
   double playback_speed = 1.0;          // 0.5 = slow motion
   std::string camera = "side";          // one of kCameraNames
   std::string body = "skeleton";        // one of kBodyLookNames
+  bool forces = false;                  // the ground reaction force arrows in the 3D views
 };
 
 struct Session {

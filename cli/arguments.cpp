@@ -202,6 +202,7 @@ RenderOptions view_options(const Session& session, const ViewArgs& v, int width,
   if (!v.camera.empty()) ropt.camera = parse_camera(v.camera);
   ropt.style.phases = v.phases;
   if (!v.body.empty()) ropt.style.body = parse_body_look(v.body);
+  if (v.forces) ropt.style.forces = true;
   if (!v.charts.empty()) ropt.charts = v.charts == "none" ? std::vector<ChartKind>{} : parse_charts(split_list(v.charts));
   return ropt;
 }
@@ -216,6 +217,9 @@ void require_x_display(const char* what) {
 
 void add_views(CLI::App* c, ViewArgs& v) {
   c->add_flag("--phases", v.phases, "Label the gait phases (LR, MSt, TSt, PSw, ISw, MSw, TSw) on the charts");
+  c->add_flag("--forces", v.forces,
+              "Draw each foot's ground reaction force (estimated from the motion) as an arrow from its centre of "
+              "pressure, half a metre per body weight, with the stance's earlier vectors behind it (a butterfly)");
   auto names = [](const auto& list) { return std::vector<std::string>(list.begin(), list.end()); };
   auto joined = [](const auto& list) {
     std::string s;

@@ -26,6 +26,7 @@ struct CommonArgs {
 struct ViewArgs {
   std::string layout, camera, charts, body;
   bool phases = false;
+  bool forces = false;  // the ground reaction force arrows (the session's video.forces also turns them on)
 };
 
 struct MetricsArgs {

@@ -213,6 +213,11 @@ std::string JsonReader::string() const {
 
 std::string JsonReader::string(std::string_view key) const { return at(key).string(); }
 
+bool JsonReader::boolean() const {
+  if (!j_->is_boolean()) fail(std::string("must be true or false, got ") + type_name(*j_));
+  return j_->get<bool>();
+}
+
 std::string JsonReader::string_or(std::string_view key, const std::string& fallback) const {
   return has(key) ? at(key).string() : fallback;
 }

@@ -45,6 +45,7 @@ class JsonReader {
   int integer(std::string_view key, int lo, int hi) const;
   std::string string() const;
   std::string string(std::string_view key) const;
+  bool boolean() const;  // true or false
   std::string string_or(std::string_view key, const std::string& fallback) const;
 
   [[noreturn]] void fail(const std::string& what) const;

@@ -5,6 +5,7 @@
 #include "viz/renderer.h"
 #include "viz/video.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -41,6 +42,7 @@ class ExportThread : public QThread {
       o.height = s_.height;
       o.layout = s_.layout;
       o.style.body = s_.body;
+      o.style.forces = s_.forces;
       Renderer r(study_, o);
       VideoOptions v;
       v.fps = s_.fps;
@@ -86,7 +88,7 @@ void ExportController::export_video(const VideoExportSettings& s, std::function<
   th->start();
 }
 
-void ExportController::video_dialog(Layout current, BodyLook current_body) {
+void ExportController::video_dialog(Layout current, BodyLook current_body, bool current_forces) {
   QDialog dlg(host_);
   dlg.setWindowTitle("Export video");
   auto* f = new QFormLayout(&dlg);
@@ -102,6 +104,9 @@ void ExportController::video_dialog(Layout current, BodyLook current_body) {
   for (const char* n : kBodyLookNames) body->addItem(n);
   body->setCurrentText(name(current_body));
   body->setToolTip("How the walkers are drawn: the skeleton, a solid body, or the body translucent over the skeleton");
+  auto* forces = new QCheckBox("arrows from the centres of pressure");
+  forces->setChecked(current_forces);
+  forces->setToolTip("Each foot's ground reaction force, estimated from the motion, with the stance's butterfly");
   auto* speed = new QComboBox;
   for (double x : {0.25, 0.5, 1.0, 2.0}) speed->addItem(QString("%1x").arg(x), x);
   speed->setCurrentIndex(2);
@@ -109,6 +114,7 @@ void ExportController::video_dialog(Layout current, BodyLook current_body) {
   f->addRow("Frames per second", fps);
   f->addRow("Layout", layout);
   f->addRow("Body", body);
+  f->addRow("Ground reaction forces", forces);
   f->addRow("Playback speed", speed);
   auto* bb = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
   f->addRow(bb);
@@ -126,6 +132,7 @@ void ExportController::video_dialog(Layout current, BodyLook current_body) {
   s.fps = fps->value();
   s.layout = parse_layout(layout->currentText().toStdString());
   s.body = parse_body_look(body->currentText().toStdString());
+  s.forces = forces->isChecked();
   s.playback_speed = speed->currentData().toDouble();
   auto* bar = new QProgressDialog("Rendering the video...", "Cancel", 0, 100, host_);
   bar->setWindowModality(Qt::WindowModal);

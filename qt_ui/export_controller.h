@@ -24,6 +24,7 @@ struct VideoExportSettings {
   double fps = 30, playback_speed = 1;
   Layout layout = Layout::SideBySide;
   BodyLook body = BodyLook::Skeleton;
+  bool forces = false;  // the ground reaction force arrows
 };
 
 class ExportController : public QObject {
@@ -40,7 +41,7 @@ class ExportController : public QObject {
   bool exporting() const { return exporting_; }
   // The dialogs of the File menu: video settings (starting from the window's layout) then a file name,
   // with a progress dialog; a data file by its extension.
-  void video_dialog(Layout current, BodyLook body);
+  void video_dialog(Layout current, BodyLook body, bool forces);
   void data_dialog();
 
  private:

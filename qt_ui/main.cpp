@@ -1,4 +1,4 @@
-// agewalk: the desktop app. `agewalk [SESSION] [--screenshot FILE.png] [--size WxH] [--views MODE] [--body LOOK]
+// agewalk: the desktop app. `agewalk [SESSION] [--screenshot FILE.png] [--size WxH] [--views MODE] [--body LOOK] [--forces]
 // [--benchmark-playback SECONDS [--paced]] [--benchmark-edits N]`.
 #include "qt_ui/main_window.h"
 #include "qt_ui/subjects_panel.h"
@@ -112,6 +112,8 @@ int main(int argc, char** argv) {
   QCommandLineOption body("body", "How the walkers are drawn: skeleton, solid or both (a translucent body over the skeleton)",
                           "LOOK");
   cli.addOption(body);
+  QCommandLineOption forces("forces", "Draw each foot's ground reaction force as an arrow (View > Ground reaction forces)");
+  cli.addOption(forces);
   cli.process(app);
   const QString mode = cli.value(views);
   if (mode != "auto" && mode != "pictures" && mode != "opengl") {
@@ -148,6 +150,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if (cli.isSet(forces)) w.set_forces_shown(true);
   if (cli.isSet(size)) {
     const QStringList wh = cli.value(size).split('x');
     if (wh.size() == 2 && wh[0].toInt() >= 640 && wh[1].toInt() >= 400) w.resize(wh[0].toInt(), wh[1].toInt());

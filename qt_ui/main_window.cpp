@@ -71,6 +71,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   style_.phases = settings.value("view/phases", false).toBool();
   try {
     style_.body = parse_body_look(settings.value("view/body", "skeleton").toString().toStdString());
+    style_.forces = settings.value("view/forces", false).toBool();
   } catch (const std::invalid_argument&) {
     style_.body = BodyLook::Skeleton;  // a settings file from elsewhere: the default
   }
@@ -212,7 +213,7 @@ void MainWindow::build_menus() {
   recent_menu_ = file->addMenu("Recent sessions");
   add_recent({});
   file->addSeparator();
-  file->addAction("Export &video...", this, [this] { exports_->video_dialog(transport_->layout(), style_.body); });
+  file->addAction("Export &video...", this, [this] { exports_->video_dialog(transport_->layout(), style_.body, style_.forces); });
   file->addAction("Export screens&hot...", this, [this] {
     const QString f = ask_path(true, "Screenshot", "PNG (*.png)");
     if (!f.isEmpty() && !save_screenshot(f)) show_error("Screenshot", "Could not write " + f);
@@ -256,6 +257,13 @@ void MainWindow::build_menus() {
     connect(a, &QAction::triggered, this, [this, i] { set_body_look(static_cast<BodyLook>(i)); });
   }
   body_menu_ = body;
+  // Each foot's ground reaction force as an arrow, with the stance's butterfly behind it.
+  forces_action_ = view->addAction("Ground reaction forces");
+  forces_action_->setCheckable(true);
+  forces_action_->setChecked(style_.forces);
+  forces_action_->setToolTip("Each foot's force on the ground, estimated from the motion: an arrow from the centre of "
+                             "pressure, half a metre per body weight, and the stance's earlier vectors behind it");
+  connect(forces_action_, &QAction::toggled, this, [this](bool on) { set_forces_shown(on); });
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 }
 
@@ -264,6 +272,14 @@ void MainWindow::set_body_look(BodyLook look) {
   QSettings().setValue("view/body", QString(name(look)));
   if (body_menu_)
     for (QAction* a : body_menu_->actions()) a->setChecked(a->data().toString() == name(look));
+  apply_style();
+}
+
+void MainWindow::set_forces_shown(bool on) {
+  if (style_.forces == on) return;
+  style_.forces = on;
+  QSettings().setValue("view/forces", on);
+  if (forces_action_) forces_action_->setChecked(on);
   apply_style();
 }
 

@@ -65,6 +65,9 @@ class MainWindow : public QMainWindow {
   // Skeleton, solid body or both (View > Body): remembered, and the scene rebuilt.
   void set_body_look(BodyLook look);
   BodyLook body_look() const { return style_.body; }
+  // The ground reaction force arrows (View > Ground reaction forces): remembered, and the scene rebuilt.
+  void set_forces_shown(bool on);
+  bool forces_shown() const { return style_.forces; }
   ProfileEditor* profile_editor() const { return profile_editor_; }
 
   // Renders every view now (the first frame, or after a change).
@@ -113,6 +116,7 @@ class MainWindow : public QMainWindow {
   QTableWidget* metrics_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QMenu* body_menu_ = nullptr;
+  QAction* forces_action_ = nullptr;
   QString last_error_;
   double edit_ms_ = 0;
   QElapsedTimer replot_clock_;

@@ -28,6 +28,7 @@ RenderOptions render_options(const Session& session) {
   o.layout = parse_layout(session.video.layout);
   o.camera = parse_camera(session.video.camera);
   o.style.body = parse_body_look(session.video.body);
+  o.style.forces = session.video.forces;
   o.charts = parse_charts(session.charts);
   return o;
 }

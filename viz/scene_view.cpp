@@ -10,6 +10,10 @@
 #include "viz/skeleton_figure.h"
 
 #include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCoordinate.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -39,6 +43,7 @@ namespace {
 
 const double kGround[3] = {0.93, 0.93, 0.90};
 constexpr double kLaneWidth = 1.2;  // m between lanes
+constexpr Colour kForceColour{235, 185, 0};  // the ground reaction force arrows: no subject or side has it
 
 }  // namespace
 
@@ -59,6 +64,8 @@ struct SceneView::Impl {
     std::unique_ptr<BodyFigure> body;        // the solid body, when it is drawn
     vtkSmartPointer<vtkPolyData> prints, trail, trail_shadow;
     vtkSmartPointer<vtkActor> prints_actor, trail_actor, shadow_actor;
+    // Style::forces: per foot, the arrow now and the butterfly of its stance so far.
+    std::array<vtkSmartPointer<vtkPolyData>, 2> arrow, butterfly;
     vtkSmartPointer<vtkTextActor> label;
     vtkSmartPointer<vtkTextActor> tag;  // lanes: the subject's name over its head, in its colour
   };
@@ -237,6 +244,78 @@ struct SceneView::Impl {
     w.trail_actor = overlay(w.trail, sc.r / 255.0, sc.g / 255.0, sc.b / 255.0, 3);
     w.shadow_actor = overlay(w.trail_shadow, 0.45 + 0.4 * sc.r / 255.0, 0.45 + 0.4 * sc.g / 255.0,
                              0.45 + 0.4 * sc.b / 255.0, 2);
+    if (style.forces) {
+      // Drawn over the scene (in world coordinates, as a 2-D overlay): the force runs up along the stance
+      // leg, which would hide it. The arrow in one colour that no subject or side has, the butterfly in the
+      // foot's side colour.
+      auto on_top = [&](vtkPolyData* pd, Colour c, double opacity, float width) {
+        vtkNew<vtkCoordinate> world;
+        world->SetCoordinateSystemToWorld();
+        vtkNew<vtkPolyDataMapper2D> m;
+        m->SetInputData(pd);
+        m->SetTransformCoordinate(world);
+        vtkNew<vtkActor2D> a;
+        a->SetMapper(m);
+        a->GetProperty()->SetColor(c.r / 255.0, c.g / 255.0, c.b / 255.0);
+        a->GetProperty()->SetOpacity(opacity);
+        a->GetProperty()->SetLineWidth(width);
+        ren->AddActor2D(a);
+      };
+      for (std::size_t side = 0; side < 2; ++side) {
+        w.arrow[side] = vtkSmartPointer<vtkPolyData>::New();
+        w.butterfly[side] = vtkSmartPointer<vtkPolyData>::New();
+        if (!w.ghost) on_top(w.butterfly[side], side == 0 ? style.right : style.left, 0.55, 1.0f);
+        on_top(w.arrow[side], kForceColour, 1.0, 4.0f);  // a ghost's forces move with its figure
+      }
+    }
+  }
+
+  // Style::forces: each foot's force now as an arrow from its centre of pressure (a head of two strokes in
+  // the plane of the force and the walking direction), and the vectors of its stance so far, every 20 ms.
+  void update_forces(Walker& w, const SubjectResult& s, std::size_t frame, double dx) {
+    const Kinetics& k = s.kinetics;
+    const Trial& tr = s.trial;
+    for (std::size_t side = 0; side < 2; ++side) {
+      if (!w.arrow[side]) continue;
+      const auto& fv = k.frame[index(Kinetic::GrfVerticalR) + side];
+      const auto& fa = k.frame[index(Kinetic::GrfApR) + side];
+      const auto& fm = k.frame[index(Kinetic::GrfMlR) + side];
+      vtkNew<vtkPoints> ap, bp;
+      vtkNew<vtkCellArray> al, bl;
+      const bool has = fv.size() == tr.frames() && k.cop[side].size() == tr.frames() && frame < tr.frames();
+      auto vector = [&](std::size_t f) {
+        return glm::dvec3(fa[f], fv[f], fm[f]) * kForceMetresPerBw;
+      };
+      constexpr double kOn = 0.02;  // BW: a foot carrying less is off the ground
+      if (has && fv[frame] > kOn) {
+        const glm::dvec3 lane(dx, 0.004, w.lane_z);
+        const glm::dvec3 p = k.cop[side][frame] + lane;
+        const glm::dvec3 v = vector(frame), tip = p + v;
+        const double len = glm::length(v);
+        const glm::dvec3 dir = v / len, across = glm::normalize(glm::dvec3(-dir.y, dir.x, 0.0));
+        const double head = std::min(0.06, 0.3 * len);
+        const glm::dvec3 h1 = tip - head * dir + 0.5 * head * across, h2 = tip - head * dir - 0.5 * head * across;
+        const vtkIdType ids[4] = {ap->InsertNextPoint(p.x, p.y, p.z), ap->InsertNextPoint(tip.x, tip.y, tip.z),
+                                  ap->InsertNextPoint(h1.x, h1.y, h1.z), ap->InsertNextPoint(h2.x, h2.y, h2.z)};
+        const vtkIdType shaft[2] = {ids[0], ids[1]}, left[2] = {ids[1], ids[2]}, right[2] = {ids[1], ids[3]};
+        al->InsertNextCell(2, shaft);
+        al->InsertNextCell(2, left);
+        al->InsertNextCell(2, right);
+        // The stance so far: back to where the foot last carried nothing.
+        const auto step = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.02 * tr.rate)));
+        std::size_t begin = frame;
+        while (begin > 0 && fv[begin - 1] > kOn) --begin;
+        for (std::size_t f = begin; f < frame; f += step) {
+          const glm::dvec3 q = k.cop[side][f] + lane, e = q + vector(f);
+          const vtkIdType seg[2] = {bp->InsertNextPoint(q.x, q.y, q.z), bp->InsertNextPoint(e.x, e.y, e.z)};
+          bl->InsertNextCell(2, seg);
+        }
+      }
+      w.arrow[side]->SetPoints(ap);
+      w.arrow[side]->SetLines(al);
+      w.butterfly[side]->SetPoints(bp);
+      w.butterfly[side]->SetLines(bl);
+    }
   }
 
   // A subject's label: who, and what it walks. A ramp's speed changes, so its label says the ramp and the
@@ -355,6 +434,7 @@ struct SceneView::Impl {
         dx = first->progression[frame_at(study->subjects[first->subject].trial, t)] - w.progression[frame_at(tr, t)];
       if (w.figure) w.figure->pose(tr, f, dx);
       if (w.body) w.body->pose(tr, f, dx);
+      if (style.forces) update_forces(w, s, frame_at(tr, t), dx);
       const glm::dvec3 b = trial_point(tr, f, site_point(Site::HeadTop));
       if (w.tag) w.tag->GetPositionCoordinate()->SetValue(b.x + dx, b.y + 0.06, b.z + w.lane_z);
       if (!w.ghost) update_marks(w, s, t, f);

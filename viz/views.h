@@ -52,12 +52,17 @@ bool over_gait_cycle(ChartKind k);
 struct Colour {
   unsigned char r, g, b;
 };
+constexpr double kForceMetresPerBw = 0.5;  // a force arrow's length per body weight in the 3D views
 struct Style {
   Colour right{46, 160, 67}, left{214, 60, 50};  // skeleton sides (Vicon convention)
   std::array<Colour, 4> subjects{{{31, 90, 180}, {230, 120, 20}, {120, 60, 160}, {20, 140, 140}}};  // in charts
   int font_px = 0;            // base font size of labels and charts; 0: from the window height
   bool phases = false;        // gait phases (LR, MSt, ...) behind the gait-cycle charts and the gait diagram
   BodyLook body = BodyLook::Skeleton;  // how the walkers are drawn in the 3D views
+  // Each foot's ground reaction force (estimated from the motion) as an arrow from its centre of pressure,
+  // kForceMetresPerBw long per body weight, with the vectors of the stance so far drawn thin behind it
+  // along the floor (Pedotti's "butterfly", seen from the side).
+  bool forces = false;
   double ghost_opacity = 0.45;
 };
 

@@ -82,13 +82,21 @@ TEST(SessionViews, UnknownChartCameraLayoutOrBodyNamesAreRefusedNamingTheKey) {
   fails(with("video", {{"camera", "drone"}}), "video.camera", "three-quarter");
   fails(with("video", {{"layout", "diagonal"}}), "video.layout", "lanes");
   fails(with("video", {{"body", "fur"}}), "video.body", "\"solid\" or \"both\"");
+  fails(with("video", {{"forces", "yes"}}), "video.forces", "true or false");
+  fails(with("charts", {"grf", "knee-moment"}), "charts[1]", "ankle-power");
   nlohmann::json j = nlohmann::json::parse(sample);
-  j["charts"] = {"metrics", "com-top"};
-  j["video"] = {{"layout", "lanes"}, {"body", "both"}};
+  j["charts"] = {"metrics", "com-top", "grf", "hip-power"};
+  j["video"] = {{"layout", "lanes"}, {"body", "both"}, {"forces", true}};
   const Session ok = Session::from_json_text(j.dump(), "s");
-  EXPECT_EQ(ok.charts.size(), 2u);
+  EXPECT_EQ(ok.charts.size(), 4u);
   EXPECT_EQ(ok.video.layout, "lanes");
   EXPECT_EQ(ok.video.body, "both");
+  EXPECT_TRUE(ok.video.forces);
+  // Saved and read again, the views stay as they were.
+  const Session again = Session::from_json_text(ok.to_json_text(), "s");
+  EXPECT_EQ(again.video.body, "both");
+  EXPECT_TRUE(again.video.forces);
+  EXPECT_EQ(again.charts, ok.charts);
 }
 
 // A clip shorter than a stride is still shown with each subject's whole trial (charts, measured labels).

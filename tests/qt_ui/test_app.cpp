@@ -22,6 +22,7 @@
 #include <QUrl>
 #include <QProcess>
 #include <QWheelEvent>
+#include <QSettings>
 #include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTableWidget>
@@ -564,4 +565,42 @@ TEST(App, TheViewMenuDrawsTheWalkersAsSolidBodiesAndBack) {
   EXPECT_EQ(app.w.body_look(), BodyLook::Skeleton);
   EXPECT_LT(share_changed(skeleton, picture()), 0.001);
   app.w.set_body_look(before);
+}
+
+// View > Ground reaction forces: the arrows over the 3D view, and off again; remembered for the next start.
+TEST(App, TheViewMenuShowsTheGroundReactionForces) {
+  App app;
+  app.w.document().set_time(2.0);
+  VtkPanel* scene = app.w.panels()[0];
+  auto yellow = [&] {
+    app.w.redraw();
+    QTest::qWait(80);
+    const QImage img = scene->grab().toImage().convertToFormat(QImage::Format_RGB32);
+    long n = 0;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) {
+        const QColor q = img.pixelColor(x, y);
+        n += std::abs(q.red() - 235) < 30 && std::abs(q.green() - 185) < 30 && q.blue() < 60;
+      }
+    return n;
+  };
+  const bool before = app.w.forces_shown();
+  app.w.set_forces_shown(false);
+  const long off = yellow();
+  QAction* show = nullptr;
+  for (QAction* a : app.w.findChildren<QAction*>())
+    if (a->text() == "Ground reaction forces") show = a;
+  ASSERT_NE(show, nullptr);
+  show->trigger();
+  EXPECT_TRUE(app.w.forces_shown());
+  EXPECT_TRUE(QSettings().value("view/forces").toBool());
+  const long on = yellow();
+  std::printf("arrow pixels: %ld off, %ld on\n", off, on);
+  EXPECT_LT(off, 5);
+  EXPECT_GT(on, 100);
+  show->trigger();
+  EXPECT_FALSE(app.w.forces_shown());
+  EXPECT_LT(yellow(), 5);
+  EXPECT_DOUBLE_EQ(app.w.document().time(), 2.0);
+  app.w.set_forces_shown(before);
 }

@@ -418,6 +418,45 @@ TEST(Views, TheSolidBodyWearsEachSubjectsColourOverShoesInTheSideColours) {
 
 // A subject's label in any script the fonts have: Chinese, Greek and Latin in one label all leave ink (VTK's
 // own font has only Latin, so without the script font the Chinese and Greek would vanish).
+// --forces: each stance foot's force as a yellow arrow over the scene, up from the floor, in both walkers'
+// views; nothing of it without.
+TEST(Views, ForceArrowsRiseFromTheStanceFeetOfEachWalker) {
+  SKIP_WITHOUT_X;
+  auto draw = [&](bool forces, std::array<std::size_t, 2>& yellow, std::array<int, 2>& lowest) {
+    RenderOptions o;
+    o.width = 640;
+    o.height = 360;
+    o.charts.clear();
+    o.title = false;
+    o.style.forces = forces;
+    Renderer r(study(), o);
+    r.draw(2.0);
+    const std::vector<unsigned char> bgr = r.grab_bgr();
+    yellow = {};
+    lowest = {0, 0};
+    for (int y = 0; y < 360; ++y)  // top row first
+      for (int x = 0; x < 640; ++x) {
+        const std::size_t i = 3 * (static_cast<std::size_t>(y) * 640 + static_cast<std::size_t>(x));
+        const int b = bgr[i], g = bgr[i + 1], red = bgr[i + 2];
+        if (std::abs(red - 235) < 30 && std::abs(g - 185) < 30 && b < 60) {
+          ++yellow[x < 320 ? 0 : 1];
+          lowest[x < 320 ? 0 : 1] = std::max(lowest[x < 320 ? 0 : 1], y);
+        }
+      }
+  };
+  std::array<std::size_t, 2> with{}, without{};
+  std::array<int, 2> low_with{}, low_without{};
+  draw(true, with, low_with);
+  draw(false, without, low_without);
+  for (int k = 0; k < 2; ++k) {
+    std::printf("%s: %zu arrow pixels, lowest row %d of 360; %zu without\n", k ? "elderly" : "young", with[k], low_with[k],
+                without[k]);
+    EXPECT_GT(with[k], 60u);
+    EXPECT_LT(without[k], 5u);
+    EXPECT_GT(low_with[k], 250);  // from the feet, in the lower part of the view
+  }
+}
+
 TEST(Views, LabelsInChineseAndGreekKeepTheirGlyphs) {
   SKIP_WITHOUT_X;
   ASSERT_FALSE(script_font_file().empty()) << "no font with CJK: install fonts-wqy-zenhei";
