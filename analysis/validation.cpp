@@ -23,12 +23,22 @@ SubjectResult walk(double age, double height, double leg, double speed, const st
   return walk_at(age, speed, pattern, height, leg);
 }
 
+}  // namespace
+
+std::array<SubjectResult, 2> kinetic_walkers() {
+  const SpeedLaw law = SpeedLaw::builtin("bohannon-andrews-2011");
+  return {walk(25, 1.70, 0.0, law.speed(25, Sex::Female), "normative"),
+          walk(80, 1.70, 0.0, law.speed(80, Sex::Female), "normative")};
+}
+
+namespace {
+
 // Section 7: the kinetics estimated from the realised motion against the published figures.
 std::string kinetics_section() {
-  const SpeedLaw law = SpeedLaw::builtin("bohannon-andrews-2011");
-  const double v_young = law.speed(25, Sex::Female), v_old = law.speed(80, Sex::Female), v_matched = 1.2;
-  const SubjectResult cols[4] = {walk(25, 1.70, 0.0, v_young, "normative"), walk(80, 1.70, 0.0, v_old, "normative"),
-                                 walk(25, 1.70, 0.0, v_matched, "normative"), walk(80, 1.70, 0.0, v_matched, "normative")};
+  const double v_matched = 1.2;
+  const std::array<SubjectResult, 2> preferred = kinetic_walkers();
+  const SubjectResult cols[4] = {preferred[0], preferred[1], walk(25, 1.70, 0.0, v_matched, "normative"),
+                                 walk(80, 1.70, 0.0, v_matched, "normative")};
   struct Row {
     const char* label;
     const char* literature;
@@ -65,8 +75,8 @@ std::string kinetics_section() {
       "walker carries exactly its weight, half on each foot; over whole strides the feet carry one body weight and "
       "no net fore-aft force, and the power the forces put into the centre of mass equals the rate of change of its "
       "energy (tests in tests/analysis/test_kinetics.cpp).\n\n"
-      "1.70 m women, each at the speed law's preferred speed (25 y: " + format_number("%.2f", v_young) + " m/s; 80 y: " +
-      format_number("%.2f", v_old) + " m/s) and both at " + format_number("%.1f", v_matched) + " m/s; each value the mean of both "
+      "1.70 m women, each at the speed law's preferred speed (25 y: " + format_number("%.2f", cols[0].metrics.speed_mps) +
+      " m/s; 80 y: " + format_number("%.2f", cols[1].metrics.speed_mps) + " m/s) and both at " + format_number("%.1f", v_matched) + " m/s; each value the mean of both "
       "sides' mean curves over 10 strides.\n\n"
       "| metric | literature, healthy young adults at 1.2-1.4 m/s | 25 y preferred | 80 y preferred | 25 y at 1.2 | 80 y at 1.2 |\n"
       "|---|---|---|---|---|---|\n";
@@ -75,6 +85,10 @@ std::string kinetics_section() {
     for (const SubjectResult& c : cols) md += " | " + format_number(r.format, c.metrics.*(r.field));
     md += " |\n";
   }
+  md += "\nThe curves at the preferred speeds, right side, mean over 10 strides (figures written by `agewalk-cli "
+        "validate` beside the report, looked at):\n\n"
+        "![vertical ground reaction force](figures/kinetics-grf.png)\n![ankle moment](figures/kinetics-ankle-moment.png)\n"
+        "![ankle power](figures/kinetics-ankle-power.png)\n![hip power](figures/kinetics-hip-power.png)\n";
   // The same young trial without the filter: what the motion's corners do to the force.
   const Kinetics raw = compute_kinetics(cols[0].trial, cols[0].subject.body.mass(), KineticsOptions{0.0});
   GaitMetrics raw_m = cols[0].metrics;

@@ -242,6 +242,7 @@ int validate_command(const ReferenceArgs& a, std::ostream& out) {
   }
   if (!std::filesystem::is_directory(folder)) throw WriteError("--figures " + folder + ": the folder does not exist");
   for (const std::string& p : write_winter_figures(comparison, folder)) print(out, "wrote %s\n", p.c_str());
+  for (const std::string& p : write_kinetic_figures(kinetic_walkers(), folder)) print(out, "wrote %s\n", p.c_str());
   write_file_atomic(a.output, report);
   print(out, "wrote %s\n", a.output.c_str());
   return kOk;

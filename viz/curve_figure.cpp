@@ -181,4 +181,55 @@ std::vector<std::string> write_winter_figures(const WinterComparison& c, const s
   return paths;
 }
 
+namespace {
+struct KineticFigureSpec {
+  const char* file;
+  Kinetic quantity;
+  const char* title;
+  const char* y_label;
+  const char* literature;
+};
+constexpr KineticFigureSpec kKineticFigures[] = {
+    {"grf", Kinetic::GrfVerticalR, "Vertical ground reaction force", "body weights",
+     "published, young adults: two peaks of 1.05-1.2 BW, a mid-stance valley of 0.7-0.8"},
+    {"ankle-moment", Kinetic::AnkleMomentR, "Ankle moment, plantarflexor +", "N m/kg", "published peak: 1.3-1.7 N m/kg"},
+    {"ankle-power", Kinetic::AnklePowerR, "Ankle power, generation +", "W/kg",
+     "published push-off peak A2: 3-4 W/kg; older about 2.9 against 3.5 (Judge et al. 1996)"},
+    {"hip-power", Kinetic::HipPowerR, "Hip power, generation +", "W/kg", "published pull-off peak H3: 1-1.6 W/kg"},
+};
+}  // namespace
+
+std::vector<CurveFigure> kinetic_figures(const std::array<SubjectResult, 2>& w) {
+  const Colour colours[2] = {{31, 90, 180}, {230, 120, 20}};
+  std::vector<CurveFigure> out;
+  for (const KineticFigureSpec& k : kKineticFigures) {
+    CurveFigure f;
+    char t[240];
+    std::snprintf(t, sizeof t, "%s, estimated from the motion (right side)", k.title);
+    f.title = t;
+    f.subtitle = k.literature;
+    f.y_label = k.y_label;
+    for (std::size_t i = 0; i < 2; ++i) {
+      const CycleCurve& c = w[i].kinetics.curve[index(k.quantity)];
+      std::snprintf(t, sizeof t, "%.0f y woman, %.2f m/s", w[i].subject.subject.age, w[i].metrics.speed_mps);
+      f.series.push_back({t, colours[i], std::vector<double>(c.mean.begin(), c.mean.end()), false});
+      f.events.push_back({w[i].curves.toe_off_pct[0], i == 0 ? "toe off" : "", colours[i]});
+    }
+    f.width = 1000;
+    out.push_back(f);
+  }
+  return out;
+}
+
+std::vector<std::string> write_kinetic_figures(const std::array<SubjectResult, 2>& w, const std::string& folder) {
+  std::vector<std::string> paths;
+  const std::vector<CurveFigure> figs = kinetic_figures(w);
+  for (std::size_t k = 0; k < figs.size(); ++k) {
+    const std::string p = folder + "/kinetics-" + kKineticFigures[k].file + ".png";
+    write_curve_figure(figs[k], p);
+    paths.push_back(p);
+  }
+  return paths;
+}
+
 }  // namespace agewalk

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -82,4 +83,34 @@ TEST(CurveFigure, WinterFiguresShowEachSeriesWhereItsValuesAre) {
   CurveFigure empty;
   empty.title = "empty";
   EXPECT_THROW(curve_figure_png(empty), std::invalid_argument);
+}
+
+// The report's kinetics figures: the young and the old walker's curves as the kinetics give them, each toe
+// off marked; the young walker's push-off burst is the higher one.
+TEST(CurveFigure, KineticFiguresDrawTheYoungAndTheOldWalkersCurves) {
+  const std::array<SubjectResult, 2> w = kinetic_walkers();
+  EXPECT_EQ(w[0].subject.subject.age, 25);
+  EXPECT_EQ(w[1].subject.subject.age, 80);
+  const std::string out = std::string(AGEWALK_BINARY_DIR) + "/test-output/viz";
+  std::filesystem::create_directories(out);
+  const std::vector<std::string> paths = write_kinetic_figures(w, out);
+  ASSERT_EQ(paths.size(), 4u);
+  EXPECT_NE(paths[0].find("kinetics-grf.png"), std::string::npos);
+  const std::vector<CurveFigure> figs = kinetic_figures(w);
+  for (std::size_t k = 0; k < figs.size(); ++k) {
+    std::ifstream in(paths[k], std::ios::binary);
+    const std::string png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(png, curve_figure_png(figs[k])) << paths[k];
+    ASSERT_EQ(figs[k].series.size(), 2u);
+    ASSERT_EQ(figs[k].series[0].y.size(), 101u);
+    EXPECT_EQ(figs[k].events.size(), 2u);
+  }
+  // The ankle power figure (third) carries the curves of the kinetics: the peaks are A2 of each walker's
+  // right side.
+  const CurveFigure& ankle = figs[2];
+  const double a2_young = *std::max_element(ankle.series[0].y.begin(), ankle.series[0].y.end());
+  const double a2_old = *std::max_element(ankle.series[1].y.begin(), ankle.series[1].y.end());
+  const CycleCurve& young = w[0].kinetics.curve[index(Kinetic::AnklePowerR)];
+  EXPECT_DOUBLE_EQ(a2_young, *std::max_element(young.mean.begin(), young.mean.end()));
+  EXPECT_GT(a2_young, a2_old);
 }
