@@ -1,7 +1,10 @@
 #include "analysis/c3d_file.h"
 
+#include "analysis/format.h"
 #include "engine/error.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -168,6 +171,8 @@ C3dFile read_c3d_file(const std::string& bytes, const std::string& name) {
   }
   c.labels.resize(static_cast<std::size_t>(c.points));
   c.units = c.string_parameter("POINT:UNITS");
+  if (const C3dParameter* p = c.parameter("ANALOG:LABELS")) c.analog_labels = p->strings;
+  if (const C3dParameter* p = c.parameter("ANALOG:UNITS")) c.analog_units = p->strings;
   if (const C3dParameter* p = c.parameter("ANALOG:USED"); p && !p->numbers.empty()) c.analog_channels = static_cast<int>(p->numbers.front());
   if (const C3dParameter* p = c.parameter("ANALOG:RATE"); p && !p->numbers.empty()) c.analog_rate = p->numbers.front();
   else if (c.analog_channels > 0 && analog_per_frame > 0) c.analog_rate = c.point_rate * analog_per_frame / c.analog_channels;
@@ -229,7 +234,139 @@ C3dFile read_c3d_file(const std::string& bytes, const std::string& name) {
       c.positions[f][static_cast<std::size_t>(k)] = {value(0), value(1), value(2)};
     }
   }
+  // The analog samples after the points of each frame, channel by channel.
+  const auto channels = static_cast<std::size_t>(std::max(c.analog_channels, 0));
+  if (channels > 0 && analog_per_frame >= channels) {
+    c.analog_per_frame = static_cast<int>(analog_per_frame / channels);
+    c.analog_labels.resize(channels);
+    c.analog_units.resize(channels);
+    auto per_channel = [&](const char* key, double fallback) {
+      std::vector<double> v(channels, fallback);
+      if (const C3dParameter* p = c.parameter(std::string("ANALOG:") + key))
+        for (std::size_t k = 0; k < channels && k < p->numbers.size(); ++k) v[k] = p->numbers[k];
+      return v;
+    };
+    const std::vector<double> offset = per_channel("OFFSET", 0.0), ch_scale = per_channel("SCALE", 1.0);
+    const C3dParameter* gen = c.parameter("ANALOG:GEN_SCALE");
+    const double gen_scale = gen && !gen->numbers.empty() ? gen->numbers.front() : 1.0;
+    // Integer data: signed words unless ANALOG:FORMAT says UNSIGNED (then the offsets are in 0..65535).
+    const bool unsigned_words = c.string_parameter("ANALOG:FORMAT") == "UNSIGNED";
+    const std::size_t samples = static_cast<std::size_t>(c.analog_per_frame);
+    c.analog.assign(frames * samples, std::vector<double>(channels, 0.0));
+    for (std::size_t f = 0; f < frames; ++f) {
+      std::size_t q = data_at + f * per_frame + 4 * static_cast<std::size_t>(c.points) * word;
+      for (std::size_t s = 0; s < samples; ++s)
+        for (std::size_t k = 0; k < channels; ++k, q += word) {
+          double raw = c.float_data ? r.f32(q) : r.i16(q);
+          if (!c.float_data && unsigned_words && raw < 0) raw += 65536;
+          // Offsets are integers stored as signed words; an unsigned file's offsets are unsigned too.
+          double off = offset[k];
+          if (unsigned_words && off < 0) off += 65536;
+          c.analog[f * samples + s][k] = (raw - off) * ch_scale[k] * gen_scale;
+        }
+    }
+  }
   return c;
+}
+
+std::vector<ForcePlate> force_plates(const C3dFile& c, const std::string& name) {
+  std::vector<ForcePlate> out;
+  const int used = c.force_platforms();
+  if (used <= 0) return out;
+  auto fail = [&](const std::string& what) { throw LoadError(name, "FORCE_PLATFORM", what); };
+  const std::vector<int> types = c.force_platform_types();
+  const C3dParameter* corners = c.parameter("FORCE_PLATFORM:CORNERS");
+  const C3dParameter* origin = c.parameter("FORCE_PLATFORM:ORIGIN");
+  const C3dParameter* channel = c.parameter("FORCE_PLATFORM:CHANNEL");
+  if (!corners || corners->numbers.size() < static_cast<std::size_t>(12 * used)) fail("has no CORNERS for its " + std::to_string(used) + " plates");
+  if (!origin || origin->numbers.size() < static_cast<std::size_t>(3 * used)) fail("has no ORIGIN for its " + std::to_string(used) + " plates");
+  if (!channel || channel->dims.empty()) fail("has no CHANNEL for its plates");
+  const auto rows = static_cast<std::size_t>(channel->dims[0]);
+  const C3dParameter* cal = c.parameter("FORCE_PLATFORM:CAL_MATRIX");
+  for (int p = 0; p < used; ++p) {
+    ForcePlate plate;
+    plate.type = static_cast<std::size_t>(p) < types.size() ? types[static_cast<std::size_t>(p)] : 0;
+    const std::size_t inputs = plate.type == 3 ? 8 : 6;
+    if (plate.type != 2 && plate.type != 3 && plate.type != 4)
+      fail("plate " + std::to_string(p + 1) + " is of type " + std::to_string(plate.type) + " (read: 2, 3 and 4)");
+    if (rows < inputs) fail("CHANNEL has " + std::to_string(rows) + " channels a plate; type " + std::to_string(plate.type) + " needs " + std::to_string(inputs));
+    for (std::size_t k = 0; k < 4; ++k)
+      for (std::size_t a = 0; a < 3; ++a) plate.corners[k][a] = corners->numbers[12 * static_cast<std::size_t>(p) + 3 * k + a];
+    for (std::size_t a = 0; a < 3; ++a) plate.origin[a] = origin->numbers[3 * static_cast<std::size_t>(p) + a];
+    if (channel->numbers.size() < rows * static_cast<std::size_t>(p + 1)) fail("CHANNEL has no row for plate " + std::to_string(p + 1));
+    std::vector<std::size_t> ch(inputs);
+    for (std::size_t k = 0; k < inputs; ++k) {
+      const double n = channel->numbers[rows * static_cast<std::size_t>(p) + k];
+      if (n < 1 || n > c.analog_channels) fail("CHANNEL of plate " + std::to_string(p + 1) + " names analog channel " + format_number("%g", n) + " of " + std::to_string(c.analog_channels));
+      ch[k] = static_cast<std::size_t>(n) - 1;
+    }
+    std::vector<double> m(36, 0.0);
+    if (plate.type == 4) {
+      if (!cal || cal->numbers.size() < 36 * static_cast<std::size_t>(p + 1)) fail("plate " + std::to_string(p + 1) + " is of type 4 without its CAL_MATRIX");
+      std::copy_n(cal->numbers.begin() + 36 * p, 36, m.begin());  // column by column, as C3D stores [6, 6]
+    }
+    // The plate's axes in the lab.
+    auto sub = [](const std::array<double, 3>& a, const std::array<double, 3>& b) { return std::array<double, 3>{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
+    auto unit = [&](std::array<double, 3> v) {
+      const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (!(n > 0)) fail("plate " + std::to_string(p + 1) + " has corners that span no area");
+      for (double& x : v) x /= n;
+      return v;
+    };
+    const auto& C = plate.corners;
+    const std::array<double, 3> ex = unit(sub(C[0], C[1])), ey0 = unit(sub(C[0], C[3]));
+    const std::array<double, 3> ez = unit({ex[1] * ey0[2] - ex[2] * ey0[1], ex[2] * ey0[0] - ex[0] * ey0[2], ex[0] * ey0[1] - ex[1] * ey0[0]});
+    const std::array<double, 3> ey = {ez[1] * ex[2] - ez[2] * ex[1], ez[2] * ex[0] - ez[0] * ex[2], ez[0] * ex[1] - ez[1] * ex[0]};
+    std::array<double, 3> centre{};
+    for (const auto& k : C)
+      for (std::size_t a = 0; a < 3; ++a) centre[a] += 0.25 * k[a];
+    auto to_lab = [&](double x, double y, double z) {
+      return std::array<double, 3>{x * ex[0] + y * ey[0] + z * ez[0], x * ex[1] + y * ey[1] + z * ez[1], x * ex[2] + y * ey[2] + z * ez[2]};
+    };
+    const double h = plate.origin[2];  // the surface, from the measurement origin along the plate's z
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const std::vector<double>& sample : c.analog) {
+      double F[3], M[3];
+      if (plate.type == 3) {
+        const double a = plate.origin[0], b = plate.origin[1];
+        const double fx12 = sample[ch[0]], fx34 = sample[ch[1]], fy14 = sample[ch[2]], fy23 = sample[ch[3]];
+        const double fz1 = sample[ch[4]], fz2 = sample[ch[5]], fz3 = sample[ch[6]], fz4 = sample[ch[7]];
+        F[0] = fx12 + fx34, F[1] = fy14 + fy23, F[2] = fz1 + fz2 + fz3 + fz4;
+        M[0] = b * (fz1 + fz2 - fz3 - fz4), M[1] = a * (-fz1 + fz2 + fz3 - fz4), M[2] = b * (-fx12 + fx34) + a * (fy14 - fy23);
+        // Kistler's moments are about the sensors' plane; the surface is az0 above it (ORIGIN z): as type 2
+        // with the origin in that plane.
+      } else {
+        double v[6];
+        for (std::size_t k = 0; k < 6; ++k) v[k] = sample[ch[k]];
+        if (plate.type == 4) {
+          double w[6];
+          for (std::size_t row = 0; row < 6; ++row) {
+            w[row] = 0;
+            for (std::size_t col = 0; col < 6; ++col) w[row] += m[col * 6 + row] * v[col];
+          }
+          std::copy(w, w + 6, v);
+        }
+        F[0] = v[0], F[1] = v[1], F[2] = v[2], M[0] = v[3], M[1] = v[4], M[2] = v[5];
+      }
+      // The force acts at the centre of pressure p on the surface (z = h): M = p x F + (0, 0, Tz) (the same
+      // point whichever way the force and the moments are signed).
+      const bool loaded = std::fabs(F[2]) >= 10.0;
+      const double px = loaded ? (h * F[0] - M[1]) / F[2] : nan, py = loaded ? (M[0] + h * F[1]) / F[2] : nan;
+      const double tz = loaded ? M[2] - (px * F[1] - py * F[0]) : 0.0;
+      // (px, py) is from the measurement origin, which is the surface centre less ORIGIN; a Kistler plate's
+      // moments are about its centre (its ORIGIN holds the sensors' offsets a, b and the surface's az0).
+      const bool centred = plate.type == 3;
+      const std::array<double, 3> d = to_lab(px - (centred ? 0.0 : plate.origin[0]), py - (centred ? 0.0 : plate.origin[1]), 0.0);
+      // The channels, in the plate's axes (z into the floor), read as the ground's force on the body: the
+      // Qualisys sample's plates read upward under a standing foot and backward at heel strike this way.
+      plate.force.push_back(to_lab(F[0], F[1], F[2]));
+      plate.cop.push_back(loaded ? std::array<double, 3>{centre[0] + d[0], centre[1] + d[1], centre[2] + d[2]}
+                                 : std::array<double, 3>{nan, nan, nan});
+      plate.free_moment.push_back(-tz);  // about the plate's normal out of the floor (-z)
+    }
+    out.push_back(std::move(plate));
+  }
+  return out;
 }
 
 }  // namespace agewalk

@@ -37,6 +37,11 @@ struct C3dFile {
   std::vector<C3dEvent> events;
   // Per frame, per point: x, y, z in `units`; NaN where the residual marks the point as missing.
   std::vector<std::vector<std::array<double, 3>>> positions;
+  // Analog channels (ANALOG:LABELS, ANALOG:UNITS) and, per sample at analog_rate (analog_per_frame samples to a
+  // point frame), every channel's value: (raw - ANALOG:OFFSET) x ANALOG:SCALE x ANALOG:GEN_SCALE.
+  std::vector<std::string> analog_labels, analog_units;
+  int analog_per_frame = 0;
+  std::vector<std::vector<double>> analog;
 
   const C3dParameter* parameter(const std::string& group_name) const;
   std::string string_parameter(const std::string& group_name) const;  // the first string, or ""
@@ -46,6 +51,24 @@ struct C3dFile {
   // MANUFACTURER:COMPANY and SOFTWARE, when the file says.
   std::string manufacturer() const;
 };
+
+// A force platform as the file describes it, and what it measured, per analog sample, in the lab's axes (the
+// points' frame and units): the ground's force on the body (N), its centre of pressure on the plate's surface,
+// and the free moment about the plate's normal (N and the point unit). The channels are read as the ground's
+// force and moment on the body in the plate's axes, so that Fz is negative under a standing foot (the plate's
+// z points into the floor): as the Qualisys sample's plates hold them (upward under the foot, backward at heel
+// strike) and as the project's C3D export writes them. Types 2 and 4 (six channels Fx Fy Fz Mx My Mz; type 4
+// through its CAL_MATRIX) and 3 (Kistler's eight). ORIGIN is the plate surface's centre from the measurement
+// origin, in the plate's axes (x from corner 2 to corner 1, y from corner 4 to corner 1, z = x cross y).
+struct ForcePlate {
+  int type = 0;
+  std::array<std::array<double, 3>, 4> corners{};  // lab, point units
+  std::array<double, 3> origin{};                   // ORIGIN, plate axes
+  std::vector<std::array<double, 3>> force, cop;    // per analog sample; the centre of pressure NaN below 10 N
+  std::vector<double> free_moment;                  // about the plate's normal out of the floor (-z)
+};
+// Throws LoadError naming the file and the parameter missing or the type not read.
+std::vector<ForcePlate> force_plates(const C3dFile& c3d, const std::string& name);
 
 // `name` names the file in errors. Throws LoadError.
 C3dFile read_c3d_file(const std::string& bytes, const std::string& name);

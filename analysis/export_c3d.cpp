@@ -1,6 +1,7 @@
 // C3D: writer and reader.
 #include "analysis/export.h"
 
+#include "analysis/kinetics.h"
 #include "engine/error.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -64,10 +65,11 @@ struct ParamWriter {
     out.u8(static_cast<int>(desc.size()));
     out.str(desc, desc.size());
   }
-  void i16s(int id, const std::string& name, const std::vector<int>& v, bool scalar = false) {
+  void i16s(int id, const std::string& name, const std::vector<int>& v, bool scalar = false, std::vector<int> dims = {}) {
     Bytes d;
     for (int x : v) d.i16(x);
-    param(id, name, 2, scalar ? std::vector<int>{} : std::vector<int>{static_cast<int>(v.size())}, d.b);
+    if (dims.empty() && !scalar) dims = {static_cast<int>(v.size())};
+    param(id, name, 2, dims, d.b);
   }
   void f32s(int id, const std::string& name, const std::vector<float>& v, bool scalar = false,
             std::vector<int> dims = {}) {
@@ -96,6 +98,47 @@ std::string c3d(const SubjectResult& s) {
   for (const auto& a : angle_labels) labels.push_back(a);
   const int npoints = static_cast<int>(labels.size());
   const int frames = static_cast<int>(t.frames());
+
+  // Two force platforms as long as the walkway, one carrying each foot (1 right, 2 left), with the kinetics
+  // estimated from the motion in newtons: six analog channels each (Fx Fy Fz Mx My Mz, one sample a frame),
+  // the ground's force and moment on the body in the plate's axes (x forward, y to the right, z into the
+  // floor; the measurement origin at the plate surface's centre), as the lab files read by c3d_file.h hold
+  // them: Fz is negative under a standing foot.
+  const Kinetics& k = s.kinetics;
+  const bool kinetic = k.cop[0].size() == t.frames() && k.frame[index(Kinetic::GrfVerticalR)].size() == t.frames();
+  constexpr int kChannels = 12;
+  double x_lo = 0, x_hi = 1;
+  for (std::size_t f = 0; f < t.frames(); ++f) {
+    x_lo = std::min(x_lo, t.joints[f][0].x), x_hi = std::max(x_hi, t.joints[f][0].x);
+  }
+  x_lo = std::floor(x_lo - 1.0), x_hi = std::ceil(x_hi + 1.0);
+  const double z_half = 0.6;
+  const double weight = body_mass(s.subject.subject) * kGravity;  // N per body weight
+  const glm::dvec3 plate_centre(0.5 * (x_lo + x_hi), 0.0, 0.0);
+  std::vector<float> corners;
+  for (int p = 0; p < 2; ++p)
+    for (const glm::dvec2 c : {glm::dvec2(x_hi, z_half), glm::dvec2(x_lo, z_half), glm::dvec2(x_lo, -z_half), glm::dvec2(x_hi, -z_half)}) {
+      corners.push_back(static_cast<float>(1000 * c.x));
+      corners.push_back(0.0f);
+      corners.push_back(static_cast<float>(1000 * c.y));
+    }
+  auto plate_channels = [&](std::size_t f, std::size_t side, float* out) {
+    for (int c = 0; c < 6; ++c) out[c] = 0.0f;
+    if (!kinetic) return;
+    const double up = weight * k.frame[index(Kinetic::GrfVerticalR) + side][f];
+    const double fwd = weight * k.frame[index(Kinetic::GrfApR) + side][f];
+    const double right = weight * k.frame[index(Kinetic::GrfMlR) + side][f];
+    if (up <= 0) return;
+    const double F[3] = {fwd, right, -up};  // the plate's axes
+    const glm::dvec3 cop = k.cop[side][f];
+    const double px = 1000 * (cop.x - plate_centre.x), py = 1000 * (cop.z - plate_centre.z);  // mm, on the surface
+    const double M[3] = {py * F[2], -px * F[2], px * F[1] - py * F[0]};  // p x F, no free moment
+    for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(F[c]), out[3 + c] = static_cast<float>(M[c]);
+  };
+  const std::vector<std::string> analog_labels = {"Fx1", "Fy1", "Fz1", "Mx1", "My1", "Mz1",
+                                                  "Fx2", "Fy2", "Fz2", "Mx2", "My2", "Mz2"};
+  std::vector<std::string> analog_units;
+  for (int c = 0; c < kChannels; ++c) analog_units.push_back(c % 6 < 3 ? "N" : "Nmm");
 
   // Events: from the kinematics, with Plug-in-Gait contexts and labels.
   std::vector<std::string> ev_ctx, ev_lab;
@@ -128,8 +171,14 @@ std::string c3d(const SubjectResult& s) {
   p.strings(1, "X_SCREEN", {"+X"}, 2);
   p.strings(1, "Y_SCREEN", {"+Y"}, 2);
   p.group(2, "ANALOG", "analog data parameters");
-  p.i16s(2, "USED", {0}, true);
+  p.i16s(2, "USED", {kChannels}, true);
   p.f32s(2, "RATE", {static_cast<float>(t.rate)}, true);
+  p.strings(2, "LABELS", analog_labels, 4);
+  p.strings(2, "DESCRIPTIONS", std::vector<std::string>(kChannels, "estimated from the motion"), 32);
+  p.strings(2, "UNITS", analog_units, 4);
+  p.f32s(2, "SCALE", std::vector<float>(kChannels, 1.0f));
+  p.i16s(2, "OFFSET", std::vector<int>(kChannels, 0));
+  p.f32s(2, "GEN_SCALE", {1.0f}, true);
   p.group(3, "EVENT", "gait events, detected from the kinematics");
   p.i16s(3, "USED", {static_cast<int>(ev_ctx.size())}, true);
   p.strings(3, "CONTEXTS", ev_ctx, 16);
@@ -146,6 +195,13 @@ std::string c3d(const SubjectResult& s) {
   p.group(5, "SUBJECTS", "subjects");
   p.i16s(5, "USED", {1}, true);
   p.strings(5, "NAMES", {s.subject.subject.label}, 32);
+  p.group(6, "FORCE_PLATFORM", "two plates along the walkway: 1 the right foot, 2 the left (estimated)");
+  p.i16s(6, "USED", {2}, true);
+  p.i16s(6, "TYPE", {2, 2});
+  p.i16s(6, "ZERO", {0, 0});
+  p.f32s(6, "CORNERS", corners, false, {3, 4, 2});
+  p.f32s(6, "ORIGIN", std::vector<float>(6, 0.0f), false, {3, 2});
+  p.i16s(6, "CHANNEL", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}, false, {6, 2});
   // End of the parameter section: a zero-length name.
   params.u8(0);
   params.u8(0);
@@ -163,13 +219,13 @@ std::string c3d(const SubjectResult& s) {
   h.u8(2);
   h.u8(0x50);
   h.i16(npoints);
-  h.i16(0);                      // analog measurements per frame
+  h.i16(kChannels);              // analog measurements per frame (channels x samples)
   h.i16(1);                      // first frame
   h.i16(std::min(frames, 32767));  // last frame
   h.i16(10);                     // maximum interpolation gap
   h.f32(-1.0f);                  // scale: negative, the data are floats
   h.i16(data_start);
-  h.i16(0);                      // analog samples per frame
+  h.i16(1);                      // analog samples per frame
   h.f32(static_cast<float>(t.rate));
   h.pad_to_block();
 
@@ -193,6 +249,10 @@ std::string c3d(const SubjectResult& s) {
     const glm::dvec3 pelvis(A(Angle::PelvisTilt), A(Angle::PelvisObliquity), A(Angle::PelvisRotation));
     point({pelvis.x, -pelvis.y, -pelvis.z}, 1.0);
     point(pelvis, 1.0);
+    float analog[kChannels];
+    plate_channels(f, 0, analog);
+    plate_channels(f, 1, analog + 6);
+    for (float a : analog) d.f32(a);
   }
   d.pad_to_block();
   return h.b + params.b + d.b;
@@ -270,12 +330,16 @@ C3dData read_c3d(const std::string& bytes) {
   c.event_times = floats["EVENT:TIMES"];
   const std::size_t frames = static_cast<std::size_t>(c.last_frame - c.first_frame + 1);
   const std::size_t p0 = (static_cast<std::size_t>(data_start) - 1) * 512;
-  const std::size_t per_frame = static_cast<std::size_t>(c.points) * 16;
+  // Each frame: the points, then the analog measurements (floats).
+  const int analog = i16(4);
+  if (analog < 0) fail("has a header with impossible counts");
+  const std::size_t per_frame = static_cast<std::size_t>(c.points) * 16 + static_cast<std::size_t>(analog) * 4;
   if (p0 > bytes.size() || (per_frame > 0 && frames > (bytes.size() - p0) / per_frame)) fail("point data ends early");
   std::size_t p = p0;
   for (std::size_t f = 0; f < frames; ++f) {
     std::vector<std::array<float, 4>> fr;
     for (int k = 0; k < c.points; ++k, p += 16) fr.push_back({f32(p), f32(p + 4), f32(p + 8), f32(p + 12)});
+    p += static_cast<std::size_t>(analog) * 4;
     c.frames.push_back(fr);
   }
   return c;

@@ -19,11 +19,12 @@ corpus() {  # target -> seed files
     pattern) ls data/patterns/*.json ;;
     speed_law) ls data/speed_laws/*.json ;;
     bvh|mot|c3d) ls "$BUILD"/seed."$1" ;;
+    c3d_file) ls "$BUILD"/seed.c3d tests/data/c3d-samples/*.c3d ;;
   esac
 }
 # Inputs up to 64 KiB for the JSON loaders; 4 KiB for the export readers, whose seeds are large and
 # whose structure is explored better (and a million runs finish in minutes) with short inputs.
-max_len() { case "$1" in bvh|mot|c3d) echo 4096 ;; *) echo 65536 ;; esac; }
+max_len() { case "$1" in bvh|mot|c3d) echo 4096 ;; c3d_file) echo 16384 ;; *) echo 65536 ;; esac; }
 # Seeds for the readers: real exports.
 "$BUILD"/bin/agewalk-cli export --subject age=30 --strides 2 --to bvh --output "$BUILD/seed.bvh" >/dev/null 2>&1 || \
   build/bin/agewalk-cli export --subject age=30 --strides 2 --to bvh --output "$BUILD/seed.bvh" >/dev/null
@@ -31,7 +32,7 @@ for f in mot c3d; do
   "$BUILD"/bin/agewalk-cli export --subject age=30 --strides 2 --to $f --output "$BUILD/seed.$f" >/dev/null 2>&1 || \
     build/bin/agewalk-cli export --subject age=30 --strides 2 --to $f --output "$BUILD/seed.$f" >/dev/null
 done
-for t in session gait pattern speed_law bvh mot c3d; do
+for t in session gait pattern speed_law bvh mot c3d c3d_file; do
   dir="$BUILD/corpus-$t"
   mkdir -p "$dir"
   for s in $(corpus $t); do cp "$s" "$dir/"; done

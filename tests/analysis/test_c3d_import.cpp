@@ -153,6 +153,66 @@ TEST(C3dImport, AQualisysWalkingTrialWithForcePlatesAndItsMarkerSet) {
   EXPECT_GT(hi - lo, 500.0) << c.units;  // mm
 }
 
+// The Qualisys trial's two force plates (type 2), from its analog channels: the left foot lands on plate 1,
+// the right on plate 2. Each stance reads as a gait lab's: the vertical force up, with two peaks above the
+// mid-stance valley; braking (backward) early and propulsion late; the centre of pressure moving forward
+// along the foot, from near the heel marker to near the first metatarsal's, and inside the plate.
+TEST(C3dImport, TheQualisysPlatesGiveAStanceOfEachFootAsALabReadsIt) {
+  const C3dFile c = sample("Qualisys.c3d").empty() ? C3dFile{} : describe_trial(sample("Qualisys.c3d")).file;
+  ASSERT_EQ(c.analog.size(), 3400u);  // 340 frames x 10 samples
+  EXPECT_EQ(c.analog_per_frame, 10);
+  EXPECT_EQ(c.analog_labels[2], "FP1_FZ");
+  const std::vector<ForcePlate> plates = force_plates(c, "Qualisys.c3d");
+  ASSERT_EQ(plates.size(), 2u);
+  auto marker = [&](const char* name) {
+    for (std::size_t k = 0; k < c.labels.size(); ++k)
+      if (bare_label(c.labels[k]) == name) return k;
+    ADD_FAILURE() << name;
+    return std::size_t{0};
+  };
+  const std::size_t heel[2] = {marker("L_FCC"), marker("R_FCC")}, toe[2] = {marker("L_FM1"), marker("R_FM1")};
+  for (std::size_t p = 0; p < 2; ++p) {
+    const ForcePlate& fp = plates[p];
+    EXPECT_EQ(fp.type, 2);
+    ASSERT_EQ(fp.force.size(), c.analog.size());
+    // The stance: where the plate carries more than 50 N (z is up in this lab).
+    std::size_t first = 0, last = 0;
+    double peak = 0;
+    for (std::size_t i = 0; i < fp.force.size(); ++i)
+      if (fp.force[i][2] > 50) {
+        if (!first) first = i;
+        last = i;
+        peak = std::max(peak, fp.force[i][2]);
+      }
+    ASSERT_GT(last, first + 500) << p;  // a stance of more than 0.25 s
+    double min_fz = 1e9;
+    for (std::size_t i = first + (last - first) / 3; i < first + 2 * (last - first) / 3; ++i) min_fz = std::min(min_fz, fp.force[i][2]);
+    std::printf("plate %zu: stance %.3f-%.3f s, peak %.0f N, valley %.0f N\n", p + 1, first / 2000.0, last / 2000.0, peak, min_fz);
+    EXPECT_GT(peak, 600.0);
+    EXPECT_LT(peak, 1200.0);
+    EXPECT_LT(min_fz, 0.7 * peak);  // the mid-stance valley
+    double braking = 0, propulsion = 0;
+    for (std::size_t i = first; i < first + (last - first) / 4; ++i) braking = std::min(braking, fp.force[i][0]);
+    for (std::size_t i = last - (last - first) / 4; i < last; ++i) propulsion = std::max(propulsion, fp.force[i][0]);
+    EXPECT_LT(braking, -50.0) << p;
+    EXPECT_GT(propulsion, 50.0) << p;
+    // The centre of pressure: at contact near the heel, late near the first metatarsal head (the frames are the
+    // samples / 10), inside the plate.
+    const std::size_t early = first + (last - first) / 50, late = last - (last - first) / 10;
+    const auto& h = c.positions[early / 10][heel[p]];
+    const auto& t = c.positions[late / 10][toe[p]];
+    EXPECT_NEAR(fp.cop[early][0], h[0], 80.0) << p;
+    EXPECT_NEAR(fp.cop[late][0], t[0], 80.0) << p;
+    EXPECT_GT(fp.cop[late][0], fp.cop[early][0] + 80.0) << p;
+    double x_lo = 1e9, x_hi = -1e9;
+    for (const auto& k : fp.corners) x_lo = std::min(x_lo, k[0]), x_hi = std::max(x_hi, k[0]);
+    for (std::size_t i = first; i <= last; i += 50) {
+      EXPECT_GE(fp.cop[i][0], x_lo);
+      EXPECT_LE(fp.cop[i][0], x_hi);
+    }
+  }
+}
+
 TEST(C3dImport, ViconPrefixesAndAnUnlabelledOptotrakFileNameNoMarkerSet) {
   const TrialInfo v = describe_trial(sample("Vicon.c3d"));
   EXPECT_EQ(v.file.points, 51);
@@ -211,4 +271,67 @@ TEST(C3dImport, TrialInfoJsonHasTheDocumentedKeys) {
                         "units", "manufacturer", "processor", "marker_set"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_EQ(j["marker_set"]["name"], "cast-isb");
+}
+
+// The three plate types from their parameters, on one plate of 400 x 600 mm lying in a z-up lab (its z into the
+// floor): a type 2 plate's six channels, a type 4 plate's through its calibration matrix, a type 3 (Kistler)
+// plate's eight sensor channels. A 500 N load 100 mm ahead of the centre and 50 mm to its side.
+TEST(C3dImport, ForcePlatesOfTypes2And4And3GiveTheForceAndWhereItActs) {
+  auto param = [](int type, std::vector<int> dims, std::vector<double> numbers) {
+    C3dParameter p;
+    p.type = type;
+    p.dims = std::move(dims);
+    p.numbers = std::move(numbers);
+    return p;
+  };
+  auto plate_file = [&](int type, const std::vector<double>& channels) {
+    C3dFile c;
+    c.analog_channels = static_cast<int>(channels.size());
+    c.analog_per_frame = 1;
+    c.analog = {channels};
+    // Corners (x right, y forward, z up in the lab): plate x = lab x, plate y = lab -y, so z = -lab z.
+    c.parameters["FORCE_PLATFORM:USED"] = param(2, {}, {1});
+    c.parameters["FORCE_PLATFORM:TYPE"] = param(2, {1}, {static_cast<double>(type)});
+    c.parameters["FORCE_PLATFORM:CORNERS"] = param(4, {3, 4, 1}, {200, -300, 0, -200, -300, 0, -200, 300, 0, 200, 300, 0});
+    c.parameters["FORCE_PLATFORM:ORIGIN"] = param(4, {3, 1}, {type == 3 ? 120.0 : 0.0, type == 3 ? 200.0 : 0.0, 0.0});
+    std::vector<double> ch;
+    for (std::size_t k = 0; k < channels.size(); ++k) ch.push_back(static_cast<double>(k + 1));
+    c.parameters["FORCE_PLATFORM:CHANNEL"] = param(2, {static_cast<int>(channels.size()), 1}, ch);
+    return c;
+  };
+  // Plate axes: x along lab +x, y along lab -y (from corner 4 to corner 1), z along lab -z.
+  // The ground's force on the body, 500 N up (lab +z): Fz = -500 in the plate's axes; at lab (100, 50), that
+  // is plate (100, -50) from the centre: Mx = py Fz = 25000, My = -px Fz = 50000.
+  const std::vector<double> six = {0, 0, -500, 25000, 50000, 0};
+  const ForcePlate t2 = force_plates(plate_file(2, six), "t2.c3d").at(0);
+  EXPECT_NEAR(t2.force[0][2], 500.0, 1e-9);
+  EXPECT_NEAR(t2.cop[0][0], 100.0, 1e-9);
+  EXPECT_NEAR(t2.cop[0][1], 50.0, 1e-9);
+  EXPECT_NEAR(t2.free_moment[0], 0.0, 1e-9);
+  // Type 4: the channels are multiplied by the calibration matrix (here twice the identity, moments too).
+  C3dFile f4 = plate_file(4, {0, 0, -250, 12500, 25000, 0});
+  std::vector<double> cal(36, 0.0);
+  for (int k = 0; k < 6; ++k) cal[static_cast<std::size_t>(7 * k)] = 2.0;
+  f4.parameters["FORCE_PLATFORM:CAL_MATRIX"] = param(4, {6, 6, 1}, cal);
+  const ForcePlate t4 = force_plates(f4, "t4.c3d").at(0);
+  EXPECT_NEAR(t4.force[0][2], 500.0, 1e-9);
+  EXPECT_NEAR(t4.cop[0][0], 100.0, 1e-9);
+  EXPECT_NEAR(t4.cop[0][1], 50.0, 1e-9);
+  EXPECT_THROW(force_plates(plate_file(4, {0, 0, -250, 12500, 25000, 0}), "t4.c3d"), LoadError);  // no CAL_MATRIX
+  // Type 3: sensors at (+-a, +-b) = (+-120, +-200) in the plate's axes, 1 (+a, +b), 2 (-a, +b), 3 (-a, -b),
+  // 4 (+a, -b). The load at plate (100, -50): shares by bilinear weights, summing to -500.
+  const double a = 120, b = 200, px = 100, py = -50;
+  auto share = [&](double sx, double sy) { return -500 * (0.5 + sx * px / (2 * a)) * (0.5 + sy * py / (2 * b)); };
+  const std::vector<double> eight = {0, 0, 0, 0, share(1, 1), share(-1, 1), share(-1, -1), share(1, -1)};
+  const ForcePlate t3 = force_plates(plate_file(3, eight), "t3.c3d").at(0);
+  EXPECT_NEAR(t3.force[0][2], 500.0, 1e-9);
+  EXPECT_NEAR(t3.cop[0][0], 100.0, 1e-6);
+  EXPECT_NEAR(t3.cop[0][1], 50.0, 1e-6);
+  // A type the reader does not know is refused by name.
+  try {
+    force_plates(plate_file(5, six), "t5.c3d");
+    ADD_FAILURE();
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("type 5"), std::string::npos) << e.what();
+  }
 }

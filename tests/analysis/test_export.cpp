@@ -1,6 +1,7 @@
 // Every export read back with the project's own readers, and checked against the values written.
 #include "analysis/export.h"
 #include "analysis/export_study.h"
+#include "analysis/c3d_file.h"
 #include "analysis/kinetics.h"
 #include "analysis/metric_table.h"
 #include "engine/atomic_file.h"
@@ -297,7 +298,7 @@ TEST(Export, C3dFollowsTheSpecificationAndReadsBack) {
   auto f32 = [&](std::size_t at) { float v; std::memcpy(&v, bytes.data() + at, 4); return v; };
   const int points = static_cast<int>(kJointCount + kSiteCount + 8);
   EXPECT_EQ(i16(2), points);
-  EXPECT_EQ(i16(4), 0);                                     // no analog channels
+  EXPECT_EQ(i16(4), 12);                                    // analog: two plates' six channels, one sample a frame
   EXPECT_EQ(i16(6), 1);                                     // first frame
   EXPECT_EQ(i16(8), static_cast<int>(s.trial.frames()));    // last frame
   EXPECT_LT(f32(12), 0.0f);                                 // negative scale: float data
@@ -325,6 +326,43 @@ TEST(Export, C3dFollowsTheSpecificationAndReadsBack) {
     EXPECT_NEAR(c.event_times[2 * k + 1], e.time + 0.01, 1e-4);
   }
   EXPECT_EQ(c.strings.at("POINT:UNITS")[0], "mm");
+}
+
+// The C3D's two force platforms (1 the right foot, 2 the left), read back by the lab-file reader as a lab's
+// plates are: the estimated force in newtons at the estimated centre of pressure, frame by frame.
+TEST(Export, C3dForcePlatformsCarryTheEstimatedForcesWhereTheFeetPress) {
+  const SubjectResult& s = result().subjects[0];
+  const C3dFile c = read_c3d_file(c3d(s), "walker.c3d");
+  EXPECT_EQ(c.analog_channels, 12);
+  EXPECT_EQ(c.analog_per_frame, 1);
+  EXPECT_DOUBLE_EQ(c.analog_rate, 100.0);
+  ASSERT_EQ(c.analog.size(), s.trial.frames());
+  EXPECT_EQ(c.analog_labels[2], "Fz1");
+  EXPECT_EQ(c.analog_units[5], "Nmm");
+  EXPECT_EQ(c.force_platforms(), 2);
+  EXPECT_EQ(c.force_platform_types(), (std::vector<int>{2, 2}));
+  const std::vector<ForcePlate> plates = force_plates(c, "walker.c3d");
+  ASSERT_EQ(plates.size(), 2u);
+  const double weight = body_mass(s.subject.subject) * kGravity;
+  int loaded = 0;
+  for (std::size_t side = 0; side < 2; ++side) {
+    const ForcePlate& p = plates[side];
+    ASSERT_EQ(p.force.size(), s.trial.frames());
+    for (std::size_t f = 0; f < s.trial.frames(); f += 3) {
+      const double up = weight * s.kinetics.frame[index(Kinetic::GrfVerticalR) + side][f];
+      EXPECT_NEAR(p.force[f][1], up, 0.01 + 1e-5 * up) << side << " frame " << f;  // lab y is up
+      EXPECT_NEAR(p.force[f][0], weight * s.kinetics.frame[index(Kinetic::GrfApR) + side][f], 0.01 + 1e-5 * up);
+      EXPECT_NEAR(p.force[f][2], weight * s.kinetics.frame[index(Kinetic::GrfMlR) + side][f], 0.01 + 1e-5 * up);
+      if (up < 20) continue;
+      ++loaded;
+      // The centre of pressure (mm) where the kinetics put it, on the floor; no free moment.
+      EXPECT_NEAR(p.cop[f][0], 1000 * s.kinetics.cop[side][f].x, 0.5) << side << " frame " << f;
+      EXPECT_NEAR(p.cop[f][1], 0.0, 1e-6);
+      EXPECT_NEAR(p.cop[f][2], 1000 * s.kinetics.cop[side][f].z, 0.5) << side << " frame " << f;
+      EXPECT_NEAR(p.free_moment[f], 0.0, 1.0);
+    }
+  }
+  EXPECT_GT(loaded, 100);
 }
 
 TEST(Export, WritersWriteAtomically) {

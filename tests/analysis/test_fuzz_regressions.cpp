@@ -1,5 +1,6 @@
 // Replays the inputs kept in tests/fuzz_regressions/ (found by `make fuzz`, or written by hand to probe
 // the parsers' edges) against the fuzzing contract: load, or be refused with a LoadError.
+#include "analysis/c3d_file.h"
 #include "analysis/export.h"
 #include "analysis/session.h"
 #include "engine/error.h"
@@ -26,6 +27,7 @@ TEST(FuzzRegressions, EveryKeptInputLoadsOrIsRefusedWithALoadError) {
       {"bvh", [](const std::string& t) { (void)read_bvh(t); }},
       {"mot", [](const std::string& t) { (void)read_mot(t); }},
       {"c3d", [](const std::string& t) { (void)read_c3d(t); }},
+      {"c3d_file", [](const std::string& t) { (void)force_plates(read_c3d_file(t, "regression.c3d"), "regression.c3d"); }},
   };
   const std::filesystem::path root = std::filesystem::path(AGEWALK_SOURCE_DIR) / "tests" / "fuzz_regressions";
   int replayed = 0;
