@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -45,6 +46,26 @@ TrialInfo describe_trial(const std::string& path, const std::vector<MarkerSet>& 
   std::vector<MarkerSet> sets = builtin_marker_sets();
   sets.insert(sets.end(), extra_sets.begin(), extra_sets.end());
   t.marker_set = recognise_marker_set(t.file.labels, sets);
+  try {
+    const double rate = t.file.analog_rate > 0 ? t.file.analog_rate : 1.0;
+    // On the file's clock, as its events: frame 1 at time 0.
+    const double start = t.file.point_rate > 0 ? (t.file.first_frame - 1) / t.file.point_rate : 0.0;
+    for (const ForcePlate& p : force_plates(t.file, path)) {
+      PlateSummary s;
+      s.type = p.type;
+      for (std::size_t i = 0; i < p.force.size(); ++i) {
+        const double f = std::sqrt(p.force[i][0] * p.force[i][0] + p.force[i][1] * p.force[i][1] + p.force[i][2] * p.force[i][2]);
+        s.peak_force_n = std::max(s.peak_force_n, f);
+        if (f > 20) {
+          s.loaded_s += 1.0 / rate;
+          if (s.first_loaded_s < 0) s.first_loaded_s = start + static_cast<double>(i) / rate;
+        }
+      }
+      t.plates.push_back(s);
+    }
+  } catch (const LoadError& e) {
+    t.plates_problem = e.what();  // the rest of the file is still described
+  }
   return t;
 }
 
@@ -78,6 +99,11 @@ std::string trial_info_json(const TrialInfo& t) {
   j["analog_channels"] = c.analog_channels;
   j["analog_rate_hz"] = c.analog_rate;
   j["force_platforms"] = {{"count", c.force_platforms()}, {"types", c.force_platform_types()}};
+  j["force_platforms"]["plates"] = nlohmann::ordered_json::array();
+  for (const PlateSummary& p : t.plates)
+    j["force_platforms"]["plates"].push_back(
+        {{"type", p.type}, {"peak_force_n", p.peak_force_n}, {"loaded_s", p.loaded_s}, {"first_loaded_s", p.first_loaded_s}});
+  if (!t.plates_problem.empty()) j["force_platforms"]["problem"] = t.plates_problem;
   j["events"] = nlohmann::ordered_json::array();
   for (const C3dEvent& e : c.events) j["events"].push_back({{"context", e.context}, {"label", e.label}, {"time_s", e.time}});
   j["labels"] = c.labels;
@@ -106,6 +132,12 @@ std::string trial_info_table(const TrialInfo& t) {
   std::string types;
   for (int ty : c.force_platform_types()) types += (types.empty() ? " (type " : ", ") + std::to_string(ty);
   row("force platforms", std::to_string(c.force_platforms()) + (types.empty() ? "" : types + ")"));
+  for (std::size_t k = 0; k < t.plates.size(); ++k) {
+    const PlateSummary& p = t.plates[k];
+    out += "    plate " + std::to_string(k + 1) + ": peak " + format_number("%.0f N", p.peak_force_n) +
+           (p.first_loaded_s < 0 ? ", never loaded" : ", loaded " + format_number("%.2f s", p.loaded_s) + " from " + format_number("%.2f s", p.first_loaded_s)) + "\n";
+  }
+  if (!t.plates_problem.empty()) out += "    (not read: " + t.plates_problem + ")\n";
   row("events", std::to_string(c.events.size()));
   for (const C3dEvent& e : c.events) out += "    " + format_number("%7.3f s", e.time) + "  " + e.context + " " + e.label + "\n";
   row("marker set", marker_set_words(t.marker_set));

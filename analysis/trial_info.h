@@ -8,10 +8,19 @@
 
 namespace agewalk {
 
+// What a force platform recorded: its largest force and how long it carried more than 20 N.
+struct PlateSummary {
+  int type = 0;
+  double peak_force_n = 0;
+  double loaded_s = 0, first_loaded_s = -1;  // on the file's clock (its events'); -1 when never loaded
+};
+
 struct TrialInfo {
   std::string path;
   C3dFile file;
   MarkerSetMatch marker_set;  // against the built-in sets and any given
+  std::vector<PlateSummary> plates;
+  std::string plates_problem;  // why the plates could not be read ("" when they could)
 };
 
 // Reads a C3D file (any of its processor formats); throws LoadError naming the file and what is wrong.

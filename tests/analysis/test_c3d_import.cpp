@@ -143,6 +143,17 @@ TEST(C3dImport, AQualisysWalkingTrialWithForcePlatesAndItsMarkerSet) {
   EXPECT_GT(c.force_platforms(), 0);
   EXPECT_TRUE(t.marker_set.recognised) << trial_info_table(t);
   EXPECT_EQ(t.marker_set.set, "cast-isb");
+  // Its plates, summed up: the left foot lands on plate 1 at the file's LHS event (3.59 s), the right on
+  // plate 2 at RHS (4.05 s); each carries a peak of about 1.3 body weights.
+  ASSERT_EQ(t.plates.size(), 2u) << t.plates_problem;
+  EXPECT_NEAR(t.plates[0].first_loaded_s, 3.59, 0.02);
+  EXPECT_NEAR(t.plates[1].first_loaded_s, 4.05, 0.02);
+  for (const PlateSummary& p : t.plates) {
+    EXPECT_GT(p.peak_force_n, 700.0);
+    EXPECT_LT(p.peak_force_n, 1000.0);
+    EXPECT_GT(p.loaded_s, 0.45);
+  }
+  EXPECT_NE(trial_info_table(t).find("plate 2: peak"), std::string::npos);
   // Markers move: a heel (L_FCC) travels forward over the trial.
   std::size_t heel = 0;
   while (heel < c.labels.size() && bare_label(c.labels[heel]) != "L_FCC") ++heel;
