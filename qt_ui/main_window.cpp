@@ -44,6 +44,12 @@ static void init_qt_ui_resources() { Q_INIT_RESOURCE(qt_ui); }
 namespace agewalk {
 
 namespace {
+// The docks' layout version, saved with the window state: raised when docks are added or moved (2: the
+// Kinetics tab behind the joint angles), so that a layout saved before is not restored over the new docks.
+constexpr int kDockLayoutVersion = 2;
+}  // namespace
+
+namespace {
 
 
 
@@ -102,7 +108,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   // Room for every column of the A-versus-B table (metric, A, B, B - A, %) beside the 3D view.
   if (auto* m = findChild<QDockWidget*>("metrics")) resizeDocks({m}, {410}, Qt::Horizontal);
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  // A state saved with other docks (an older version's) is not restored: the docks keep the layout above.
+  restoreState(settings.value("window/state").toByteArray(), kDockLayoutVersion);
 }
 
 MainWindow::~MainWindow() { exports_->cancel(); }
@@ -474,7 +481,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
   }
   QSettings st;
   st.setValue("window/geometry", saveGeometry());
-  st.setValue("window/state", saveState());
+  st.setValue("window/state", saveState(kDockLayoutVersion));
   exports_->cancel();
   QMainWindow::closeEvent(e);
 }

@@ -353,7 +353,10 @@ TEST(App, TheKineticsTabDrawsBothSubjectsOnTheOneClockWhenShown) {
   VtkPanel* kinetics = app.w.panels().back();
   ASSERT_EQ(kinetics->charts().size(), 5u);
   EXPECT_EQ(kinetics->charts()[0]->kind(), ChartKind::Grf);
-  EXPECT_FALSE(kinetics->on_screen());
+  // The joint angles in front (as on a first start; a saved window state may have left either tab there).
+  app.w.findChild<QDockWidget*>("angles")->raise();
+  ASSERT_TRUE(wait_for([&] { return !kinetics->on_screen(); }, 5000));
+  app.w.document().set_time(0.5);
   app.w.document().set_time(1.5);
   const int frames = kinetics->frames_rendered();
   QTest::qWait(100);
