@@ -22,26 +22,40 @@ std::string lower(std::string s) {
 
 MarkerSet MarkerSet::from_json_text(std::string_view text, const std::string& file) {
   const nlohmann::json j = parse_json(text, file);
-  const JsonReader r = JsonReader::top(j, file, kFormat, {"format", "name", "description", "source", "required"});
+  const JsonReader r = JsonReader::top(j, file, kFormat, {"format", "name", "description", "source", "required", "roles"});
   MarkerSet m;
   m.name_ = r.string("name");
   m.description_ = r.string_or("description", "");
   m.source_ = r.string_or("source", "");
-  const JsonReader req = r.at("required");
-  req.expect_array(1, 512);
-  for (std::size_t i = 0; i < req.size(); ++i) {
-    const std::string entry = req.at(i).string();
+  // "A|B|C": a marker and its alternatives.
+  auto alternatives_of = [](const JsonReader& at) {
+    const std::string entry = at.string();
     std::vector<std::string> alternatives;
     std::size_t from = 0;
     while (from <= entry.size()) {
       const std::size_t bar = entry.find('|', from);
       const std::string a = entry.substr(from, bar == std::string::npos ? std::string::npos : bar - from);
-      if (a.empty()) req.at(i).fail("must name markers separated by '|', got \"" + entry + "\"");
+      if (a.empty()) at.fail("must name markers separated by '|', got \"" + entry + "\"");
       alternatives.push_back(a);
       if (bar == std::string::npos) break;
       from = bar + 1;
     }
-    m.required_.push_back(alternatives);
+    return alternatives;
+  };
+  const JsonReader req = r.at("required");
+  req.expect_array(1, 512);
+  for (std::size_t i = 0; i < req.size(); ++i) m.required_.push_back(alternatives_of(req.at(i)));
+  if (r.has("roles")) {
+    const JsonReader roles = r.at("roles");
+    roles.expect_object();
+    roles.allow_only({"pelvis", "heel_left", "heel_right", "toe_left", "toe_right"});
+    const JsonReader pelvis = roles.at("pelvis");
+    pelvis.expect_array(1, 8);
+    for (std::size_t i = 0; i < pelvis.size(); ++i) m.pelvis_.push_back(alternatives_of(pelvis.at(i)));
+    m.heel_[0] = alternatives_of(roles.at("heel_right"));
+    m.heel_[1] = alternatives_of(roles.at("heel_left"));
+    m.toe_[0] = alternatives_of(roles.at("toe_right"));
+    m.toe_[1] = alternatives_of(roles.at("toe_left"));
   }
   return m;
 }

@@ -21,10 +21,19 @@ class MarkerSet : public DataFile<MarkerSet> {
   const std::string& description() const { return description_; }
   // Each required marker, with its alternatives ("SACR|VSAC|LPSI" -> {"SACR", "VSAC", "LPSI"}).
   const std::vector<std::vector<std::string>>& required() const { return required_; }
+  // What the gait analysis of a trial takes from the set ("roles"; empty without): the pelvis markers whose
+  // mean is the pelvis centre (each with its alternatives), and per side (0 right, 1 left) the heel and
+  // toe markers (each with its alternatives).
+  const std::vector<std::vector<std::string>>& pelvis() const { return pelvis_; }
+  const std::vector<std::string>& heel(int side) const { return heel_[side]; }
+  const std::vector<std::string>& toe(int side) const { return toe_[side]; }
+  bool has_roles() const { return !pelvis_.empty(); }
 
  private:
   std::string name_, description_, source_;
   std::vector<std::vector<std::string>> required_;
+  std::vector<std::vector<std::string>> pelvis_;
+  std::vector<std::string> heel_[2], toe_[2];
 };
 
 struct MarkerSetMatch {

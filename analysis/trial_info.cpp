@@ -66,6 +66,16 @@ TrialInfo describe_trial(const std::string& path, const std::vector<MarkerSet>& 
   } catch (const LoadError& e) {
     t.plates_problem = e.what();  // the rest of the file is still described
   }
+  if (!t.marker_set.recognised) {
+    t.gait_problem = "no marker set recognised";
+  } else {
+    for (const MarkerSet& s : sets)
+      if (s.name() == t.marker_set.set) try {
+          t.gait = gait_from_markers(t.file, s, path);
+        } catch (const LoadError& e) {
+          t.gait_problem = e.what();
+        }
+  }
   return t;
 }
 
@@ -106,6 +116,26 @@ std::string trial_info_json(const TrialInfo& t) {
   if (!t.plates_problem.empty()) j["force_platforms"]["problem"] = t.plates_problem;
   j["events"] = nlohmann::ordered_json::array();
   for (const C3dEvent& e : c.events) j["events"].push_back({{"context", e.context}, {"label", e.label}, {"time_s", e.time}});
+  if (t.gait) {
+    const MarkerGait& g = *t.gait;
+    nlohmann::ordered_json q;
+    q["up_axis"] = std::string(g.up_sign > 0 ? "+" : "-") + "XYZ"[g.up_axis];
+    q["direction"] = g.direction;
+    q["speed_mps"] = g.speed_mps;
+    q["steps"] = g.steps;
+    q["cadence_spm"] = g.cadence_spm;
+    q["step_length_m"] = g.step_length_m;
+    q["strides"] = g.strides;
+    q["stride_time_s"] = g.stride_time_s;
+    q["stance_pct"] = g.stance_pct;
+    q["events"] = nlohmann::ordered_json::array();
+    for (const MarkerGaitEvent& e : g.events)
+      q["events"].push_back({{"side", e.side == 0 ? "right" : "left"}, {"event", e.heel_strike ? "heel strike" : "toe off"},
+                             {"time_s", e.time}, {"from", e.source}});
+    j["gait"] = q;
+  } else {
+    j["gait"] = {{"problem", t.gait_problem}};
+  }
   j["labels"] = c.labels;
   j["marker_set"] = {{"name", t.marker_set.recognised ? t.marker_set.set : ""},
                      {"recognised", t.marker_set.recognised},
@@ -141,6 +171,24 @@ std::string trial_info_table(const TrialInfo& t) {
   row("events", std::to_string(c.events.size()));
   for (const C3dEvent& e : c.events) out += "    " + format_number("%7.3f s", e.time) + "  " + e.context + " " + e.label + "\n";
   row("marker set", marker_set_words(t.marker_set));
+  if (t.gait) {
+    const MarkerGait& g = *t.gait;
+    row("walk", "along " + format_number("%+.2f", g.direction[0]) + " " + format_number("%+.2f", g.direction[1]) + " " +
+                    format_number("%+.2f", g.direction[2]) + " (up " + std::string(g.up_sign > 0 ? "+" : "-") + "XYZ"[g.up_axis] +
+                    ") at " + format_number("%.2f m/s", g.speed_mps));
+    if (g.steps > 0)
+      row("steps", std::to_string(g.steps) + ": cadence " + format_number("%.1f steps/min", g.cadence_spm) + ", step length " +
+                       format_number("%.3f m", g.step_length_m));
+    if (g.strides > 0)
+      row("strides", std::to_string(g.strides) + ": " + format_number("%.3f s", g.stride_time_s) + ", stance " +
+                         format_number("%.1f %%", g.stance_pct));
+    row("gait events", std::to_string(g.events.size()) + " (from the markers after Zeni et al. 2008, and the plates)");
+    for (const MarkerGaitEvent& e : g.events)
+      out += "    " + format_number("%7.3f s", e.time) + "  " + (e.side == 0 ? "right " : "left ") +
+             (e.heel_strike ? "heel strike" : "toe off") + " (" + e.source + ")\n";
+  } else {
+    row("walk", "not measured: " + t.gait_problem);
+  }
   return out;
 }
 

@@ -2,7 +2,10 @@
 #pragma once
 
 #include "analysis/c3d_file.h"
+#include "analysis/marker_gait.h"
 #include "analysis/marker_set.h"
+
+#include <optional>
 
 #include <string>
 
@@ -21,6 +24,9 @@ struct TrialInfo {
   MarkerSetMatch marker_set;  // against the built-in sets and any given
   std::vector<PlateSummary> plates;
   std::string plates_problem;  // why the plates could not be read ("" when they could)
+  // The walk from the markers of the recognised set (and the plates), or why there is none.
+  std::optional<MarkerGait> gait;
+  std::string gait_problem;
 };
 
 // Reads a C3D file (any of its processor formats); throws LoadError naming the file and what is wrong.

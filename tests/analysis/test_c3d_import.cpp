@@ -346,3 +346,68 @@ TEST(C3dImport, ForcePlatesOfTypes2And4And3GiveTheForceAndWhereItActs) {
     EXPECT_NE(std::string(e.what()).find("type 5"), std::string::npos) << e.what();
   }
 }
+
+// The Qualisys walk's gait from its markers and plates, against the events its lab marked in the file
+// (EVENT: LHS, RTO, RHS, ... on the same clock): every one found, on the same foot, within 40 ms; the walk
+// along +X with Z up, and spatio-temporal values of a healthy adult at a brisk pace.
+TEST(C3dImport, TheQualisysWalksGaitFromItsMarkersMatchesTheLabsEvents) {
+  const TrialInfo t = describe_trial(sample("Qualisys.c3d"));
+  ASSERT_TRUE(t.gait.has_value()) << t.gait_problem;
+  const MarkerGait& g = *t.gait;
+  EXPECT_EQ(g.up_axis, 2);
+  EXPECT_EQ(g.up_sign, 1.0);
+  EXPECT_NEAR(g.direction[0], 1.0, 0.01);
+  EXPECT_NEAR(g.speed_mps, 1.45, 0.1);
+  ASSERT_EQ(t.file.events.size(), 7u);
+  for (const C3dEvent& lab : t.file.events) {
+    const int side = lab.label[0] == 'R' ? 0 : 1;
+    const bool strike = lab.label.substr(1) == "HS";
+    double nearest = 1e9;
+    std::string from;
+    for (const MarkerGaitEvent& e : g.events)
+      if (e.side == side && e.heel_strike == strike && std::fabs(e.time - lab.time) < nearest) nearest = std::fabs(e.time - lab.time), from = e.source;
+    std::printf("%s at %.3f s: found %.0f ms off (%s)\n", lab.label.c_str(), lab.time, 1000 * nearest, from.c_str());
+    EXPECT_LT(nearest, 0.04) << lab.label << " at " << lab.time;
+  }
+  // Where a foot is on a plate, its events come from the plate.
+  EXPECT_TRUE(std::any_of(g.events.begin(), g.events.end(), [](const MarkerGaitEvent& e) { return e.source == "plate 1"; }));
+  EXPECT_TRUE(std::any_of(g.events.begin(), g.events.end(), [](const MarkerGaitEvent& e) { return e.source == "plate 2"; }));
+  EXPECT_GE(g.steps, 3);
+  EXPECT_GE(g.strides, 2);
+  EXPECT_NEAR(g.cadence_spm, 128, 8);
+  EXPECT_NEAR(g.step_length_m, 0.64, 0.05);
+  EXPECT_NEAR(g.speed_mps, g.cadence_spm / 60 * g.step_length_m, 0.1);  // speed = step rate x step length
+  EXPECT_GT(g.stance_pct, 57);
+  EXPECT_LT(g.stance_pct, 64);
+  const auto j = nlohmann::json::parse(trial_info_json(t));
+  EXPECT_EQ(j["gait"]["up_axis"], "+Z");
+  EXPECT_EQ(j["gait"]["events"].size(), g.events.size());
+}
+
+// Files without a walk say why in trial info, and a marker set without roles cannot measure one.
+TEST(C3dImport, AFileWithoutAWalkSaysWhyItsGaitIsNotMeasured) {
+  const TrialInfo v = describe_trial(sample("Vicon.c3d"));
+  EXPECT_FALSE(v.gait.has_value());
+  EXPECT_FALSE(v.gait_problem.empty());
+  EXPECT_NE(trial_info_table(v).find("not measured"), std::string::npos);
+  const MarkerSet bare = MarkerSet::from_json_text(
+      R"({"format": "agewalk-marker-set/1", "name": "bare", "required": ["L_FCC"]})", "bare.marker-set.json");
+  EXPECT_FALSE(bare.has_roles());
+  try {
+    gait_from_markers(describe_trial(sample("Qualisys.c3d")).file, bare, "Qualisys.c3d");
+    ADD_FAILURE();
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("roles"), std::string::npos) << e.what();
+  }
+  // A set naming a heel marker the file lacks is refused naming it.
+  const MarkerSet wrong = MarkerSet::from_json_text(
+      R"({"format": "agewalk-marker-set/1", "name": "wrong", "required": ["L_FCC"],
+          "roles": {"pelvis": ["L_IAS", "R_IAS"], "heel_left": "LHEE", "heel_right": "R_FCC", "toe_left": "L_FM1", "toe_right": "R_FM1"}})",
+      "wrong.marker-set.json");
+  try {
+    gait_from_markers(describe_trial(sample("Qualisys.c3d")).file, wrong, "Qualisys.c3d");
+    ADD_FAILURE();
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("left heel marker LHEE"), std::string::npos) << e.what();
+  }
+}

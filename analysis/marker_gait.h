@@ -1,0 +1,41 @@
+// A recorded walk's gait from its markers (and its force plates, where a foot lands on one), before any
+// joint angle: which way the person walks and how fast, the gait events, and the spatio-temporal metrics.
+// Events from the markers after Zeni, Richards & Higginson (2008): heel strike where the heel marker is
+// furthest ahead of the pelvis centre along the walking direction, toe off where the toe marker is furthest
+// behind it; from a plate, contact and lift where its force crosses 20 N, given to the foot whose heel
+// marker is nearest the centre of pressure.
+#pragma once
+
+#include "analysis/c3d_file.h"
+#include "analysis/marker_set.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace agewalk {
+
+struct MarkerGaitEvent {
+  int side = 0;             // 0 right, 1 left
+  bool heel_strike = true;  // else toe off
+  double time = 0;          // s, on the file's clock (its EVENT times'): frame 1 at 0
+  std::string source;       // "markers" or "plate N"
+};
+
+struct MarkerGait {
+  int up_axis = 2;                     // the file's vertical axis (0 x, 1 y, 2 z), found from the data
+  double up_sign = 1;                  // +1 when that axis points up
+  std::array<double, 3> direction{};   // the walking direction, horizontal unit vector in the file's axes
+  double speed_mps = 0;                // of the pelvis centre, over the trial
+  std::vector<MarkerGaitEvent> events;  // sorted by time: the markers' and the plates'
+  // From the events (0 when the trial holds too few of them): steps from one foot's strike to the other's,
+  // strides and stance from one foot's strike, toe off and next strike.
+  int steps = 0, strides = 0;
+  double cadence_spm = 0, step_length_m = 0, stride_time_s = 0, stance_pct = 0;
+};
+
+// Throws LoadError naming the file when the marker set has no roles, a marker it names is not in the
+// file, or the trial shows no walk (the pelvis moving less than half a metre, or no heel strike).
+MarkerGait gait_from_markers(const C3dFile& file, const MarkerSet& set, const std::string& name);
+
+}  // namespace agewalk
