@@ -233,6 +233,99 @@ MarkerGait gait_from_markers(const C3dFile& c, const MarkerSet& set, const std::
     g.stride_time_s = stride_time / g.strides;
     g.stance_pct = stance / g.strides;
   }
+
+  // Sagittal angles, from the leg's points projected on the plane of the walking direction and the vertical.
+  if (!set.has_leg_roles()) {
+    g.angles_problem = "marker set " + set.name() + " names no thigh, knee, ankle and forefoot markers";
+    return g;
+  }
+  try {
+    for (int s = 0; s < 2; ++s) {
+      const MarkerSet::Leg& leg = set.leg(s);
+      std::vector<std::size_t> parts[4];
+      const std::vector<std::vector<std::string>>* lists[4] = {&leg.hip, &leg.knee, &leg.ankle, &leg.forefoot};
+      const char* roles[4] = {"thigh", "knee", "ankle", "forefoot"};
+      for (int k = 0; k < 4; ++k)
+        for (const auto& alternatives : *lists[k]) parts[k].push_back(marker(c, alternatives, name, roles[k]));
+      // Per frame: the point of each part in the sagittal plane (NaN where a marker is missing).
+      auto plane = [&](std::size_t f, const std::vector<std::size_t>& ks, double& x, double& y) {
+        V3 sum{0, 0, 0};
+        for (std::size_t k : ks) {
+          const V3 p = at(f, k);
+          if (!finite(p)) return false;
+          for (int a = 0; a < 3; ++a) sum[a] += p[a] / static_cast<double>(ks.size());
+        }
+        x = dot(sum, g.direction), y = dot(sum, up);
+        return true;
+      };
+      std::vector<double> hip(n, kNan), knee(n, kNan), ankle(n, kNan);
+      for (std::size_t f = 0; f < n; ++f) {
+        double hx, hy, kx, ky, ax, ay, fx, fy;
+        if (!plane(f, parts[0], hx, hy) || !plane(f, parts[1], kx, ky) || !plane(f, parts[2], ax, ay) ||
+            !plane(f, parts[3], fx, fy))
+          continue;
+        const V3 h3 = at(f, heel[s]);
+        if (!finite(h3)) continue;
+        const double ex = dot(h3, g.direction), ey = dot(h3, up);
+        constexpr double kDeg = 180.0 / M_PI;
+        const double thigh = std::atan2(ky - hy, kx - hx) * kDeg, shank = std::atan2(ay - ky, ax - kx) * kDeg;
+        const double foot = std::atan2(fy - ey, fx - ex) * kDeg;
+        hip[f] = thigh + 90.0;
+        knee[f] = thigh - shank;
+        ankle[f] = foot - shank - 90.0;
+      }
+      // Normalised to this side's strides: heel strike to heel strike, 101 samples.
+      std::vector<std::array<double, 3 * 101>> cycles;
+      double toe_off = 0;
+      int offs = 0;
+      for (std::size_t k = 0; k + 1 < strikes.size(); ++k) {
+        if (strikes[k]->side != s) continue;
+        const MarkerGaitEvent* next = nullptr;
+        for (std::size_t m = k + 1; m < strikes.size() && !next; ++m)
+          if (strikes[m]->side == s) next = strikes[m];
+        if (!next) break;
+        const double fa = (strikes[k]->time - t0) * c.point_rate, fb = (next->time - t0) * c.point_rate;
+        std::array<double, 3 * 101> cyc{};
+        bool whole = fb < static_cast<double>(n - 1);
+        for (int i = 0; i <= 100 && whole; ++i) {
+          const double u = fa + (fb - fa) * i / 100.0;
+          const auto lo = static_cast<std::size_t>(std::floor(u));
+          const std::size_t hi = std::min(lo + 1, n - 1);
+          const double wgt = u - static_cast<double>(lo);
+          const std::vector<double>* series[3] = {&hip, &knee, &ankle};
+          for (int q = 0; q < 3; ++q) {
+            const double v = (1 - wgt) * (*series[q])[lo] + wgt * (*series[q])[hi];
+            if (!std::isfinite(v)) whole = false;
+            cyc[static_cast<std::size_t>(q * 101 + i)] = v;
+          }
+        }
+        if (!whole) continue;
+        cycles.push_back(cyc);
+        for (const MarkerGaitEvent& e : g.events)
+          if (!e.heel_strike && e.side == s && e.time > strikes[k]->time && e.time < next->time) {
+            toe_off += 100.0 * (e.time - strikes[k]->time) / (next->time - strikes[k]->time);
+            ++offs;
+            break;
+          }
+      }
+      CycleCurve* out[3] = {&g.hip[static_cast<std::size_t>(s)], &g.knee[static_cast<std::size_t>(s)], &g.ankle[static_cast<std::size_t>(s)]};
+      for (int q = 0; q < 3; ++q) {
+        out[q]->strides = static_cast<int>(cycles.size());
+        for (int i = 0; i <= 100 && !cycles.empty(); ++i) {
+          double sum = 0, sq = 0;
+          for (const auto& cyc : cycles) sum += cyc[static_cast<std::size_t>(q * 101 + i)];
+          const double mean = sum / static_cast<double>(cycles.size());
+          for (const auto& cyc : cycles) sq += (cyc[static_cast<std::size_t>(q * 101 + i)] - mean) * (cyc[static_cast<std::size_t>(q * 101 + i)] - mean);
+          out[q]->mean[static_cast<std::size_t>(i)] = mean;
+          out[q]->sd[static_cast<std::size_t>(i)] = cycles.size() > 1 ? std::sqrt(sq / static_cast<double>(cycles.size() - 1)) : 0.0;
+        }
+      }
+      g.toe_off_pct[static_cast<std::size_t>(s)] = offs ? toe_off / offs : 0.0;
+    }
+    if (g.hip[0].strides == 0 && g.hip[1].strides == 0) g.angles_problem = "no whole stride with every leg marker seen";
+  } catch (const LoadError& e) {
+    g.angles_problem = e.what();
+  }
   return g;
 }
 

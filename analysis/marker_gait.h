@@ -8,6 +8,7 @@
 
 #include "analysis/c3d_file.h"
 #include "analysis/marker_set.h"
+#include "analysis/metrics.h"
 
 #include <array>
 #include <string>
@@ -32,6 +33,14 @@ struct MarkerGait {
   // strides and stance from one foot's strike, toe off and next strike.
   int steps = 0, strides = 0;
   double cadence_spm = 0, step_length_m = 0, stride_time_s = 0, stance_pct = 0;
+  // Sagittal angles over each side's gait cycles (index 0 right, 1 left; deg, mean and SD over the strides
+  // with every marker seen), measured as Winter's from his markers, in the plane of the walking direction and
+  // the vertical: hip, the thigh (its top to the knee) from the vertical, flexion +; knee, thigh to shank,
+  // flexion +; ankle, the foot line (heel to forefoot) to the shank's perpendicular, dorsiflexion +.
+  // From the marker set's leg roles; angles_problem says why there are none.
+  std::array<CycleCurve, 2> hip{}, knee{}, ankle{};
+  std::array<double, 2> toe_off_pct{};  // each side's mean toe off, % of its cycle
+  std::string angles_problem;
 };
 
 // Throws LoadError naming the file when the marker set has no roles, a marker it names is not in the

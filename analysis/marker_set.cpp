@@ -48,7 +48,8 @@ MarkerSet MarkerSet::from_json_text(std::string_view text, const std::string& fi
   if (r.has("roles")) {
     const JsonReader roles = r.at("roles");
     roles.expect_object();
-    roles.allow_only({"pelvis", "heel_left", "heel_right", "toe_left", "toe_right"});
+    roles.allow_only({"pelvis", "heel_left", "heel_right", "toe_left", "toe_right", "hip_left", "hip_right", "knee_left",
+                      "knee_right", "ankle_left", "ankle_right", "forefoot_left", "forefoot_right"});
     const JsonReader pelvis = roles.at("pelvis");
     pelvis.expect_array(1, 8);
     for (std::size_t i = 0; i < pelvis.size(); ++i) m.pelvis_.push_back(alternatives_of(pelvis.at(i)));
@@ -56,6 +57,22 @@ MarkerSet MarkerSet::from_json_text(std::string_view text, const std::string& fi
     m.heel_[1] = alternatives_of(roles.at("heel_left"));
     m.toe_[0] = alternatives_of(roles.at("toe_right"));
     m.toe_[1] = alternatives_of(roles.at("toe_left"));
+    // The leg's points for the angles: all four on both sides, or none.
+    const char* parts[4] = {"hip", "knee", "ankle", "forefoot"};
+    const bool any = roles.has("hip_left") || roles.has("hip_right") || roles.has("knee_left") || roles.has("knee_right") ||
+                     roles.has("ankle_left") || roles.has("ankle_right") || roles.has("forefoot_left") || roles.has("forefoot_right");
+    if (any)
+      for (int side = 0; side < 2; ++side) {
+        Leg& leg = m.legs_[side];
+        std::vector<std::vector<std::string>>* lists[4] = {&leg.hip, &leg.knee, &leg.ankle, &leg.forefoot};
+        for (int k = 0; k < 4; ++k) {
+          const std::string key = std::string(parts[k]) + (side == 0 ? "_right" : "_left");
+          if (!roles.has(key)) roles.fail("names some of the legs' points but not " + key + " (give all eight or none)");
+          const JsonReader list = roles.at(key);
+          list.expect_array(1, 4);
+          for (std::size_t i = 0; i < list.size(); ++i) lists[k]->push_back(alternatives_of(list.at(i)));
+        }
+      }
   }
   return m;
 }

@@ -28,12 +28,21 @@ class MarkerSet : public DataFile<MarkerSet> {
   const std::vector<std::string>& heel(int side) const { return heel_[side]; }
   const std::vector<std::string>& toe(int side) const { return toe_[side]; }
   bool has_roles() const { return !pelvis_.empty(); }
+  // For the sagittal angles (optional roles): per side, the markers whose mean is the thigh's top (the
+  // greater trochanter, as Winter's), the knee, the ankle and the forefoot (each with alternatives); empty
+  // when the set names none.
+  struct Leg {
+    std::vector<std::vector<std::string>> hip, knee, ankle, forefoot;
+  };
+  const Leg& leg(int side) const { return legs_[side]; }
+  bool has_leg_roles() const { return !legs_[0].hip.empty(); }
 
  private:
   std::string name_, description_, source_;
   std::vector<std::vector<std::string>> required_;
   std::vector<std::vector<std::string>> pelvis_;
   std::vector<std::string> heel_[2], toe_[2];
+  Leg legs_[2];
 };
 
 struct MarkerSetMatch {

@@ -128,6 +128,20 @@ std::string trial_info_json(const TrialInfo& t) {
     q["strides"] = g.strides;
     q["stride_time_s"] = g.stride_time_s;
     q["stance_pct"] = g.stance_pct;
+    nlohmann::ordered_json angles;
+    for (int s = 0; s < 2; ++s) {
+      const auto k = static_cast<std::size_t>(s);
+      if (g.hip[k].strides == 0) continue;
+      nlohmann::ordered_json a;
+      a["strides"] = g.hip[k].strides;
+      a["toe_off_pct"] = g.toe_off_pct[k];
+      a["hip_flexion"] = g.hip[k].mean;
+      a["knee_flexion"] = g.knee[k].mean;
+      a["ankle_dorsiflexion"] = g.ankle[k].mean;
+      angles[s == 0 ? "right" : "left"] = a;
+    }
+    if (!g.angles_problem.empty()) angles["problem"] = g.angles_problem;
+    q["angles_deg"] = angles;
     q["events"] = nlohmann::ordered_json::array();
     for (const MarkerGaitEvent& e : g.events)
       q["events"].push_back({{"side", e.side == 0 ? "right" : "left"}, {"event", e.heel_strike ? "heel strike" : "toe off"},
@@ -182,6 +196,19 @@ std::string trial_info_table(const TrialInfo& t) {
     if (g.strides > 0)
       row("strides", std::to_string(g.strides) + ": " + format_number("%.3f s", g.stride_time_s) + ", stance " +
                          format_number("%.1f %%", g.stance_pct));
+    for (int s = 0; s < 2; ++s) {
+      const auto k = static_cast<std::size_t>(s);
+      if (g.hip[k].strides == 0) continue;
+      auto range = [](const CycleCurve& c) {
+        return *std::max_element(c.mean.begin(), c.mean.end()) - *std::min_element(c.mean.begin(), c.mean.end());
+      };
+      row(s == 0 ? "right angles" : "left angles",
+          "hip ROM " + format_number("%.1f", range(g.hip[k])) + ", knee " + format_number("%.1f", g.knee[k].mean[0]) +
+              " at heel strike and " + format_number("%.1f", *std::max_element(g.knee[k].mean.begin(), g.knee[k].mean.end())) +
+              " at most, ankle ROM " + format_number("%.1f", range(g.ankle[k])) + " deg (" + std::to_string(g.hip[k].strides) +
+              (g.hip[k].strides == 1 ? " stride)" : " strides)"));
+    }
+    if (!g.angles_problem.empty()) row("angles", "not measured: " + g.angles_problem);
     row("gait events", std::to_string(g.events.size()) + " (from the markers after Zeni et al. 2008, and the plates)");
     for (const MarkerGaitEvent& e : g.events)
       out += "    " + format_number("%7.3f s", e.time) + "  " + (e.side == 0 ? "right " : "left ") +

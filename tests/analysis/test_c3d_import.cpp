@@ -3,6 +3,7 @@
 #include "analysis/c3d_file.h"
 #include "analysis/marker_set.h"
 #include "analysis/trial_info.h"
+#include "analysis/validation.h"
 #include "engine/error.h"
 
 #include <gtest/gtest.h>
@@ -409,5 +410,36 @@ TEST(C3dImport, AFileWithoutAWalkSaysWhyItsGaitIsNotMeasured) {
     ADD_FAILURE();
   } catch (const LoadError& e) {
     EXPECT_NE(std::string(e.what()).find("left heel marker LHEE"), std::string::npos) << e.what();
+  }
+}
+
+// The Qualisys walk's sagittal angles from its CAST markers, measured as Winter's from his: each side's curve
+// over its stride has the shape of Winter's normal stride (Table A.1) and a healthy adult's ranges.
+TEST(C3dImport, TheQualisysWalksAnglesFromItsMarkersHaveTheShapeOfWintersStride) {
+  const TrialInfo t = describe_trial(sample("Qualisys.c3d"));
+  ASSERT_TRUE(t.gait.has_value()) << t.gait_problem;
+  const MarkerGait& g = *t.gait;
+  EXPECT_TRUE(g.angles_problem.empty()) << g.angles_problem;
+  const WinterComparison w = compare_with_winter(std::string(AGEWALK_REFERENCE_DIR) + "/winter-table-a1/WinterTableA1.txt");
+  auto r = [](const std::array<double, 101>& a, const std::vector<double>& b) {
+    double ma = 0, mb = 0;
+    for (std::size_t i = 0; i <= 100; ++i) ma += a[i] / 101, mb += b[i] / 101;
+    double sab = 0, saa = 0, sbb = 0;
+    for (std::size_t i = 0; i <= 100; ++i) sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma), sbb += (b[i] - mb) * (b[i] - mb);
+    return sab / std::sqrt(saa * sbb);
+  };
+  auto range = [](const std::array<double, 101>& a) { return *std::max_element(a.begin(), a.end()) - *std::min_element(a.begin(), a.end()); };
+  for (std::size_t s = 0; s < 2; ++s) {
+    ASSERT_GE(g.hip[s].strides, 1) << s;
+    const double rh = r(g.hip[s].mean, w.winter[0]), rk = r(g.knee[s].mean, w.winter[1]), ra = r(g.ankle[s].mean, w.winter[2]);
+    std::printf("%s: r with Winter hip %.3f knee %.3f ankle %.3f; ROM hip %.1f knee %.1f ankle %.1f; toe off %.1f %%\n",
+                s ? "left" : "right", rh, rk, ra, range(g.hip[s].mean), range(g.knee[s].mean), range(g.ankle[s].mean), g.toe_off_pct[s]);
+    EXPECT_GT(rh, 0.95);
+    EXPECT_GT(rk, 0.9);
+    EXPECT_GT(ra, 0.85);
+    EXPECT_NEAR(range(g.hip[s].mean), 43, 8);
+    EXPECT_NEAR(*std::max_element(g.knee[s].mean.begin(), g.knee[s].mean.end()), 62, 8);  // swing peak
+    EXPECT_NEAR(range(g.ankle[s].mean), 30, 8);
+    EXPECT_NEAR(g.toe_off_pct[s], 61, 3);
   }
 }
