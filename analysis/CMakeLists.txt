@@ -15,6 +15,7 @@ add_library(agewalk_analysis STATIC
   marker_set.cpp
   trial_info.cpp
   marker_gait.cpp
+  trial_compare.cpp
   metrics.cpp
   metric_table.cpp
   trial.cpp

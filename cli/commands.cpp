@@ -9,6 +9,7 @@
 #include "analysis/normative_fit.h"
 #include "analysis/session.h"
 #include "analysis/study.h"
+#include "analysis/trial_compare.h"
 #include "analysis/trial_info.h"
 #include "analysis/validation.h"
 #include "engine/atomic_file.h"
@@ -147,6 +148,22 @@ int strobe_command(const StrobeArgs& a, std::ostream& out) {
       png_picture(a.common, a.output, "strobe picture", [&](const StudyResult& st) { write_strobe(st, a.output, opt); });
   print(out, "wrote %s (%zu %s, a figure every %.0f %% of the cycle)\n", a.output.c_str(), r.subjects.size(),
         r.subjects.size() == 1 ? "subject" : "subjects", a.every_pct);
+  return kOk;
+}
+
+int trial_compare_command(const TrialCompareArgs& a, std::ostream& out) {
+  std::vector<MarkerSet> sets;
+  for (const std::string& f : a.marker_sets) sets.push_back(MarkerSet::load(f));
+  TrialPerson person;
+  person.age = a.age;
+  person.sex = a.sex == "male" ? Sex::Male : Sex::Female;
+  person.height = a.height;
+  const TrialComparison c = compare_trial_with_model(describe_trial(a.file, sets), person);
+  if (!a.figures.empty()) {
+    if (!std::filesystem::is_directory(a.figures)) throw WriteError("--figures " + a.figures + ": the folder does not exist");
+    for (const std::string& p : write_trial_figures(c, a.figures)) print(out, "wrote %s\n", p.c_str());
+  }
+  out << (a.format == "json" ? trial_comparison_json(c) : trial_comparison_table(c));
   return kOk;
 }
 
@@ -296,6 +313,18 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   trial->require_subcommand(1);
   trial_info->add_option("file", ta.file, "C3D file")->required();
   trial_info->add_option("--format", ta.format, "Output format")->check(CLI::IsMember({"table", "json"}))->capture_default_str();
+  TrialCompareArgs tc;
+  CLI::App* trial_compare = trial->add_subcommand(
+      "compare", "A recorded walk beside the model of the same person: the model walker of its age, sex and height at "
+                 "the speed the trial measured, its gait measured the same way");
+  trial_compare->add_option("file", tc.file, "C3D file")->required();
+  trial_compare->add_option("--age", tc.age, "The person's age (years)")->required()->check(in_range(SubjectLimits::kAgeMin, SubjectLimits::kAgeMax));
+  trial_compare->add_option("--sex", tc.sex, "female or male")->check(CLI::IsMember({"female", "male"}))->capture_default_str();
+  trial_compare->add_option("--height", tc.height, "The person's height (m); without it, from the markers (the thigh's top over 0.530)")
+      ->check(in_range(SubjectLimits::kHeightMin, SubjectLimits::kHeightMax));
+  trial_compare->add_option("--format", tc.format, "Output format")->check(CLI::IsMember({"table", "json"}))->capture_default_str();
+  trial_compare->add_option("--figures", tc.figures, "Folder for the figures (PNG): trial-hip.png, trial-knee.png, trial-ankle.png");
+  trial_compare->add_option("--marker-set", tc.marker_sets, "A marker-set file of your own (.marker-set.json)");
   trial_info->add_option("--marker-set", ta.marker_sets, "A marker-set file of your own (.marker-set.json), besides: " +
                                                              [] {
                                                                std::string s;
@@ -372,6 +401,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (*sheet) return contact_sheet_command(csa, out);
     if (*strobe) return strobe_command(sta, out);
     if (*trial_info) return trial_info_command(ta, out);
+    if (*trial_compare) return trial_compare_command(tc, out);
     if (*render) {
       ra.strides_given = render->count("--strides") > 0;
       return render_command(ra, out, err);

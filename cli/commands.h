@@ -52,6 +52,14 @@ struct TrialInfoArgs {
   std::string format = "table";      // table, json
   std::vector<std::string> marker_sets;  // user marker-set files, besides the built-in ones
 };
+struct TrialCompareArgs {
+  std::string file;
+  double age = 0, height = 0;
+  std::string sex = "female";
+  std::string format = "table";  // table, json
+  std::string figures;           // folder for the hip, knee and ankle figures; "" for none
+  std::vector<std::string> marker_sets;
+};
 struct StrobeArgs {
   CommonArgs common;
   std::string output;

@@ -232,4 +232,39 @@ std::vector<std::string> write_kinetic_figures(const std::array<SubjectResult, 2
   return paths;
 }
 
+std::vector<CurveFigure> trial_figures(const TrialComparison& c) {
+  const char* titles[3] = {"Hip flexion", "Knee flexion", "Ankle dorsiflexion"};
+  const Colour lab{30, 30, 30}, model{215, 95, 20};
+  std::vector<CurveFigure> out;
+  for (std::size_t k = 0; k < 3; ++k) {
+    CurveFigure f;
+    char t[240];
+    std::snprintf(t, sizeof t, "%s: this trial beside the model of the same person", titles[k]);
+    f.title = t;
+    std::snprintf(t, sizeof t, "%.0f y %s, %.2f m, at %.2f m/s;  r %.3f, RMS %.1f deg;  toe off: trial %.1f %%, model %.1f %%",
+                  c.person.age, std::string(name(c.person.sex)).c_str(), c.person.height, c.model.metrics.speed_mps, c.r[k],
+                  c.rms[k], c.lab_toe_off_pct, c.model_toe_off_pct);
+    f.subtitle = t;
+    f.y_label = k == 2 ? "dorsiflexion + (deg)" : "flexion + (deg)";
+    f.series = {{"this trial (markers, mean of both sides)", lab, std::vector<double>(c.lab_curve[k].begin(), c.lab_curve[k].end()), false},
+                {"model of the same person", model, std::vector<double>(c.model_curve[k].begin(), c.model_curve[k].end()), false}};
+    f.events = {{c.lab_toe_off_pct, "toe off", lab}, {c.model_toe_off_pct, "", model}};
+    f.width = 1000;
+    out.push_back(f);
+  }
+  return out;
+}
+
+std::vector<std::string> write_trial_figures(const TrialComparison& c, const std::string& folder) {
+  const char* files[3] = {"trial-hip.png", "trial-knee.png", "trial-ankle.png"};
+  std::vector<std::string> paths;
+  const std::vector<CurveFigure> figs = trial_figures(c);
+  for (std::size_t k = 0; k < figs.size(); ++k) {
+    const std::string p = folder + "/" + files[k];
+    write_curve_figure(figs[k], p);
+    paths.push_back(p);
+  }
+  return paths;
+}
+
 }  // namespace agewalk

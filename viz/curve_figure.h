@@ -3,6 +3,7 @@
 // Drawn with OpenCV, no X server needed.
 #pragma once
 
+#include "analysis/trial_compare.h"
 #include "analysis/validation.h"
 #include "viz/views.h"
 
@@ -48,5 +49,10 @@ std::vector<std::string> write_winter_figures(const WinterComparison& comparison
 // kinetics-hip-power.png into `folder`; returns the paths written.
 std::vector<CurveFigure> kinetic_figures(const std::array<SubjectResult, 2>& walkers);
 std::vector<std::string> write_kinetic_figures(const std::array<SubjectResult, 2>& walkers, const std::string& folder);
+
+// A recorded walk's hip, knee and ankle curves beside the model of the same person's, with each one's toe
+// off: trial-hip.png, trial-knee.png and trial-ankle.png in `folder`; returns the paths written.
+std::vector<CurveFigure> trial_figures(const TrialComparison& comparison);
+std::vector<std::string> write_trial_figures(const TrialComparison& comparison, const std::string& folder);
 
 }  // namespace agewalk

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -160,4 +161,41 @@ TEST(Commands, TrialInfoSaysWhatAC3dFileHoldsAndTakesAUsersMarkerSet) {
   EXPECT_EQ(missing.code, cli::kBadInput);
   EXPECT_EQ(lines(missing.err), 1) << missing.err;
   EXPECT_NE(missing.err.find("no-such.c3d"), std::string::npos) << missing.err;
+}
+
+// trial compare: the Qualisys walk beside the model of a 30-year-old woman of 1.65 m at the walk's own
+// speed: the same speed, spatio-temporal values near the lab's, curves of the same shape, three figures; a
+// trial without a walk, or no age, is refused in one line with exit code 2 and no figure written.
+TEST(Commands, TrialCompareSetsARecordedWalkBesideTheModelOfTheSamePerson) {
+  const std::string dir = std::string(AGEWALK_SOURCE_DIR) + "/tests/data/c3d-samples/";
+  const std::string figures = ::testing::TempDir() + "/trial-figures";
+  std::filesystem::create_directories(figures);
+  const CliResult c = run({"trial", "compare", dir + "Qualisys.c3d", "--age", "30", "--height", "1.65", "--format", "json",
+                           "--figures", figures});
+  ASSERT_EQ(c.code, cli::kOk) << c.err;
+  const nlohmann::json j = nlohmann::json::parse(c.out.substr(c.out.find('{')));
+  EXPECT_EQ(j["person"]["height_m"], 1.65);
+  EXPECT_FALSE(j["person"]["height_from_markers"].get<bool>());
+  std::map<std::string, nlohmann::json> rows;
+  for (const auto& r : j["metrics"]) rows[r["metric"].get<std::string>()] = r;
+  EXPECT_NEAR(rows["speed"]["model"].get<double>(), rows["speed"]["trial"].get<double>(), 0.01);
+  EXPECT_NEAR(rows["step length"]["model"].get<double>(), rows["step length"]["trial"].get<double>(), 0.08);
+  EXPECT_NEAR(rows["stance"]["model"].get<double>(), rows["stance"]["trial"].get<double>(), 4);
+  EXPECT_GT(j["curves"]["hip_flexion"]["r"].get<double>(), 0.95);
+  EXPECT_GT(j["curves"]["knee_flexion"]["r"].get<double>(), 0.95);
+  EXPECT_GT(j["curves"]["ankle_dorsiflexion"]["r"].get<double>(), 0.85);
+  EXPECT_EQ(j["curves"]["knee_flexion"]["trial"].size(), 101u);
+  for (const char* f : {"/trial-hip.png", "/trial-knee.png", "/trial-ankle.png"}) EXPECT_TRUE(std::filesystem::exists(figures + f)) << f;
+  // Without --height, from the markers.
+  const CliResult guessed = run({"trial", "compare", dir + "Qualisys.c3d", "--age", "30"});
+  ASSERT_EQ(guessed.code, cli::kOk) << guessed.err;
+  EXPECT_NE(guessed.out.find("(from the markers)"), std::string::npos) << guessed.out;
+  // A trial with no walk, a missing age: one line each.
+  const CliResult still = run({"trial", "compare", dir + "Vicon.c3d", "--age", "30"});
+  EXPECT_EQ(still.code, cli::kBadInput);
+  EXPECT_EQ(lines(still.err), 1) << still.err;
+  EXPECT_NE(still.err.find("Vicon.c3d"), std::string::npos) << still.err;
+  const CliResult no_age = run({"trial", "compare", dir + "Qualisys.c3d"});
+  EXPECT_EQ(no_age.code, cli::kBadInput);
+  EXPECT_NE(no_age.err.find("--age"), std::string::npos) << no_age.err;
 }

@@ -1,0 +1,154 @@
+#include "analysis/trial_compare.h"
+
+#include "analysis/format.h"
+#include "engine/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace agewalk {
+
+namespace {
+
+double range(const std::array<double, 101>& a) { return *std::max_element(a.begin(), a.end()) - *std::min_element(a.begin(), a.end()); }
+
+void correlation(const std::array<double, 101>& a, const std::array<double, 101>& b, double& r, double& rms) {
+  double ma = 0, mb = 0, se = 0;
+  for (std::size_t i = 0; i <= 100; ++i) ma += a[i] / 101, mb += b[i] / 101, se += (a[i] - b[i]) * (a[i] - b[i]) / 101;
+  double sab = 0, saa = 0, sbb = 0;
+  for (std::size_t i = 0; i <= 100; ++i) sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma), sbb += (b[i] - mb) * (b[i] - mb);
+  r = saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0.0;
+  rms = std::sqrt(se);
+}
+
+}  // namespace
+
+TrialComparison compare_trial_with_model(const TrialInfo& trial, TrialPerson person) {
+  using L = SubjectLimits;
+  const std::string& file = trial.path;
+  if (!trial.gait) throw LoadError(file, "", "has no walk to compare: " + trial.gait_problem);
+  const MarkerGait& g = *trial.gait;
+  if (g.steps == 0 || g.strides == 0) throw LoadError(file, "", "holds too few gait events for a stride to compare");
+  if (g.hip[0].strides == 0 && g.hip[1].strides == 0) throw LoadError(file, "", "has no angles to compare: " + g.angles_problem);
+  if (!(person.age >= L::kAgeMin && person.age <= L::kAgeMax))
+    throw LoadError("--age", "", "must be in [" + format_number("%g", L::kAgeMin) + ", " + format_number("%g", L::kAgeMax) + "] years, got " + format_number("%g", person.age));
+  TrialComparison c;
+  c.trial = trial;
+  if (person.height <= 0) {
+    // The thigh's top (the trochanter) above the floor, over the trial, as 0.530 of the height (the model's
+    // leg); the floor is where the heels are lowest.
+    const MarkerSet* set = nullptr;
+    static const std::vector<MarkerSet> sets = builtin_marker_sets();
+    for (const MarkerSet& s : sets)
+      if (s.name() == trial.marker_set.set) set = &s;
+    double sum = 0, floor = 1e9;
+    int n = 0;
+    const double metres = trial.file.units == "m" ? 1.0 : trial.file.units == "cm" ? 0.01 : 0.001;
+    if (set && set->has_leg_roles()) {
+      for (const auto& f : trial.file.positions)
+        for (int s = 0; s < 2; ++s)
+          for (std::size_t k = 0; k < trial.file.labels.size(); ++k) {
+            const std::string l = bare_label(trial.file.labels[k]);
+            const double h = g.up_sign * f[k][static_cast<std::size_t>(g.up_axis)] * metres;
+            if (!std::isfinite(h)) continue;
+            if (l == set->leg(s).hip.front().front()) sum += h, ++n;
+            if (l == set->heel(s).front()) floor = std::min(floor, h);
+          }
+    }
+    if (n == 0 || floor > 1e8) throw LoadError(file, "", "says no height: give --height (the markers hold no thigh top and heel)");
+    person.height = (sum / n - floor) / 0.530;
+    c.height_from_markers = true;
+  }
+  if (!(person.height >= L::kHeightMin && person.height <= L::kHeightMax))
+    throw LoadError(c.height_from_markers ? file : "--height", "", "gives a height of " + format_number("%.2f", person.height) +
+                    " m; the model holds " + format_number("%g", L::kHeightMin) + "-" + format_number("%g", L::kHeightMax) + " m");
+  const double speed = std::clamp(g.speed_mps, L::kSpeedMin, L::kSpeedMax);
+  c.person = person;
+  Session s;
+  Subject sub;
+  sub.label = "model";
+  sub.age = person.age;
+  sub.sex = person.sex;
+  sub.height = person.height;
+  sub.speed.kind = SpeedSpec::Kind::Value;
+  sub.speed.value = speed;
+  s.subjects.push_back(sub);
+  c.model = run_study(s, StudyOptions{}).subjects.front();
+  const GaitMetrics& m = c.model.metrics;
+  // The lab's curves: the mean of the sides measured.
+  int sides = 0;
+  for (std::size_t side = 0; side < 2; ++side) {
+    if (g.hip[side].strides == 0) continue;
+    ++sides;
+    for (std::size_t i = 0; i <= 100; ++i) {
+      c.lab_curve[0][i] += g.hip[side].mean[i];
+      c.lab_curve[1][i] += g.knee[side].mean[i];
+      c.lab_curve[2][i] += g.ankle[side].mean[i];
+    }
+    c.lab_toe_off_pct += g.toe_off_pct[side];
+  }
+  for (auto& curve : c.lab_curve)
+    for (double& v : curve) v /= sides;
+  c.lab_toe_off_pct /= sides;
+  const Angle model_angles[3] = {Angle::HipFlexionR, Angle::KneeFlexionR, Angle::AnkleFlexionR};
+  for (std::size_t q = 0; q < 3; ++q) {
+    c.model_curve[q] = c.model.curves.mean[index(model_angles[q])];
+    correlation(c.lab_curve[q], c.model_curve[q], c.r[q], c.rms[q]);
+  }
+  c.model_toe_off_pct = c.model.curves.toe_off_pct[0];
+  c.rows = {
+      {"speed", "m/s", g.speed_mps, m.speed_mps},
+      {"cadence", "steps/min", g.cadence_spm, m.cadence_spm},
+      {"step length", "m", g.step_length_m, m.step_length_m},
+      {"stride time", "s", g.stride_time_s, m.stride_time_s},
+      {"stance", "%", g.stance_pct, m.stance_pct},
+      {"hip ROM", "deg", range(c.lab_curve[0]), range(c.model_curve[0])},
+      {"knee ROM", "deg", range(c.lab_curve[1]), range(c.model_curve[1])},
+      {"knee peak in swing", "deg", *std::max_element(c.lab_curve[1].begin(), c.lab_curve[1].end()),
+       *std::max_element(c.model_curve[1].begin(), c.model_curve[1].end())},
+      {"ankle ROM", "deg", range(c.lab_curve[2]), range(c.model_curve[2])},
+      {"peak plantarflexion", "deg", -*std::min_element(c.lab_curve[2].begin(), c.lab_curve[2].end()),
+       -*std::min_element(c.model_curve[2].begin(), c.model_curve[2].end())},
+  };
+  return c;
+}
+
+std::string trial_comparison_table(const TrialComparison& c) {
+  std::string out = c.trial.path + " beside the model of the same person: " + format_number("%.0f", c.person.age) + " years, " +
+                    std::string(name(c.person.sex)) + ", " + format_number("%.2f m", c.person.height) +
+                    (c.height_from_markers ? " (from the markers)" : "") + ", at the trial's " +
+                    format_number("%.2f m/s", c.model.metrics.speed_mps) + "\n";
+  char line[200];
+  std::snprintf(line, sizeof line, "  %-22s %10s %10s %10s  %s\n", "metric", "this trial", "model", "trial-model", "unit");
+  out += line;
+  for (const TrialComparisonRow& r : c.rows) {
+    std::snprintf(line, sizeof line, "  %-22s %10.3f %10.3f %+10.3f  %s\n", r.metric.c_str(), r.lab, r.model, r.lab - r.model, r.unit.c_str());
+    out += line;
+  }
+  const char* joints[3] = {"hip", "knee", "ankle"};
+  out += "  curves over the cycle (this trial's sides' mean against the model's):";
+  for (int q = 0; q < 3; ++q) out += std::string(q ? "," : "") + " " + joints[q] + " r " + format_number("%.3f", c.r[q]) + " RMS " + format_number("%.1f", c.rms[q]) + " deg";
+  out += "\n";
+  return out;
+}
+
+std::string trial_comparison_json(const TrialComparison& c) {
+  nlohmann::ordered_json j;
+  j["file"] = c.trial.path;
+  j["person"] = {{"age", c.person.age}, {"sex", std::string(name(c.person.sex))}, {"height_m", c.person.height},
+                 {"height_from_markers", c.height_from_markers}};
+  j["model_speed_mps"] = c.model.metrics.speed_mps;
+  j["metrics"] = nlohmann::ordered_json::array();
+  for (const TrialComparisonRow& r : c.rows)
+    j["metrics"].push_back({{"metric", r.metric}, {"unit", r.unit}, {"trial", r.lab}, {"model", r.model}, {"difference", r.lab - r.model}});
+  const char* joints[3] = {"hip_flexion", "knee_flexion", "ankle_dorsiflexion"};
+  for (int q = 0; q < 3; ++q)
+    j["curves"][joints[q]] = {{"r", c.r[static_cast<std::size_t>(q)]}, {"rms_deg", c.rms[static_cast<std::size_t>(q)]},
+                              {"trial", c.lab_curve[static_cast<std::size_t>(q)]}, {"model", c.model_curve[static_cast<std::size_t>(q)]}};
+  j["toe_off_pct"] = {{"trial", c.lab_toe_off_pct}, {"model", c.model_toe_off_pct}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace agewalk

@@ -1,0 +1,44 @@
+// A recorded walk beside the model of the same person: a simulated walker of the trial's age, sex and
+// height at the speed the trial measured, its gait measured the same way (events, spatio-temporal values,
+// sagittal angles over the cycle), and the differences. `agewalk-cli trial compare FILE --age Y`.
+#pragma once
+
+#include "analysis/study.h"
+#include "analysis/trial_info.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace agewalk {
+
+struct TrialPerson {
+  double age = 0;     // years; required
+  Sex sex = Sex::Female;
+  double height = 0;  // m; 0: from the markers (the thigh's top, standing, over 0.530 of the height)
+};
+
+struct TrialComparisonRow {
+  std::string metric, unit;
+  double lab = 0, model = 0;
+};
+
+struct TrialComparison {
+  TrialInfo trial;
+  TrialPerson person;          // as used (the height estimated when it was not given)
+  bool height_from_markers = false;
+  SubjectResult model;         // at the trial's speed
+  std::vector<TrialComparisonRow> rows;  // lab and model side by side
+  // The lab's curves (both sides' mean) against the model's (right side) over the cycle: r and RMS (deg).
+  std::array<double, 3> r{}, rms{};
+  std::array<std::array<double, 101>, 3> lab_curve{}, model_curve{};  // hip, knee, ankle
+  double lab_toe_off_pct = 0, model_toe_off_pct = 0;
+};
+
+// Throws LoadError naming the file when the trial has no measured walk or angles, or the person is outside
+// the model's range (SubjectLimits).
+TrialComparison compare_trial_with_model(const TrialInfo& trial, TrialPerson person);
+std::string trial_comparison_table(const TrialComparison& c);
+std::string trial_comparison_json(const TrialComparison& c);
+
+}  // namespace agewalk
