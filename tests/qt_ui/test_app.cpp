@@ -48,7 +48,13 @@ const QString kSample = AGEWALK_SOURCE_DIR "/sample_sessions/young-vs-elderly.ag
 // The panels' way to the screen in this run (main: --views=opengl or pictures).
 QString g_views = "pictures";
 
-struct App {
+// Each test starts from the window's default layout: the window state another test saved (at a laptop size,
+// a dock raised) is not restored over it.
+struct DefaultWindowLayout {
+  DefaultWindowLayout() { QSettings().remove("window"); }
+};
+
+struct App : DefaultWindowLayout {
   MainWindow w;
   App() {
     EXPECT_TRUE(w.open_session(kSample));
