@@ -113,6 +113,14 @@ std::string kinetics_section() {
         "are its test. The kinetics are shown as estimates: all the metrics in `metrics --format json|csv` and the "
         "curves in `curves`; the charts `grf`, `ankle-moment`, `ankle-power`, `knee-power` and `hip-power` in "
         "videos and in the app's Kinetics tab; four age markers, marked \"est.\", in the A-versus-B comparison.\n";
+  // The classic pattern (the sample session identity-vs-reduced-hip walks it) moves further off.
+  const SubjectResult classic = walk(30, 1.75, 0.0, 1.2, "classic");
+  md += "\nWith the classic pattern (Boulic 1990; a 30-year-old of 1.75 m at 1.2 m/s, as the sample session "
+        "identity-vs-reduced-hip walks it) the fore-aft forces are larger still: braking " +
+        format_number("%.2f", classic.metrics.grf_ap_braking_peak_bw) + " and propulsive " +
+        format_number("%.2f", classic.metrics.grf_ap_propulsive_peak_bw) + " BW, the vertical force's second peak " +
+        format_number("%.2f", classic.metrics.grf_vertical_peak2_bw) + " BW (its stride is about 10 % longer than "
+        "modern adults', section 2; the causes named above were not measured apart for this pattern).\n";
   return md;
 }
 
