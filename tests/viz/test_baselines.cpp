@@ -156,6 +156,27 @@ TEST(Baseline, KineticCharts) {
   expect_matches_baseline("kinetic-charts", kinetic_panel());
 }
 
+// The solid body in every layout (side camera) and from every camera (side by side): the bodies, their
+// colours, shoes and shadows where they were when the baselines were looked at.
+TEST(Baseline, SolidBodyInEveryLayoutAndFromEveryCamera) {
+  SKIP_WITHOUT_X;
+  auto solid = [](Layout l, Camera c) {
+    RenderOptions o;
+    o.width = 480;
+    o.height = 270;
+    o.title = false;
+    o.charts.clear();
+    o.layout = l;
+    o.camera = c;
+    o.style.body = BodyLook::Solid;
+    return o;
+  };
+  for (Layout l : {Layout::SideBySide, Layout::Stacked, Layout::Lanes, Layout::Ghost})
+    expect_matches_baseline(std::string("solid-") + name(l), solid(l, Camera::Side));
+  for (Camera c : {Camera::Front, Camera::Top, Camera::ThreeQuarter, Camera::Follow})
+    expect_matches_baseline(std::string("solid-camera-") + name(c), solid(Layout::SideBySide, c));
+}
+
 TEST(Baseline, GaitDiagram) {
   SKIP_WITHOUT_X;
   expect_matches_baseline("gait-diagram", gait_diagram());
