@@ -4,6 +4,7 @@
 #include "engine/error.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -72,6 +73,12 @@ std::vector<int> C3dFile::force_platform_types() const {
   if (p)
     for (int k = 0; k < n && k < static_cast<int>(p->numbers.size()); ++k) out.push_back(static_cast<int>(p->numbers[static_cast<std::size_t>(k)]));
   return out;
+}
+
+double C3dFile::metres_per_unit() const {
+  std::string u = units;
+  for (char& ch : u) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return u == "m" ? 1.0 : u == "cm" ? 0.01 : 0.001;
 }
 
 std::string C3dFile::manufacturer() const {

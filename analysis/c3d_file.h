@@ -48,6 +48,8 @@ struct C3dFile {
   // Force platforms: how many (FORCE_PLATFORM:USED) and their types (2, 3, 4 ...).
   int force_platforms() const;
   std::vector<int> force_platform_types() const;
+  // Metres per point unit: "m" 1, "cm" 0.01, else (mm, or nothing said) 0.001.
+  double metres_per_unit() const;
   // MANUFACTURER:COMPANY and SOFTWARE, when the file says.
   std::string manufacturer() const;
 };

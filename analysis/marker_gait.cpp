@@ -4,7 +4,6 @@
 #include "engine/error.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -16,20 +15,13 @@ using V3 = std::array<double, 3>;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kContactN = 20.0;  // a plate carries a foot above this
 
-std::string lower(std::string s) {
-  for (char& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return s;
-}
-
 double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 V3 minus(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 bool finite(const V3& a) { return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]); }
 
 // The file's index of the first of a marker's alternatives it holds.
 std::size_t marker(const C3dFile& c, const std::vector<std::string>& alternatives, const std::string& name, const char* role) {
-  for (const std::string& a : alternatives)
-    for (std::size_t k = 0; k < c.labels.size(); ++k)
-      if (lower(bare_label(c.labels[k])) == lower(a)) return k;
+  if (const std::size_t k = find_marker(c.labels, alternatives); k < c.labels.size()) return k;
   std::string all;
   for (const std::string& a : alternatives) all += (all.empty() ? "" : "|") + a;
   throw LoadError(name, "", std::string("has no ") + role + " marker " + all);
@@ -77,8 +69,7 @@ MarkerGait gait_from_markers(const C3dFile& c, const MarkerSet& set, const std::
   if (!set.has_roles())
     throw LoadError(name, "", "names marker set " + set.name() + ", which says no pelvis, heel and toe markers (its \"roles\")");
   if (c.frames < 3 || !(c.point_rate > 0)) throw LoadError(name, "", "holds no walk: " + std::to_string(c.frames) + " frames");
-  const std::string units = lower(c.units);
-  const double metres = units == "m" ? 1.0 : units == "cm" ? 0.01 : 0.001;  // mm when the file does not say
+  const double metres = c.metres_per_unit();
   std::vector<std::size_t> pelvis;
   for (const auto& alternatives : set.pelvis()) pelvis.push_back(marker(c, alternatives, name, "pelvis"));
   const std::size_t heel[2] = {marker(c, set.heel(0), name, "right heel"), marker(c, set.heel(1), name, "left heel")};
@@ -240,6 +231,8 @@ MarkerGait gait_from_markers(const C3dFile& c, const MarkerSet& set, const std::
     return g;
   }
   try {
+    double thigh_sum = 0, lowest_heel = 1e9;
+    int thigh_n = 0;
     for (int s = 0; s < 2; ++s) {
       const MarkerSet::Leg& leg = set.leg(s);
       std::vector<std::size_t> parts[4];
@@ -266,6 +259,8 @@ MarkerGait gait_from_markers(const C3dFile& c, const MarkerSet& set, const std::
           continue;
         const V3 h3 = at(f, heel[s]);
         if (!finite(h3)) continue;
+        thigh_sum += hy, ++thigh_n;
+        lowest_heel = std::min(lowest_heel, dot(h3, up));
         const double ex = dot(h3, g.direction), ey = dot(h3, up);
         constexpr double kDeg = 180.0 / M_PI;
         const double thigh = std::atan2(ky - hy, kx - hx) * kDeg, shank = std::atan2(ay - ky, ax - kx) * kDeg;
@@ -322,6 +317,7 @@ MarkerGait gait_from_markers(const C3dFile& c, const MarkerSet& set, const std::
       }
       g.toe_off_pct[static_cast<std::size_t>(s)] = offs ? toe_off / offs : 0.0;
     }
+    if (thigh_n > 0) g.thigh_top_height_m = thigh_sum / thigh_n - lowest_heel;
     if (g.hip[0].strides == 0 && g.hip[1].strides == 0) g.angles_problem = "no whole stride with every leg marker seen";
   } catch (const LoadError& e) {
     g.angles_problem = e.what();

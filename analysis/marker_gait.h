@@ -40,6 +40,7 @@ struct MarkerGait {
   // From the marker set's leg roles; angles_problem says why there are none.
   std::array<CycleCurve, 2> hip{}, knee{}, ankle{};
   std::array<double, 2> toe_off_pct{};  // each side's mean toe off, % of its cycle
+  double thigh_top_height_m = 0;        // the thigh's top above the lowest heel, mean over the trial (0: unknown)
   std::string angles_problem;
 };
 

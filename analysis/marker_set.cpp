@@ -103,6 +103,13 @@ MarkerSetMatch recognise_marker_set(const std::vector<std::string>& labels, cons
   return best;
 }
 
+std::size_t find_marker(const std::vector<std::string>& labels, const std::vector<std::string>& alternatives) {
+  for (const std::string& a : alternatives)
+    for (std::size_t k = 0; k < labels.size(); ++k)
+      if (lower(bare_label(labels[k])) == lower(a)) return k;
+  return labels.size();
+}
+
 std::vector<MarkerSet> builtin_marker_sets() {
   std::vector<MarkerSet> out;
   for (const std::string& n : MarkerSet::builtin_names()) out.push_back(MarkerSet::builtin(n));

@@ -55,6 +55,9 @@ struct MarkerSetMatch {
 // The set that matches the labels best (subject prefixes and case ignored): recognised when all its markers
 // are there.
 MarkerSetMatch recognise_marker_set(const std::vector<std::string>& labels, const std::vector<MarkerSet>& sets);
+// Where the labels hold a marker: the index of the first of its alternatives found (subject prefixes and
+// case ignored, as recognise_marker_set), or labels.size() when none is there.
+std::size_t find_marker(const std::vector<std::string>& labels, const std::vector<std::string>& alternatives);
 // The built-in sets.
 std::vector<MarkerSet> builtin_marker_sets();
 

@@ -1,6 +1,7 @@
 #include "analysis/trial_compare.h"
 
 #include "analysis/format.h"
+#include "analysis/normative_fit.h"
 #include "engine/error.h"
 
 #include <nlohmann/json.hpp>
@@ -13,15 +14,6 @@ namespace agewalk {
 namespace {
 
 double range(const std::array<double, 101>& a) { return *std::max_element(a.begin(), a.end()) - *std::min_element(a.begin(), a.end()); }
-
-void correlation(const std::array<double, 101>& a, const std::array<double, 101>& b, double& r, double& rms) {
-  double ma = 0, mb = 0, se = 0;
-  for (std::size_t i = 0; i <= 100; ++i) ma += a[i] / 101, mb += b[i] / 101, se += (a[i] - b[i]) * (a[i] - b[i]) / 101;
-  double sab = 0, saa = 0, sbb = 0;
-  for (std::size_t i = 0; i <= 100; ++i) sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma), sbb += (b[i] - mb) * (b[i] - mb);
-  r = saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0.0;
-  rms = std::sqrt(se);
-}
 
 }  // namespace
 
@@ -37,28 +29,9 @@ TrialComparison compare_trial_with_model(const TrialInfo& trial, TrialPerson per
   TrialComparison c;
   c.trial = trial;
   if (person.height <= 0) {
-    // The thigh's top (the trochanter) above the floor, over the trial, as 0.530 of the height (the model's
-    // leg); the floor is where the heels are lowest.
-    const MarkerSet* set = nullptr;
-    static const std::vector<MarkerSet> sets = builtin_marker_sets();
-    for (const MarkerSet& s : sets)
-      if (s.name() == trial.marker_set.set) set = &s;
-    double sum = 0, floor = 1e9;
-    int n = 0;
-    const double metres = trial.file.units == "m" ? 1.0 : trial.file.units == "cm" ? 0.01 : 0.001;
-    if (set && set->has_leg_roles()) {
-      for (const auto& f : trial.file.positions)
-        for (int s = 0; s < 2; ++s)
-          for (std::size_t k = 0; k < trial.file.labels.size(); ++k) {
-            const std::string l = bare_label(trial.file.labels[k]);
-            const double h = g.up_sign * f[k][static_cast<std::size_t>(g.up_axis)] * metres;
-            if (!std::isfinite(h)) continue;
-            if (l == set->leg(s).hip.front().front()) sum += h, ++n;
-            if (l == set->heel(s).front()) floor = std::min(floor, h);
-          }
-    }
-    if (n == 0 || floor > 1e8) throw LoadError(file, "", "says no height: give --height (the markers hold no thigh top and heel)");
-    person.height = (sum / n - floor) / 0.530;
+    // The thigh's top (the trochanter) above the floor as 0.530 of the height (the model's leg).
+    if (!(g.thigh_top_height_m > 0)) throw LoadError(file, "", "says no height: give --height (the markers hold no thigh top and heel)");
+    person.height = g.thigh_top_height_m / 0.530;
     c.height_from_markers = true;
   }
   if (!(person.height >= L::kHeightMin && person.height <= L::kHeightMax))
@@ -95,7 +68,9 @@ TrialComparison compare_trial_with_model(const TrialInfo& trial, TrialPerson per
   const Angle model_angles[3] = {Angle::HipFlexionR, Angle::KneeFlexionR, Angle::AnkleFlexionR};
   for (std::size_t q = 0; q < 3; ++q) {
     c.model_curve[q] = c.model.curves.mean[index(model_angles[q])];
-    correlation(c.lab_curve[q], c.model_curve[q], c.r[q], c.rms[q]);
+    const std::vector<double> lab(c.lab_curve[q].begin(), c.lab_curve[q].end()), model(c.model_curve[q].begin(), c.model_curve[q].end());
+    c.r[q] = correlation(lab, model);
+    c.rms[q] = rms_difference(lab, model);
   }
   c.model_toe_off_pct = c.model.curves.toe_off_pct[0];
   c.rows = {

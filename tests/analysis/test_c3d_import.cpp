@@ -3,6 +3,7 @@
 #include "analysis/c3d_file.h"
 #include "analysis/marker_set.h"
 #include "analysis/trial_info.h"
+#include "analysis/normative_fit.h"
 #include "analysis/validation.h"
 #include "engine/error.h"
 
@@ -422,11 +423,7 @@ TEST(C3dImport, TheQualisysWalksAnglesFromItsMarkersHaveTheShapeOfWintersStride)
   EXPECT_TRUE(g.angles_problem.empty()) << g.angles_problem;
   const WinterComparison w = compare_with_winter(std::string(AGEWALK_REFERENCE_DIR) + "/winter-table-a1/WinterTableA1.txt");
   auto r = [](const std::array<double, 101>& a, const std::vector<double>& b) {
-    double ma = 0, mb = 0;
-    for (std::size_t i = 0; i <= 100; ++i) ma += a[i] / 101, mb += b[i] / 101;
-    double sab = 0, saa = 0, sbb = 0;
-    for (std::size_t i = 0; i <= 100; ++i) sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma), sbb += (b[i] - mb) * (b[i] - mb);
-    return sab / std::sqrt(saa * sbb);
+    return correlation(std::vector<double>(a.begin(), a.end()), b);
   };
   auto range = [](const std::array<double, 101>& a) { return *std::max_element(a.begin(), a.end()) - *std::min_element(a.begin(), a.end()); };
   for (std::size_t s = 0; s < 2; ++s) {

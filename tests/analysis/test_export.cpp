@@ -39,6 +39,14 @@ const StudyResult& result() {
   return r;
 }
 
+// The index of a .mot file's column by its label (a failure, and column 0, when it has none).
+std::size_t column(const MotData& m, const std::string& label) {
+  for (std::size_t i = 0; i < m.labels.size(); ++i)
+    if (m.labels[i] == label) return i;
+  ADD_FAILURE() << "no column " << label;
+  return 0;
+}
+
 glm::dquat from_zxy(double z, double x, double y) {
   const double d = M_PI / 180;
   return glm::angleAxis(z * d, glm::dvec3(0, 0, 1)) * glm::angleAxis(x * d, glm::dvec3(1, 0, 0)) *
@@ -213,12 +221,7 @@ TEST(Export, OpenSimMotionUsesItsNamesAndSigns) {
   EXPECT_EQ(m.rows, static_cast<int>(s.trial.frames()));
   EXPECT_EQ(m.columns, static_cast<int>(m.labels.size()));
   ASSERT_EQ(m.data.size(), s.trial.frames());
-  auto col = [&](const std::string& n) {
-    for (std::size_t i = 0; i < m.labels.size(); ++i)
-      if (m.labels[i] == n) return i;
-    ADD_FAILURE() << "no column " << n;
-    return std::size_t{0};
-  };
+  auto col = [&](const std::string& n) { return column(m, n); };
   const std::size_t f = 50;
   EXPECT_NEAR(m.data[f][col("time")], s.trial.time[f], 1e-6);
   EXPECT_NEAR(m.data[f][col("hip_flexion_r")], s.trial.angle[index(Angle::HipFlexionR)][f], 1e-5);
@@ -240,12 +243,7 @@ TEST(Export, OpenSimExternalLoadsCarryTheBodysWeightUnderItsFeet) {
   EXPECT_EQ(m.columns, 19);
   EXPECT_EQ(m.columns, static_cast<int>(m.labels.size()));
   ASSERT_EQ(m.data.size(), s.trial.frames());
-  auto col = [&](const std::string& n) {
-    for (std::size_t i = 0; i < m.labels.size(); ++i)
-      if (m.labels[i] == n) return i;
-    ADD_FAILURE() << "no column " << n;
-    return std::size_t{0};
-  };
+  auto col = [&](const std::string& n) { return column(m, n); };
   // A 1.70 m subject without a mass: a body mass index of 22, 63.6 kg.
   const double mass = body_mass(s.subject.subject), weight = mass * kGravity;
   EXPECT_NEAR(mass, 22 * 1.70 * 1.70, 1e-9);

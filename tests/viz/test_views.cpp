@@ -371,6 +371,19 @@ TEST(Views, InLanesEachWalkerCarriesItsNameOverItsHead) {
 
 // The solid body: bulkier than the skeleton, each subject in its own colour (blue young, orange elderly
 // in the sample), shoes in the side colours; "both" draws the skeleton's side colours through it.
+// The sample study's 3D view alone at 640x360 and t = 2 s, in a style: its pixels, B G R, top row first.
+static std::vector<unsigned char> scene_pixels(const Style& style) {
+  RenderOptions o;
+  o.width = 640;
+  o.height = 360;
+  o.charts.clear();
+  o.title = false;
+  o.style = style;
+  Renderer r(study(), o);
+  r.draw(2.0);
+  return r.grab_bgr();
+}
+
 TEST(Views, TheSolidBodyWearsEachSubjectsColourOverShoesInTheSideColours) {
   SKIP_WITHOUT_X;
   struct Count {
@@ -378,15 +391,9 @@ TEST(Views, TheSolidBodyWearsEachSubjectsColourOverShoesInTheSideColours) {
     double r = 0, b = 0;
   };
   auto draw = [&](BodyLook look, std::array<Count, 2>& halves) {
-    RenderOptions o;
-    o.width = 640;
-    o.height = 360;
-    o.charts.clear();
-    o.title = false;
-    o.style.body = look;
-    Renderer r(study(), o);
-    r.draw(2.0);
-    const std::vector<unsigned char> bgr = r.grab_bgr();
+    Style style;
+    style.body = look;
+    const std::vector<unsigned char> bgr = scene_pixels(style);
     halves = {};
     // Below the labels: saturated pixels are the figures (the sky, the floor and the grid are greys).
     for (int y = 110; y < 360; ++y)
@@ -416,22 +423,14 @@ TEST(Views, TheSolidBodyWearsEachSubjectsColourOverShoesInTheSideColours) {
   EXPECT_GT(solid[1].r, 1.3 * solid[1].b);
 }
 
-// A subject's label in any script the fonts have: Chinese, Greek and Latin in one label all leave ink (VTK's
-// own font has only Latin, so without the script font the Chinese and Greek would vanish).
 // --forces: each stance foot's force as a yellow arrow over the scene, up from the floor, in both walkers'
 // views; nothing of it without.
 TEST(Views, ForceArrowsRiseFromTheStanceFeetOfEachWalker) {
   SKIP_WITHOUT_X;
   auto draw = [&](bool forces, std::array<std::size_t, 2>& yellow, std::array<int, 2>& lowest) {
-    RenderOptions o;
-    o.width = 640;
-    o.height = 360;
-    o.charts.clear();
-    o.title = false;
-    o.style.forces = forces;
-    Renderer r(study(), o);
-    r.draw(2.0);
-    const std::vector<unsigned char> bgr = r.grab_bgr();
+    Style style;
+    style.forces = forces;
+    const std::vector<unsigned char> bgr = scene_pixels(style);
     yellow = {};
     lowest = {0, 0};
     for (int y = 0; y < 360; ++y)  // top row first
@@ -457,6 +456,8 @@ TEST(Views, ForceArrowsRiseFromTheStanceFeetOfEachWalker) {
   }
 }
 
+// A subject's label in any script the fonts have: Chinese, Greek and Latin in one label all leave ink (VTK's
+// own font has only Latin, so without the script font the Chinese and Greek would vanish).
 TEST(Views, LabelsInChineseAndGreekKeepTheirGlyphs) {
   SKIP_WITHOUT_X;
   ASSERT_FALSE(script_font_file().empty()) << "no font with CJK: install fonts-wqy-zenhei";
