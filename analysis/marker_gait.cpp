@@ -190,7 +190,9 @@ MarkerGait gait_from_markers(const C3dFile& c, const MarkerSet& set, const std::
   std::vector<const MarkerGaitEvent*> strikes;
   for (const MarkerGaitEvent& e : g.events)
     if (e.heel_strike) strikes.push_back(&e);
-  double step_time = 0, step_length = 0, stride_time = 0, stance = 0;
+  double step_time = 0, step_length = 0, step_width = 0, stride_time = 0, stance = 0;
+  const V3 across = {up[1] * g.direction[2] - up[2] * g.direction[1], up[2] * g.direction[0] - up[0] * g.direction[2],
+            up[0] * g.direction[1] - up[1] * g.direction[0]};  // horizontal, perpendicular to the walk
   for (std::size_t k = 1; k < strikes.size(); ++k) {
     const MarkerGaitEvent& a = *strikes[k - 1];
     const MarkerGaitEvent& b = *strikes[k];
@@ -200,6 +202,7 @@ MarkerGait gait_from_markers(const C3dFile& c, const MarkerSet& set, const std::
     if (!finite(lead) || !finite(trail)) continue;
     step_time += b.time - a.time;
     step_length += dot(minus(lead, trail), g.direction);
+    step_width += std::fabs(dot(minus(lead, trail), across));
     ++g.steps;
   }
   for (std::size_t k = 0; k < strikes.size(); ++k)
@@ -219,6 +222,7 @@ MarkerGait gait_from_markers(const C3dFile& c, const MarkerSet& set, const std::
   if (g.steps > 0) {
     g.cadence_spm = 60.0 * g.steps / step_time;
     g.step_length_m = step_length / g.steps;
+    g.step_width_m = step_width / g.steps;
   }
   if (g.strides > 0) {
     g.stride_time_s = stride_time / g.strides;

@@ -32,7 +32,7 @@ struct MarkerGait {
   // From the events (0 when the trial holds too few of them): steps from one foot's strike to the other's,
   // strides and stance from one foot's strike, toe off and next strike.
   int steps = 0, strides = 0;
-  double cadence_spm = 0, step_length_m = 0, stride_time_s = 0, stance_pct = 0;
+  double cadence_spm = 0, step_length_m = 0, step_width_m = 0, stride_time_s = 0, stance_pct = 0;
   // Sagittal angles over each side's gait cycles (index 0 right, 1 left; deg, mean and SD over the strides
   // with every marker seen), measured as Winter's from his markers, in the plane of the walking direction and
   // the vertical: hip, the thigh (its top to the knee) from the vertical, flexion +; knee, thigh to shank,

@@ -16,6 +16,9 @@ const std::vector<MetricInfo> kMetrics = {
      &M::cadence_spm, T | C | P},
     {"step_length_m", "", "step_length_m", "step length", "step", "m", 3,
      "Forward distance from one heel strike to the next of the other foot (m).", &M::step_length_m, T | C | P},
+    {"step_width_m", "", "step_width_m", "step width", "width", "m", 3,
+     "Sideways distance between the feet at successive heel strikes of opposite feet (m): about 0.05-0.12 m "
+     "in healthy adults, a little wider in old age.", &M::step_width_m, C},
     {"walk_ratio_m_per_spm", "", "walk_ratio_m_per_spm", "walk ratio", "walk rat", "m/(steps/min)", 4,
      "Step length over cadence (Sekiya et al. 1997): about 0.006 in healthy adults, nearly the same at every "
      "speed above about 1 m/s.", nullptr, C, [](const GaitMetrics& m) { return m.cadence_spm > 0 ? m.step_length_m / m.cadence_spm : 0.0; }},

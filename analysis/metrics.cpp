@@ -105,7 +105,7 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
   const std::vector<int> hs_r = frames_of(tr.events, Side::Right, true), hs_l = frames_of(tr.events, Side::Left, true);
   const std::vector<int> to_r = frames_of(tr.events, Side::Right, false), to_l = frames_of(tr.events, Side::Left, false);
   auto T = [&](int f) { return tr.time[static_cast<std::size_t>(f)]; };
-  std::vector<double> stride_times, stance, ds, steps;
+  std::vector<double> stride_times, stance, ds, steps, widths;
   for (std::size_t k = 0; k + 1 < hs_r.size(); ++k) {
     const int a = hs_r[k], b = hs_r[k + 1];
     const double st = T(b) - T(a);
@@ -127,9 +127,13 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
   std::vector<GaitEventRecord> strikes;
   for (const auto& e : tr.events)
     if (e.heel_strike) strikes.push_back(e);
+  // Step width: the same pairs, across the walking direction (the walkers walk along +x).
   for (std::size_t k = 0; k + 1 < strikes.size(); ++k)
-    if (strikes[k].side != strikes[k + 1].side)
-      steps.push_back(contact(tr, strikes[k + 1].frame, strikes[k + 1].side).x - contact(tr, strikes[k].frame, strikes[k].side).x);
+    if (strikes[k].side != strikes[k + 1].side) {
+      const glm::dvec3 a = contact(tr, strikes[k].frame, strikes[k].side), b = contact(tr, strikes[k + 1].frame, strikes[k + 1].side);
+      steps.push_back(b.x - a.x);
+      widths.push_back(std::fabs(b.z - a.z));
+    }
 
   m.strides = static_cast<int>(stride_times.size());
   if (hs_r.size() >= 2) {
@@ -143,6 +147,7 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
     m.stride_time_cv_pct = 100.0 * sd(stride_times) / m.stride_time_s;
   }
   m.step_length_m = mean(steps);
+  m.step_width_m = mean(widths);
   m.stance_pct = 100.0 * mean(stance);
   m.swing_pct = 100.0 - m.stance_pct;
   m.double_support_pct = 100.0 * mean(ds);

@@ -29,6 +29,7 @@ CycleCurve normalise_series(const Trial& trial, const std::vector<double>& y, Si
 struct GaitMetrics {
   int strides = 0;
   double speed_mps = 0, cadence_spm = 0, step_length_m = 0, stride_length_m = 0, stride_time_s = 0;
+  double step_width_m = 0;  // sideways distance between the feet at successive heel strikes
   double stance_pct = 0, swing_pct = 0, double_support_pct = 0, stride_time_cv_pct = 0;
   // Ranges (deg): hip, knee, ankle, shoulder, elbow flexion (mean of both sides), pelvis tilt/obliquity/rotation.
   double rom_hip = 0, rom_knee = 0, rom_ankle = 0, rom_pelvis_tilt = 0, rom_pelvis_obliquity = 0,

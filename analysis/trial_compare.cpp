@@ -77,6 +77,7 @@ TrialComparison compare_trial_with_model(const TrialInfo& trial, TrialPerson per
       {"speed", "m/s", g.speed_mps, m.speed_mps},
       {"cadence", "steps/min", g.cadence_spm, m.cadence_spm},
       {"step length", "m", g.step_length_m, m.step_length_m},
+      {"step width", "m", g.step_width_m, m.step_width_m},
       {"stride time", "s", g.stride_time_s, m.stride_time_s},
       {"stance", "%", g.stance_pct, m.stance_pct},
       {"hip ROM", "deg", range(c.lab_curve[0]), range(c.model_curve[0])},

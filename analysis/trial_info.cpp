@@ -125,6 +125,7 @@ std::string trial_info_json(const TrialInfo& t) {
     q["steps"] = g.steps;
     q["cadence_spm"] = g.cadence_spm;
     q["step_length_m"] = g.step_length_m;
+    q["step_width_m"] = g.step_width_m;
     q["strides"] = g.strides;
     q["stride_time_s"] = g.stride_time_s;
     q["stance_pct"] = g.stance_pct;
@@ -192,7 +193,7 @@ std::string trial_info_table(const TrialInfo& t) {
                     ") at " + format_number("%.2f m/s", g.speed_mps));
     if (g.steps > 0)
       row("steps", std::to_string(g.steps) + ": cadence " + format_number("%.1f steps/min", g.cadence_spm) + ", step length " +
-                       format_number("%.3f m", g.step_length_m));
+                       format_number("%.3f m", g.step_length_m) + ", step width " + format_number("%.3f m", g.step_width_m));
     if (g.strides > 0)
       row("strides", std::to_string(g.strides) + ": " + format_number("%.3f s", g.stride_time_s) + ", stance " +
                          format_number("%.1f %%", g.stance_pct));

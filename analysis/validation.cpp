@@ -307,16 +307,18 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "Burnfield; Winter 1991); COM vertical excursion ~3-5 cm, growing with speed (Orendurff et al. 2004: 2.7 cm "
         "at 0.7 m/s, 4.8 cm at 1.6 m/s), mediolateral ~3.5-7 cm; minimum toe clearance 1.29 +- 0.45 cm (Winter 1992); "
         "no foot point sliding along the floor (`foot_drag_m`: the worst travel of a heel, ball or toe point within "
-        "5 mm of the floor, beyond 1 cm).\n\n"
-        "| age | speed m/s | stance % | double support % | COM vertical cm | COM lateral cm | min toe clearance cm | foot drag mm | stance slip mm |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+        "5 mm of the floor, beyond 1 cm); step width, the heels' sideways distance at successive heel strikes, "
+        "about 5-12 cm (the person of the Qualisys sample trial, measured by `trial info`: 10 cm).\n\n"
+        "| age | speed m/s | stance % | double support % | COM vertical cm | COM lateral cm | step width cm | min toe clearance cm | foot drag mm | stance slip mm |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   for (double age : {25.0, 80.0})
     for (double speed : {0.8, 1.3, 1.6}) {
       const SubjectResult r = walk(age, 1.70, 0.0, speed, "normative");
       const GaitMetrics& m = r.metrics;
       md += "| " + format_number("%.0f", age) + " | " + format_number("%.2f", speed) + " | " + format_number("%.1f", m.stance_pct) + " | " +
             format_number("%.1f", m.double_support_pct) + " | " + format_number("%.1f", 100 * m.com_vertical_excursion_m) + " | " +
-            format_number("%.1f", 100 * m.com_lateral_excursion_m) + " | " + format_number("%.2f", 100 * m.min_toe_clearance_m) + " | " +
+            format_number("%.1f", 100 * m.com_lateral_excursion_m) + " | " + format_number("%.1f", 100 * m.step_width_m) + " | " +
+            format_number("%.2f", 100 * m.min_toe_clearance_m) + " | " +
             format_number("%.1f", 1000 * m.foot_drag_m) + " | " + format_number("%.1f", 1000 * m.foot_slip_m) + " |\n";
     }
   // Realised against personified angles.
@@ -365,11 +367,11 @@ std::string validation_report(const std::string& winter_path, const std::string&
     rom_ankle_pattern = hi - lo;
   }
   const SubjectResult slow = walk(25, 1.70, 0.0, 0.8, "normative"), fast = walk(25, 1.70, 0.0, 1.6, "normative");
+  const SubjectResult natural = walk(25, 1.70, 0.0, 1.3, "normative");
   const double com_slow = slow.metrics.com_vertical_excursion_m, com_fast = fast.metrics.com_vertical_excursion_m;
   // The COM's largest vertical acceleration at 1.3 m/s (second differences at 100 Hz, after the first stride).
   double com_acc_max = 0;
   {
-    const SubjectResult natural = walk(25, 1.70, 0.0, 1.3, "normative");
     const Trial& t = natural.trial;
     const double h = 1.0 / t.rate;
     for (std::size_t k = std::max<std::size_t>(t.frames() / 10, 1); k + 1 < t.frames(); ++k)
@@ -440,6 +442,16 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "25-30 deg): letting the body down in terminal stance dorsiflexes the stance ankle (the walker built like "
         "Winter's subject: " + format_number("%.1f", terminal_df_walker) + " deg at " + format_number("%.0f", terminal_df_at) + " % of the cycle, "
         "Winter " + format_number("%.1f", terminal_df_winter) + "), and pre-swing plantarflexes it further.\n"
+        "- **Steps about twice as wide as people's**: " + format_number("%.1f", 100 * natural.metrics.step_width_m) +
+        " cm for the 25-year-old at 1.3 m/s (" + format_number("%.1f", 100 * slow.metrics.step_width_m) + " at 0.8 m/s, " +
+        format_number("%.1f", 100 * fast.metrics.step_width_m) + " at 1.6 m/s; people: 5-12 cm). The hip joints are 0.191 H apart, "
+        "which is Drillis and Contini's hip breadth across the trochanters; the joint centres themselves are about 0.1 H "
+        "apart (Bell et al. 1990), and the pattern's leg hangs under its hip, so each foot lands several centimetres "
+        "further out than a person's. Tried and left out for now: the joint centres 0.10 H apart give steps 6-10 cm wide "
+        "and a COM that grows 0.7 cm from 0.8 to 1.6 m/s instead of 0.3, but the stance leg then stands taller at "
+        "mid-stance, the body must be let down further before heel strike, and the realised ankle departs further from "
+        "Winter's (r 0.970 to 0.960, RMS 3.1 to 4.0 deg; late-stance plantarflexion 24 to 27 deg), past the bar of "
+        "section 1. It waits for a consistent double support (above).\n"
         "- **Swing clearance is held, not emergent**: with this body's foot (toe tip 0.75 foot lengths ahead of the "
         "ankle) Winter's mid-swing angles put the toe tip about 2.5 cm under the floor; the swing leg bends its hip and "
         "knee a little more so that the foot's lowest point stays 1.2 cm above it.\n";
@@ -450,7 +462,7 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "Fukuchi RK, Duarte M (2018) PeerJ 6:e4640 (table from the BMClab h2a_age_spt repository); Bohannon RW, "
         "Andrews AW (2011) Physiotherapy 97:182-189; Imms FJ, Edholm OG (1981) Age Ageing 10:147-156; Judge JO et al. "
         "(1996), step length in advanced age; Gabell A, Nayak USL (1984) J Gerontol 39:662-666; Orendurff MS et al. "
-        "(2004) J Rehabil Res Dev 41:829-834; Winter DA (1992) Phys Ther 72:45-53; Perry J, Burnfield JM (2010) "
+        "(2004) J Rehabil Res Dev 41:829-834; Winter DA (1992) Phys Ther 72:45-53; Bell AL, Pedersen DR, Brand RA (1990) J Biomech 23:617-621; Perry J, Burnfield JM (2010) "
         "Gait Analysis, 2nd ed.; Ren L, Jones RK, Howard D (2008) J Biomech 41:2750-2759; Franz JR, Kram R (2014) Gait Posture 39:27-31; DeVita P, "
         "Hortobagyi T (2000) J Appl Physiol 88:1804-1811; the ISB inverse-dynamics test data (van den Bogert; "
         "copied from the BMClab BMC repository).\n";

@@ -379,10 +379,13 @@ TEST(C3dImport, TheQualisysWalksGaitFromItsMarkersMatchesTheLabsEvents) {
   EXPECT_NEAR(g.cadence_spm, 128, 8);
   EXPECT_NEAR(g.step_length_m, 0.64, 0.05);
   EXPECT_NEAR(g.speed_mps, g.cadence_spm / 60 * g.step_length_m, 0.1);  // speed = step rate x step length
+  // The heels' sideways distance at successive strikes, as healthy adults walk (5-12 cm).
+  EXPECT_NEAR(g.step_width_m, 0.10, 0.02);
   EXPECT_GT(g.stance_pct, 57);
   EXPECT_LT(g.stance_pct, 64);
   const auto j = nlohmann::json::parse(trial_info_json(t));
   EXPECT_EQ(j["gait"]["up_axis"], "+Z");
+  EXPECT_NEAR(j["gait"]["step_width_m"].get<double>(), g.step_width_m, 1e-12);
   EXPECT_EQ(j["gait"]["events"].size(), g.events.size());
 }
 

@@ -60,7 +60,7 @@ TEST(Export, MetricsJsonHasTheDocumentedShape) {
   ASSERT_EQ(j.size(), 1u);
   ASSERT_EQ(j["subjects"].size(), 2u);
   const std::vector<std::string> keys = {"label", "age", "sex", "height_m", "leg_length_m", "mass_kg", "speed_law", "pattern", "speed",
-                                         "speed_mps", "cadence_spm", "step_length_m", "walk_ratio_m_per_spm", "stride_length_m",
+                                         "speed_mps", "cadence_spm", "step_length_m", "step_width_m", "walk_ratio_m_per_spm", "stride_length_m",
                                          "stride_time_s", "stance_pct", "swing_pct", "double_support_pct",
                                          "stride_time_cv_pct", "rom_deg", "peaks_deg", "com_vertical_excursion_m",
                                          "com_lateral_excursion_m", "foot_slip_m", "min_toe_clearance_m", "foot_drag_m",

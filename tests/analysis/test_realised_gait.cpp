@@ -50,6 +50,22 @@ TEST(RealisedGait, CentreOfMassMovesAsInPeople) {
   EXPECT_GT(walk(25, 1.6).com_vertical_excursion_m - walk(25, 0.8).com_vertical_excursion_m, 0.0);
 }
 
+// Step width, as a lab measures it: the feet's sideways distance at successive heel strikes of opposite
+// feet. Moving every left-foot position 3 cm towards the right foot narrows it by exactly that and leaves the
+// step length as it was. (The walker's own, 21-26 cm against people's 5-12 cm, is a known departure that
+// docs/VALIDATION.md names with its reason; it must at least not widen.)
+TEST(RealisedGait, StepWidthIsTheFeetsSidewaysDistanceAtHeelStrike) {
+  SubjectResult r = walk_at(25, 1.3);
+  const GaitMetrics before = compute_metrics(r.trial, r.curves);
+  EXPECT_NEAR(before.step_width_m, r.metrics.step_width_m, 1e-12);
+  EXPECT_GT(before.step_width_m, 0.05);
+  EXPECT_LT(before.step_width_m, 0.24);
+  for (auto& frame : r.trial.joints) frame[index(Joint::LAnkle)].z += 0.03;  // left is -Z
+  const GaitMetrics after = compute_metrics(r.trial, r.curves);
+  EXPECT_NEAR(after.step_width_m, before.step_width_m - 0.03, 1e-9);
+  EXPECT_NEAR(after.step_length_m, before.step_length_m, 1e-12);
+}
+
 // The swing foot clears the floor (Winter 1992: 1.29 +- 0.45 cm at the lowest) and no foot point slides
 // along it: within 5 mm of the floor, nothing travels more than the 1 cm tolerance, at any adult age and any
 // speed of the valid range (foot_drag_m is by how much a point exceeds it; under 1 mm everywhere).
