@@ -261,6 +261,26 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
                                             segment(mass.shank, mass.shank_com, mass.shank_gyration, lengths[1]),
                                             segment(mass.foot, mass.foot_com, mass.foot_gyration, lengths[2])};
     const LegDynamics d = leg_inverse_dynamics(lm, segs);
+    // The same leg in the frontal plane, seen from behind: across the walking direction (+z, the right) and
+    // up. The force on a stance foot acts at its centre of pressure; the segments' radii of gyration about
+    // the fore-aft axis are taken as those about the mediolateral one (long, slender segments).
+    LegMotion frontal;
+    frontal.rate = tr.rate;
+    for (std::size_t f = 0; f < n; ++f) {
+      const auto& J = tr.joints[f];
+      auto zy = [](const glm::dvec3& p) { return glm::dvec2(p.z, p.y); };
+      frontal.hip.push_back(zy(J[index(hip[s])]));
+      frontal.knee.push_back(zy(J[index(knee[s])]));
+      frontal.ankle.push_back(zy(J[index(ankle[s])]));
+      frontal.toe.push_back(zy(J[index(mid[s])]));
+      frontal.force.push_back(glm::dvec2(foot_force[s][f].z, foot_force[s][f].y));
+      frontal.cop.push_back(zy(cop[f]));
+    }
+    for (auto* v : {&frontal.hip, &frontal.knee, &frontal.ankle, &frontal.toe}) *v = low_pass(*v, tr.rate, cutoff);
+    const LegDynamics fd = leg_inverse_dynamics(frontal, segs);
+    // Counter-clockwise seen from behind turns the right leg's foot outwards: for the right leg that is the
+    // abductors' moment on the distal segment, for the left one the adductors'.
+    const double outwards = s == 0 ? 1.0 : -1.0;
     for (std::size_t f = 0; f < n; ++f) {
       auto put = [&](Kinetic q, double v) { k.frame[index(q) + side][f] = v; };
       put(Kinetic::GrfVerticalR, foot_force[s][f].y / kGravity);
@@ -274,6 +294,8 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
       put(Kinetic::AnklePowerR, d.ankle[f] * (d.foot_omega[f] - d.shank_omega[f]));
       put(Kinetic::KneePowerR, d.knee[f] * (d.shank_omega[f] - d.thigh_omega[f]));
       put(Kinetic::HipPowerR, d.hip[f] * (d.thigh_omega[f] - pelvis_omega[f]));
+      put(Kinetic::HipAbductorMomentR, outwards * fd.hip[f]);
+      put(Kinetic::KneeAbductorMomentR, outwards * fd.knee[f]);
     }
   }
   for (std::size_t f = 0; f < n; ++f) {
@@ -325,6 +347,8 @@ void kinetic_metrics(const Trial& tr, const Kinetics& k, GaitMetrics& m) {
   m.knee_extensor_moment_peak_nm_per_kg = both(Kinetic::KneeMomentR, [&](const auto& c) { return peak(c, 0, 25); });
   m.hip_extensor_moment_peak_nm_per_kg = both(Kinetic::HipMomentR, [&](const auto& c) { return peak(c, 0, 35); });
   m.hip_flexor_moment_peak_nm_per_kg = both(Kinetic::HipMomentR, [&](const auto& c) { return peak(c, 30, 70, -1.0); });
+  m.hip_abductor_moment_peak_nm_per_kg = both(Kinetic::HipAbductorMomentR, [&](const auto& c) { return peak(c, 0, stance); });
+  m.knee_abductor_moment_peak_nm_per_kg = both(Kinetic::KneeAbductorMomentR, [&](const auto& c) { return peak(c, 0, stance); });
   m.ankle_power_a1_w_per_kg = both(Kinetic::AnklePowerR, [&](const auto& c) { return peak(c, 0, 45, -1.0); });
   m.ankle_power_a2_w_per_kg = both(Kinetic::AnklePowerR, [&](const auto& c) { return peak(c, 35, 70); });
   m.knee_power_k1_w_per_kg = both(Kinetic::KneePowerR, [&](const auto& c) { return peak(c, 0, 20, -1.0); });

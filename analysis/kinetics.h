@@ -6,7 +6,9 @@
 // smooth transition assumption), the leading foot taking the rest. The centre of pressure runs along each
 // stance foot from the heel to the ball by heel off, then on under the toes. Then a bottom-up Newton-Euler
 // solution of each leg in the sagittal plane (foot, shank, thigh) gives the joint moments, and moment times
-// joint angular velocity the powers. Everything is per kilogram of body mass: the body's segment fractions
+// joint angular velocity the powers; the same solution in the frontal plane (the plane across the walking
+// direction, where the pelvis lists and sways and the leg leans) gives the hip's and the knee's abductor
+// moments. Everything is per kilogram of body mass: the body's segment fractions
 // (Dempster via Winter) scale with it.
 #pragma once
 
@@ -50,18 +52,21 @@ LegDynamics leg_inverse_dynamics(const LegMotion& motion, const std::array<LegSe
                                  double g = kGravity);
 
 // What the kinetics give per frame and over the gait cycle. Forces in body weights, the centre of pressure
-// in metres along the foot from the heel, moments in N m/kg (internal: plantarflexor, extensor positive),
-// powers in W/kg (generation positive).
+// in metres along the foot from the heel, moments in N m/kg (internal: plantarflexor, extensor positive;
+// in the frontal plane abductor positive, the knee's being what the literature reports as the external knee
+// adduction moment), powers in W/kg (generation positive).
 enum class Kinetic : int {
   GrfVerticalR = 0, GrfVerticalL, GrfApR, GrfApL, GrfMlR, GrfMlL, CopXR, CopXL,
   AnkleMomentR, AnkleMomentL, KneeMomentR, KneeMomentL, HipMomentR, HipMomentL,
   AnklePowerR, AnklePowerL, KneePowerR, KneePowerL, HipPowerR, HipPowerL,
+  HipAbductorMomentR, HipAbductorMomentL, KneeAbductorMomentR, KneeAbductorMomentL,  // frontal plane
 };
-inline constexpr std::size_t kKineticCount = 20;
+inline constexpr std::size_t kKineticCount = 24;
 inline constexpr std::array<const char*, kKineticCount> kKineticNames = {
     "grf_vertical_r", "grf_vertical_l", "grf_ap_r", "grf_ap_l", "grf_ml_r", "grf_ml_l", "cop_x_r", "cop_x_l",
     "ankle_moment_r", "ankle_moment_l", "knee_moment_r", "knee_moment_l", "hip_moment_r", "hip_moment_l",
-    "ankle_power_r", "ankle_power_l", "knee_power_r", "knee_power_l", "hip_power_r", "hip_power_l"};
+    "ankle_power_r", "ankle_power_l", "knee_power_r", "knee_power_l", "hip_power_r", "hip_power_l",
+    "hip_abductor_moment_r", "hip_abductor_moment_l", "knee_abductor_moment_r", "knee_abductor_moment_l"};
 constexpr std::size_t index(Kinetic k) { return static_cast<std::size_t>(k); }
 // The right-side entry of a quantity and its left-side twin.
 constexpr Kinetic left_of(Kinetic right) { return static_cast<Kinetic>(static_cast<int>(right) + 1); }

@@ -47,6 +47,7 @@ struct GaitMetrics {
   double grf_ap_braking_peak_bw = 0, grf_ap_propulsive_peak_bw = 0;
   double ankle_plantarflexor_moment_peak_nm_per_kg = 0, knee_extensor_moment_peak_nm_per_kg = 0,
          hip_extensor_moment_peak_nm_per_kg = 0, hip_flexor_moment_peak_nm_per_kg = 0;
+  double hip_abductor_moment_peak_nm_per_kg = 0, knee_abductor_moment_peak_nm_per_kg = 0;  // frontal plane
   double ankle_power_a1_w_per_kg = 0, ankle_power_a2_w_per_kg = 0, knee_power_k1_w_per_kg = 0,
          knee_power_k3_w_per_kg = 0, hip_power_h1_w_per_kg = 0, hip_power_h3_w_per_kg = 0;
   double positive_work_hip_j_per_kg = 0, positive_work_knee_j_per_kg = 0, positive_work_ankle_j_per_kg = 0,

@@ -24,6 +24,7 @@ inline constexpr std::array<const char*, 3> kBodyLookNames = {"skeleton", "solid
   X(PelvisRotation, "pelvis-rotation") X(Shoulder, "shoulder") X(Elbow, "elbow")                 \
   X(Grf, "grf") X(AnkleMoment, "ankle-moment") /* kinetics over the cycle, from the motion */     \
   X(AnklePower, "ankle-power") X(KneePower, "knee-power") X(HipPower, "hip-power")               \
+  X(HipAbductorMoment, "hip-abductor-moment") /* frontal plane */                                \
   X(GaitDiagram, "gait-diagram") /* stance and swing bars over time, each foot of each subject */ \
   X(ComVertical, "com")          /* vertical centre of mass over time */                         \
   X(ComTop, "com-top")           /* lateral against forward centre of mass (the bow tie) */      \

@@ -55,6 +55,9 @@ std::string kinetics_section() {
       {"ankle plantarflexor moment peak (N m/kg)", "1.3-1.7", &GaitMetrics::ankle_plantarflexor_moment_peak_nm_per_kg, "%.2f"},
       {"knee extensor moment peak (N m/kg)", "about 0.5-1", &GaitMetrics::knee_extensor_moment_peak_nm_per_kg, "%.2f"},
       {"hip extensor moment peak (N m/kg)", "about 0.5-1", &GaitMetrics::hip_extensor_moment_peak_nm_per_kg, "%.2f"},
+      {"hip abductor moment peak, frontal plane (N m/kg)", "about 0.7-1.1", &GaitMetrics::hip_abductor_moment_peak_nm_per_kg, "%.2f"},
+      {"knee abductor moment peak, frontal plane (N m/kg; the external knee adduction moment)", "about 0.3-0.5",
+       &GaitMetrics::knee_abductor_moment_peak_nm_per_kg, "%.2f"},
       {"ankle push-off power A2 (W/kg)", "3-4; older 2.9 vs young 3.5 (Judge et al. 1996)", &GaitMetrics::ankle_power_a2_w_per_kg, "%.2f"},
       {"hip pull-off power H3 (W/kg)", "1-1.6", &GaitMetrics::hip_power_h3_w_per_kg, "%.2f"},
       {"hip share of positive work (%)", "larger in old age (DeVita & Hortobagyi 2000)", &GaitMetrics::hip_work_share_pct, "%.0f"},
@@ -68,13 +71,16 @@ std::string kinetics_section() {
       "force decay; a share of the whole keeps either foot from pulling on the floor where the total dips); the centre of pressure runs along each "
       "stance foot from the heel to the ball by heel off, then on under the toes. A bottom-up Newton-Euler solution "
       "of each leg in the sagittal plane then gives the moments at ankle, knee and hip (Dempster's segment masses "
-      "and Winter's radii of gyration), and the moments times the joint angular velocities the powers. Positions are "
+      "and Winter's radii of gyration), and the moments times the joint angular velocities the powers; the same "
+      "solution in the frontal plane (across the walking direction, where the pelvis lists and sways and the leg "
+      "leans in) gives the hip's and the knee's abductor moments. Positions are "
       "low-pass filtered at 6 Hz (fourth-order zero-lag Butterworth) before they are differentiated, as a gait lab "
       "filters its marker data. The leg solver reproduces the ISB inverse-dynamics test data's known moments (a "
       "simulated running stance) within 0.25 N m RMS at the hip, 0.13 at the knee and 0.02 at the ankle; a standing "
       "walker carries exactly its weight, half on each foot; over whole strides the feet carry one body weight and "
       "no net fore-aft force, and the power the forces put into the centre of mass equals the rate of change of its "
-      "energy (tests in tests/analysis/test_kinetics.cpp).\n\n"
+      "energy; in mid-stance the frontal moments are what the ground force and the leg's weight turn about the hip and "
+      "the knee (tests in tests/analysis/test_kinetics.cpp).\n\n"
       "1.70 m women, each at the speed law's preferred speed (25 y: " + format_number("%.2f", cols[0].metrics.speed_mps) +
       " m/s; 80 y: " + format_number("%.2f", cols[1].metrics.speed_mps) + " m/s) and both at " + format_number("%.1f", v_matched) + " m/s; each value the mean of both "
       "sides' mean curves over 10 strides.\n\n"
@@ -88,7 +94,8 @@ std::string kinetics_section() {
   md += "\nThe curves at the preferred speeds, right side, mean over 10 strides (figures written by `agewalk-cli "
         "validate` beside the report, looked at):\n\n"
         "![vertical ground reaction force](figures/kinetics-grf.png)\n![ankle moment](figures/kinetics-ankle-moment.png)\n"
-        "![ankle power](figures/kinetics-ankle-power.png)\n![hip power](figures/kinetics-hip-power.png)\n";
+        "![ankle power](figures/kinetics-ankle-power.png)\n![hip power](figures/kinetics-hip-power.png)\n"
+        "![hip abductor moment](figures/kinetics-hip-abductor-moment.png)\n";
   // The same young trial without the filter: what the motion's corners do to the force.
   const Kinetics raw = compute_kinetics(cols[0].trial, cols[0].subject.body.mass(), KineticsOptions{0.0});
   GaitMetrics raw_m = cols[0].metrics;
@@ -110,8 +117,15 @@ std::string kinetics_section() {
         "extensor moment 1.4 N m/kg, knee 0.7) but moves the stride off its length (the stride trim no longer "
         "settles) and the knee off Winter's (RMS 4.1 deg), so it is not in. Nothing kinetic is tuned to hide this: the fix "
         "belongs in the motion (a vertical path and a progression without corners at heel strike), and these figures "
-        "are its test. The kinetics are shown as estimates: all the metrics in `metrics --format json|csv` and the "
-        "curves in `curves`; the charts `grf`, `ankle-moment`, `ankle-power`, `knee-power` and `hip-power` in "
+        "are its test. In the frontal plane the hip abductor moment peaks at " +
+        format_number("%.2f", cols[0].metrics.hip_abductor_moment_peak_nm_per_kg) + " N m/kg and the knee's at " +
+        format_number("%.2f", cols[0].metrics.knee_abductor_moment_peak_nm_per_kg) + ", about twice the published ones, and "
+        "the hip's dips into an adductor moment in loading response: the feet land under hip joints that are too far "
+        "apart (section 6, step width), so the ground force passes further inside the hip and the knee than a "
+        "person's, and the sideways force swings as the body's sideways path turns at each heel strike. The kinetics "
+        "are shown as estimates: all the metrics in `metrics --format json|csv` and the "
+        "curves in `curves`; the charts `grf`, `ankle-moment`, `ankle-power`, `knee-power`, `hip-power` and "
+        "`hip-abductor-moment` in "
         "videos and in the app's Kinetics tab; four age markers, marked \"est.\", in the A-versus-B comparison.\n";
   // The classic pattern (the sample session identity-vs-reduced-hip walks it) moves further off.
   const SubjectResult classic = walk(30, 1.75, 0.0, 1.2, "classic");

@@ -260,7 +260,12 @@ void Walker::pattern_kinematics() {
     lr[index(elbows[s])] = rot_z(v(a, Dof::ElbowFlexion));
     lr[index(wrists[s])] = glm::dquat(1, 0, 0, 0);
   }
-  lr[index(Joint::Vl5)] = rot_y(-v(R, Dof::TrunkRotation)) * rot_z(-v(R, Dof::TrunkFlexion));
+  // The trunk does not lean with the pelvis's list: the lumbar spine bends sideways against it (people's
+  // thorax stays near upright in the frontal plane while the pelvis lists), so only the pelvis's rotation and
+  // tilt carry on up the spine.
+  const glm::dquat tilt = rot_z(-v(R, Dof::PelvisTilt));
+  lr[index(Joint::Vl5)] = glm::inverse(tilt) * rot_x(-v(R, Dof::PelvisObliquity)) * tilt *
+                          rot_y(-v(R, Dof::TrunkRotation)) * rot_z(-v(R, Dof::TrunkFlexion));
   // The head is kept level and facing the walking direction (the 1990 model has no head trajectory).
   lr[index(Joint::Skullbase)] = glm::inverse(P.root_rotation * lr[index(Joint::Vl5)]);
 

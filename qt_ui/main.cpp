@@ -6,6 +6,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QComboBox>
 #include <QSpinBox>
@@ -114,6 +115,8 @@ int main(int argc, char** argv) {
   cli.addOption(body);
   QCommandLineOption forces("forces", "Draw each foot's ground reaction force as an arrow (View > Ground reaction forces)");
   cli.addOption(forces);
+  QCommandLineOption kinetics("kinetics", "Show the Kinetics tab (forces, moments and powers) in front of the joint angles");
+  cli.addOption(kinetics);
   cli.process(app);
   const QString mode = cli.value(views);
   if (mode != "auto" && mode != "pictures" && mode != "opengl") {
@@ -156,6 +159,8 @@ int main(int argc, char** argv) {
     if (wh.size() == 2 && wh[0].toInt() >= 640 && wh[1].toInt() >= 400) w.resize(wh[0].toInt(), wh[1].toInt());
   }
   w.show();
+  if (cli.isSet(kinetics))
+    if (auto* dock = w.findChild<QDockWidget*>("kinetics")) dock->raise();
   if (cli.isSet(shot)) {
     const QString out = cli.value(shot);
     // Once the window is laid out (the event loop has run), the clock is set and every view redrawn; the

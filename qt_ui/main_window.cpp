@@ -141,8 +141,12 @@ void MainWindow::build_views() {
   // The kinetics estimated from the motion, in a tab behind the joint angles (the View menu's docks).
   kinetics_ = new VtkPanel(this);
   const ChartKind kinetic[] = {ChartKind::Grf, ChartKind::AnkleMoment, ChartKind::AnklePower, ChartKind::KneePower,
-                               ChartKind::HipPower};
-  for (int i = 0; i < 5; ++i) kinetics_->add_chart(kinetic[i], {i / 5.0, 0, (i + 1) / 5.0, 1}, style_);
+                               ChartKind::HipPower, ChartKind::HipAbductorMoment};
+  // Three across and two down: the sagittal forces, moments and powers, and the frontal plane's hip moment.
+  for (int i = 0; i < 6; ++i) {
+    const double x = (i % 3) / 3.0, top = i < 3 ? 1.0 : 0.5;
+    kinetics_->add_chart(kinetic[i], {x, top - 0.5, x + 1 / 3.0, top}, style_);
+  }
   kinetics_->setMinimumHeight(220);
   com_ = new VtkPanel(this);
   com_->add_chart(ChartKind::ComVertical, {0, 0, 0.5, 1}, style_);

@@ -13,10 +13,13 @@
 #include <vtkPen.h>
 #include <vtkPlot.h>
 #include <vtkPlotArea.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -44,11 +47,13 @@ std::size_t chart_kind_count() { return sizeof(kRegistry) / sizeof(kRegistry[0])
 int ChartCanvas::font() const { return std::max(9, style.font_px); }
 
 void ChartCanvas::style_chart(vtkChartXY* chart, const char* x_title, const char* y_title) const {
-  const char* title = chart_kind_spec(kind).title;
-  chart->SetTitle(title);
   // The title fits the picture's width: a narrow chart gets a smaller font (bold text is about 0.6 of its
-  // size wide per character), never below 9 px.
-  const double fit = 0.92 * width / (0.6 * static_cast<double>(std::strlen(title)));
+  // size wide per character), never below 9 px, and its short title if even that is too wide.
+  const ChartKindSpec& spec = chart_kind_spec(kind);
+  auto fitting = [&](const char* t) { return 0.92 * width / (0.6 * static_cast<double>(std::strlen(t))); };
+  const char* title = spec.short_title && fitting(spec.title) < 9.0 ? spec.short_title : spec.title;
+  chart->SetTitle(title);
+  const double fit = fitting(title);
   chart->GetTitleProperties()->SetFontSize(std::max(9, std::min(font() + 2, static_cast<int>(fit))));
   chart->GetTitleProperties()->SetBold(true);
   chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(x_title);
@@ -61,6 +66,35 @@ void ChartCanvas::style_chart(vtkChartXY* chart, const char* x_title, const char
     // The gait diagram's rows are named after the subjects.
     use_font_for(chart->GetAxis(ax)->GetLabelProperties(), all_labels(study));
   }
+}
+
+void ChartCanvas::value_axis(vtkChartXY* chart, double lo, double hi) const {
+  vtkAxis* axis = chart->GetAxis(vtkAxis::LEFT);
+  axis->SetRange(lo, hi);
+  if (!(hi > lo)) return;
+  // About one label per 45 pixels of a plot (the chart's height less its title and the bottom axis), three
+  // to six.
+  const int wanted = std::clamp(static_cast<int>((height - 4.0 * font()) / 45.0), 3, 6);
+  const double raw = (hi - lo) / wanted;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / magnitude;
+  double step = (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * magnitude;
+  auto count = [&](double s) { return static_cast<int>(std::floor(hi / s) - std::ceil(lo / s)) + 1; };
+  while (count(step) < 3) {  // the next finer round step: 10 -> 5 -> 2 -> 1
+    const double mantissa = step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+    step /= std::fabs(mantissa - 5.0) < 0.01 ? 2.5 : 2.0;
+  }
+  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  vtkNew<vtkDoubleArray> positions;
+  vtkNew<vtkStringArray> labels;
+  char text[32];
+  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * step; v += step) {
+    const double tick = std::fabs(v) < 1e-9 * step ? 0.0 : v;
+    positions->InsertNextValue(tick);
+    std::snprintf(text, sizeof text, "%.*f", decimals, tick);
+    labels->InsertNextValue(text);
+  }
+  axis->SetCustomTickPositions(positions, labels);
 }
 
 void ChartCanvas::legend(vtkChartXY* chart) const {

@@ -40,6 +40,9 @@ struct ChartCanvas {
 
   // The project's look: the kind's title, axis titles and fonts, fixed axes.
   void style_chart(vtkChartXY* chart, const char* x_title, const char* y_title) const;
+  // The left axis over [lo, hi] with round-numbered ticks (steps of 1, 2 or 5 times a power of ten), at
+  // least three of them labelled however short the chart: VTK's own choice can leave a single "0".
+  void value_axis(vtkChartXY* chart, double lo, double hi) const;
   // The legend beside the plot, where no curve or cursor crosses it; none on a narrow chart (the subjects'
   // colours are keyed by their labels in the 3D view).
   void legend(vtkChartXY* chart) const;
@@ -87,6 +90,8 @@ struct ChartKindSpec {
   bool (*after_layout)(ChartCanvas& c);
   // Optional: the cursors at time t.
   void (*cursors)(const ChartCanvas& c, double t, CursorSink& out);
+  // Optional: a shorter title for a chart too narrow for the readable one at the smallest font.
+  const char* short_title = nullptr;
 };
 
 // The registry, in the order of ChartKind.

@@ -196,6 +196,8 @@ constexpr KineticFigureSpec kKineticFigures[] = {
     {"ankle-power", Kinetic::AnklePowerR, "Ankle power, generation +", "W/kg",
      "published push-off peak A2: 3-4 W/kg; older about 2.9 against 3.5 (Judge et al. 1996)"},
     {"hip-power", Kinetic::HipPowerR, "Hip power, generation +", "W/kg", "published pull-off peak H3: 1-1.6 W/kg"},
+    {"hip-abductor-moment", Kinetic::HipAbductorMomentR, "Hip abductor moment (frontal plane)", "N m/kg",
+     "published: two humps of about 0.7-1.1 N m/kg over stance"},
 };
 }  // namespace
 

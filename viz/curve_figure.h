@@ -45,8 +45,8 @@ std::vector<std::string> write_winter_figures(const WinterComparison& comparison
 
 // The report's kinetics figures (section 7): the vertical ground reaction force, the ankle moment and the ankle
 // and hip powers of the young and the old walker (kinetic_walkers()), right side, with each one's toe off.
-// Written as kinetics-grf.png, kinetics-ankle-moment.png, kinetics-ankle-power.png and
-// kinetics-hip-power.png into `folder`; returns the paths written.
+// Written as kinetics-grf.png, kinetics-ankle-moment.png, kinetics-ankle-power.png, kinetics-hip-power.png
+// and kinetics-hip-abductor-moment.png into `folder`; returns the paths written.
 std::vector<CurveFigure> kinetic_figures(const std::array<SubjectResult, 2>& walkers);
 std::vector<std::string> write_kinetic_figures(const std::array<SubjectResult, 2>& walkers, const std::string& folder);
 

@@ -199,3 +199,46 @@ TEST(Kinetics, ComPowerFromTheForcesIsTheRateOfChangeOfTheComEnergy) {
   EXPECT_GT(std::sqrt(sp / count), 0.1);  // W/kg: the centre of mass does work
   EXPECT_LT(std::sqrt(se / count), 0.05 * std::sqrt(sp / count));
 }
+
+// The frontal plane, seen from behind: in mid-stance the stance hip's abductors hold the pelvis up over a
+// foot that stands inside the hip. Quasi-statically (the leg's accelerations are small there) the hip's
+// abductor moment is what the ground force at the centre of pressure and the leg's own weight turn about
+// the hip, and the knee's what they turn about the knee: checked on both sides, whose signs mirror.
+TEST(Kinetics, InMidStanceTheHipAbductorsCarryWhatTheGroundForceTurnsAboutTheHip) {
+  const SubjectResult& r = young();
+  const Trial& t = r.trial;
+  const Kinetics& k = r.kinetics;
+  const SegmentMass mass;
+  auto cross = [](const glm::dvec3& a, const glm::dvec3& b) { return a.z * b.y - a.y * b.z; };  // seen from behind: z, y
+  const Joint hip[2] = {Joint::RHip, Joint::LHip}, knee[2] = {Joint::RKnee, Joint::LKnee},
+              ankle[2] = {Joint::RAnkle, Joint::LAnkle}, mid[2] = {Joint::RMidtarsal, Joint::LMidtarsal};
+  int checked[2] = {0, 0};
+  for (std::size_t f = t.frames() / 10; f < t.frames(); ++f)
+    for (int s = 0; s < 2; ++s) {
+      const double phase = s == 0 ? t.phase[f] : std::fmod(t.phase[f] + 0.5, 1.0);
+      if (phase < 0.25 || phase > 0.40) continue;  // single support, between loading and heel off
+      const auto side = static_cast<std::size_t>(s);
+      const auto& J = t.joints[f];
+      const glm::dvec3 H = J[index(hip[s])], K = J[index(knee[s])], A = J[index(ankle[s])], M = J[index(mid[s])];
+      const glm::dvec3 force = kGravity * glm::dvec3(0, k.frame[index(Kinetic::GrfVerticalR) + side][f],
+                                                     k.frame[index(Kinetic::GrfMlR) + side][f]);
+      const glm::dvec3 cop = k.cop[side][f];
+      const glm::dvec3 weight(0, -kGravity, 0);
+      const glm::dvec3 thigh = H + mass.thigh_com * (K - H), shank = K + mass.shank_com * (A - K), foot = A + mass.foot_com * (M - A);
+      const double about_knee = cross(cop - K, force) + mass.shank * cross(shank - K, weight) + mass.foot * cross(foot - K, weight);
+      const double about_hip = cross(cop - H, force) + mass.thigh * cross(thigh - H, weight) + mass.shank * cross(shank - H, weight) +
+                               mass.foot * cross(foot - H, weight);
+      // The right leg's abductors turn its foot outwards (+z), the left's theirs (-z).
+      const double outwards = s == 0 ? 1.0 : -1.0;
+      EXPECT_NEAR(k.frame[index(Kinetic::HipAbductorMomentR) + side][f], -outwards * about_hip, 0.1) << "side " << s << " frame " << f;
+      EXPECT_NEAR(k.frame[index(Kinetic::KneeAbductorMomentR) + side][f], -outwards * about_knee, 0.1) << "side " << s << " frame " << f;
+      EXPECT_GT(k.frame[index(Kinetic::HipAbductorMomentR) + side][f], 0.3);
+      ++checked[s];
+    }
+  EXPECT_GT(checked[0], 50);
+  EXPECT_GT(checked[1], 50);
+  // Mirror images: the two sides' mean curves agree.
+  const auto& right = k.curve[index(Kinetic::HipAbductorMomentR)].mean;
+  const auto& left = k.curve[index(Kinetic::HipAbductorMomentL)].mean;
+  for (std::size_t i = 0; i <= 100; ++i) EXPECT_NEAR(right[i], left[i], 0.1) << i << " % of the cycle";
+}

@@ -357,7 +357,7 @@ TEST(App, TheKineticsTabDrawsBothSubjectsOnTheOneClockWhenShown) {
   auto* dock = app.w.findChild<QDockWidget*>("kinetics");
   ASSERT_NE(dock, nullptr);
   VtkPanel* kinetics = app.w.panels().back();
-  ASSERT_EQ(kinetics->charts().size(), 5u);
+  ASSERT_EQ(kinetics->charts().size(), 6u);  // five sagittal, the hip abductor moment
   EXPECT_EQ(kinetics->charts()[0]->kind(), ChartKind::Grf);
   // The joint angles in front (as on a first start; a saved window state may have left either tab there).
   app.w.findChild<QDockWidget*>("angles")->raise();
@@ -378,6 +378,9 @@ TEST(App, TheKineticsTabDrawsBothSubjectsOnTheOneClockWhenShown) {
   ASSERT_TRUE(wait_for([&] { return kinetics->on_screen() && at_clock() && kinetics->frames_rendered() > frames; }, 10000));
   QTest::qWait(100);
   const QImage img = kinetics->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  const QString out = QString::fromStdString(std::string(AGEWALK_BINARY_DIR) + "/test-output/qt_ui");
+  QDir().mkpath(out);
+  img.save(out + "/kinetics-tab-" + g_views + ".png");  // to look at
   auto share = [&](QColor c) {
     long n = 0;
     for (int y = 0; y < img.height(); ++y)

@@ -94,8 +94,9 @@ TEST(CurveFigure, KineticFiguresDrawTheYoungAndTheOldWalkersCurves) {
   const std::string out = std::string(AGEWALK_BINARY_DIR) + "/test-output/viz";
   std::filesystem::create_directories(out);
   const std::vector<std::string> paths = write_kinetic_figures(w, out);
-  ASSERT_EQ(paths.size(), 4u);
+  ASSERT_EQ(paths.size(), 5u);
   EXPECT_NE(paths[0].find("kinetics-grf.png"), std::string::npos);
+  EXPECT_NE(paths[4].find("kinetics-hip-abductor-moment.png"), std::string::npos);
   const std::vector<CurveFigure> figs = kinetic_figures(w);
   for (std::size_t k = 0; k < figs.size(); ++k) {
     std::ifstream in(paths[k], std::ios::binary);
@@ -113,4 +114,6 @@ TEST(CurveFigure, KineticFiguresDrawTheYoungAndTheOldWalkersCurves) {
   const CycleCurve& young = w[0].kinetics.curve[index(Kinetic::AnklePowerR)];
   EXPECT_DOUBLE_EQ(a2_young, *std::max_element(young.mean.begin(), young.mean.end()));
   EXPECT_GT(a2_young, a2_old);
+  // The frontal plane's figure (fifth): both walkers' hip abductors hold the pelvis up in mid-stance.
+  for (const auto& s : figs[4].series) EXPECT_GT(s.y[30], 0.5) << s.name;
 }

@@ -51,6 +51,7 @@ std::vector<Series> series_of(ChartKind k, const SubjectResult& s) {
     case ChartKind::AnkleMoment: return {kinetic_series(s, Kinetic::AnkleMomentR)};
     case ChartKind::AnklePower: return {kinetic_series(s, Kinetic::AnklePowerR)};
     case ChartKind::KneePower: return {kinetic_series(s, Kinetic::KneePowerR)};
+    case ChartKind::HipAbductorMoment: return {kinetic_series(s, Kinetic::HipAbductorMomentR)};
     default: return {kinetic_series(s, Kinetic::HipPowerR)};
   }
 }
@@ -58,7 +59,8 @@ std::vector<Series> series_of(ChartKind k, const SubjectResult& s) {
 const char* y_title_of(ChartKind k) {
   switch (k) {
     case ChartKind::Grf: return "body weights";
-    case ChartKind::AnkleMoment: return "N m/kg";
+    case ChartKind::AnkleMoment:
+    case ChartKind::HipAbductorMoment: return "N m/kg";
     case ChartKind::AnklePower:
     case ChartKind::KneePower:
     case ChartKind::HipPower: return "W/kg";
@@ -68,7 +70,7 @@ const char* y_title_of(ChartKind k) {
 
 bool kinetic(ChartKind k) {
   return k == ChartKind::Grf || k == ChartKind::AnkleMoment || k == ChartKind::AnklePower ||
-         k == ChartKind::KneePower || k == ChartKind::HipPower;
+         k == ChartKind::KneePower || k == ChartKind::HipPower || k == ChartKind::HipAbductorMoment;
 }
 
 void fill(vtkChartXY* chart, const ChartCanvas& c) {
@@ -91,7 +93,7 @@ void fill(vtkChartXY* chart, const ChartCanvas& c) {
   hi += pad + (c.style.phases ? 0.12 * (hi - lo) : 0.0);  // room for the phase names
   c.style_chart(chart, "gait cycle (%)", y_title_of(c.kind));
   chart->GetAxis(vtkAxis::BOTTOM)->SetRange(0, 100);
-  chart->GetAxis(vtkAxis::LEFT)->SetRange(lo, hi);
+  c.value_axis(chart, lo, hi);
   if (c.style.phases && !subjects.empty()) {
     // Alternate bands for the phases of the first subject's cycle.
     const auto phases = gait_phases(subjects[0].metrics.stance_pct);
@@ -168,11 +170,13 @@ extern const ChartKindSpec kShoulderChart{"Shoulder flexion (deg)", true, false,
 extern const ChartKindSpec kElbowChart{"Elbow flexion (deg)", true, false, fill, label_phases, cursors};
 // Estimated from the motion (analysis/kinetics.h), right foot and leg.
 extern const ChartKindSpec kGrfChart{"Ground reaction force (BW): vertical, fore-aft thin", true, false, fill,
-                                     label_phases, cursors};
+                                     label_phases, cursors, "Ground force (BW), fore-aft thin"};
 extern const ChartKindSpec kAnkleMomentChart{"Ankle moment, plantarflexor + (N m/kg)", true, false, fill, label_phases,
-                                             cursors};
+                                             cursors, "Ankle moment (N m/kg)"};
 extern const ChartKindSpec kAnklePowerChart{"Ankle power, generation + (W/kg)", true, false, fill, label_phases, cursors};
 extern const ChartKindSpec kKneePowerChart{"Knee power, generation + (W/kg)", true, false, fill, label_phases, cursors};
 extern const ChartKindSpec kHipPowerChart{"Hip power, generation + (W/kg)", true, false, fill, label_phases, cursors};
+extern const ChartKindSpec kHipAbductorMomentChart{"Hip abductor moment, frontal plane (N m/kg)", true, false, fill,
+                                                   label_phases, cursors, "Hip abductor moment (N m/kg)"};
 
 }  // namespace agewalk
