@@ -24,21 +24,69 @@ std::vector<T> derivative(const std::vector<T>& x, double rate) {
 
 }  // namespace
 
+namespace {
+
+// Second-order Butterworth (bilinear transform, pre-warped), to be run forward then backward: zero lag,
+// fourth order. The cutoff is corrected for the double pass (Winter 2009, 3.4.4.3), so that -3 dB falls on it.
+struct Butterworth {
+  double rate, cutoff, a0, a1, a2, b1, b2;
+  Butterworth(double rate_hz, double cutoff_hz) : rate(rate_hz), cutoff(cutoff_hz) {
+    const double corrected = cutoff_hz / std::pow(std::sqrt(2.0) - 1.0, 0.25);
+    const double w = std::tan(M_PI * std::min(corrected, 0.45 * rate_hz) / rate_hz);
+    const double k1 = std::sqrt(2.0) * w, k2 = w * w;
+    a0 = k2 / (1 + k1 + k2), a1 = 2 * a0, a2 = a0;
+    b1 = 2 * a0 * (1 / k2 - 1), b2 = 1 - (a0 + a1 + a2 + b1);
+  }
+  // Samples of reflection before the series (about one period of the cutoff).
+  std::size_t pad(std::size_t n) const { return std::min<std::size_t>(n - 1, static_cast<std::size_t>(rate / cutoff)); }
+};
+
+// The filter of low_pass() over `frames` frames of `channels` interleaved values each (frame-major), in
+// place: the channels run side by side through each step of the recursion, which a single series cannot.
+void low_pass_interleaved(double* data, std::size_t frames, std::size_t channels, double rate, double cutoff_hz) {
+  const std::size_t n = frames, c = channels;
+  if (cutoff_hz <= 0 || n < 4 || cutoff_hz >= 0.5 * rate || c == 0) return;
+  const Butterworth b(rate, cutoff_hz);
+  const double a0 = b.a0, a1 = b.a1, a2 = b.a2, b1 = b.b1, b2 = b.b2;
+  // Padded with a reflection of the first samples, so that the start does not ring.
+  const std::size_t pad = b.pad(n);
+  std::vector<double> in((n + pad) * c), out((n + pad) * c);
+  auto pass = [&](bool backwards) {
+    // Frame i of the series in the direction of the pass.
+    auto at = [&](std::size_t i) { return data + (backwards ? n - 1 - i : i) * c; };
+    for (std::size_t i = 0; i < pad; ++i) {
+      const double* first = at(0);
+      const double* mirror = at(pad - i);
+      for (std::size_t k = 0; k < c; ++k) in[i * c + k] = 2.0 * first[k] - mirror[k];
+    }
+    for (std::size_t i = 0; i < n; ++i) std::copy(at(i), at(i) + c, in.begin() + static_cast<std::ptrdiff_t>((pad + i) * c));
+    std::copy(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(2 * c), out.begin());
+    for (std::size_t i = 2; i < n + pad; ++i) {
+      const double* x0 = &in[i * c];
+      const double* x1 = x0 - c;
+      const double* x2 = x1 - c;
+      double* y0 = &out[i * c];
+      const double* y1 = y0 - c;
+      const double* y2 = y1 - c;
+      for (std::size_t k = 0; k < c; ++k) y0[k] = a0 * x0[k] + a1 * x1[k] + a2 * x2[k] + b1 * y1[k] + b2 * y2[k];
+    }
+    for (std::size_t i = 0; i < n; ++i) std::copy(&out[(pad + i) * c], &out[(pad + i) * c] + c, at(i));
+  };
+  pass(false);
+  pass(true);
+}
+
+}  // namespace
+
 template <class T>
 std::vector<T> low_pass(const std::vector<T>& x, double rate, double cutoff_hz) {
   static_assert(std::is_same_v<T, double> || std::is_same_v<T, glm::dvec2> || std::is_same_v<T, glm::dvec3>);
   const std::size_t n = x.size();
   if (cutoff_hz <= 0 || n < 4 || cutoff_hz >= 0.5 * rate) return x;
-  // Second-order Butterworth (bilinear transform, pre-warped), run forward then backward: zero lag, fourth
-  // order. The cutoff is corrected for the double pass (Winter 2009, 3.4.4.3), so that -3 dB falls on it.
-  const double corrected = cutoff_hz / std::pow(std::sqrt(2.0) - 1.0, 0.25);
-  const double w = std::tan(M_PI * std::min(corrected, 0.45 * rate) / rate);
-  const double k1 = std::sqrt(2.0) * w, k2 = w * w;
-  const double a0 = k2 / (1 + k1 + k2), a1 = 2 * a0, a2 = a0;
-  const double b1 = 2 * a0 * (1 / k2 - 1), b2 = 1 - (a0 + a1 + a2 + b1);
+  const Butterworth b(rate, cutoff_hz);
   auto pass = [&](std::vector<T>& y) {
     // Padded with a reflection of the first samples, so that the start does not ring.
-    const std::size_t pad = std::min<std::size_t>(n - 1, static_cast<std::size_t>(rate / cutoff_hz));
+    const std::size_t pad = b.pad(n);
     std::vector<T> in;
     in.reserve(n + pad);
     for (std::size_t i = pad; i >= 1; --i) in.push_back(2.0 * y[0] - y[i]);
@@ -47,7 +95,7 @@ std::vector<T> low_pass(const std::vector<T>& x, double rate, double cutoff_hz) 
     out[0] = in[0];
     out[1] = in[1];
     for (std::size_t i = 2; i < in.size(); ++i)
-      out[i] = a0 * in[i] + a1 * in[i - 1] + a2 * in[i - 2] + b1 * out[i - 1] + b2 * out[i - 2];
+      out[i] = b.a0 * in[i] + b.a1 * in[i - 1] + b.a2 * in[i - 2] + b.b1 * out[i - 1] + b.b2 * out[i - 2];
     std::copy(out.begin() + static_cast<std::ptrdiff_t>(pad), out.end(), y.begin());
   };
   std::vector<T> y = x;
@@ -132,9 +180,12 @@ StanceFrames stance_frames(const Trial& tr, Side side) {
     if (std::min(S[h].y, S[b].y) < 0.01) st.spans = {{tr.time.front(), tr.time.back()}};
   }
   st.interval.assign(tr.frames(), -1);
-  for (std::size_t f = 0; f < tr.frames(); ++f)
-    for (std::size_t k = 0; k < st.spans.size(); ++k)
-      if (tr.time[f] >= st.spans[k].begin - 1e-9 && tr.time[f] <= st.spans[k].end + 1e-9) st.interval[f] = static_cast<int>(k);
+  // The spans are in time order: one walk along the frames (where two touch, the later one wins).
+  std::size_t k = 0;
+  for (std::size_t f = 0; f < tr.frames() && k < st.spans.size(); ++f) {
+    while (k + 1 < st.spans.size() && tr.time[f] >= st.spans[k + 1].begin - 1e-9) ++k;
+    if (tr.time[f] >= st.spans[k].begin - 1e-9 && tr.time[f] <= st.spans[k].end + 1e-9) st.interval[f] = static_cast<int>(k);
+  }
   return st;
 }
 
@@ -198,6 +249,17 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
   for (std::size_t f = 0; f < n; ++f) tilt[f] = -tr.angle[index(Angle::PelvisTilt)][f] * M_PI / 180.0;
   const std::vector<double> pelvis_omega = derivative(tilt, tr.rate);
 
+  // Both legs' joints (hip, knee, ankle, midtarsal, right then left), filtered once, in three dimensions,
+  // for both planes: the 24 channels run through the filter together.
+  std::vector<std::array<glm::dvec3, 8>> leg_joints(n);
+  for (std::size_t f = 0; f < n; ++f)
+    for (int s = 0; s < 2; ++s) {
+      const Joint leg[4] = {hip[s], knee[s], ankle[s], mid[s]};
+      for (int q = 0; q < 4; ++q) leg_joints[f][static_cast<std::size_t>(4 * s + q)] = tr.joints[f][index(leg[q])];
+    }
+  static_assert(sizeof(std::array<glm::dvec3, 8>) == 24 * sizeof(double));
+  low_pass_interleaved(&leg_joints.data()->front().x, n, 24, tr.rate, cutoff);
+
   for (int s = 0; s < 2; ++s) {
     const auto side = static_cast<std::size_t>(s);
     // The centre of pressure: along the foot's heel-to-toe line on the floor, from the heel at heel strike
@@ -205,10 +267,11 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
     // by toe off.
     std::vector<double> cop_along(n, 0.0);
     std::vector<glm::dvec3> cop(n, glm::dvec3(0));
+    std::vector<std::vector<std::size_t>> frames_of_span(st[s].spans.size());
+    for (std::size_t f = 0; f < n; ++f)
+      if (st[s].interval[f] >= 0) frames_of_span[static_cast<std::size_t>(st[s].interval[f])].push_back(f);
     for (std::size_t span_index = 0; span_index < st[s].spans.size(); ++span_index) {
-      std::vector<std::size_t> frames;
-      for (std::size_t f = 0; f < n; ++f)
-        if (st[s].interval[f] == static_cast<int>(span_index)) frames.push_back(f);
+      const std::vector<std::size_t>& frames = frames_of_span[span_index];
       if (frames.empty()) continue;
       double heel_low = 1e9;
       for (std::size_t f : frames) heel_low = std::min(heel_low, tr.sites[f][index(heel[s])].y);
@@ -235,25 +298,33 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
       }
     }
     k.cop[side] = cop;
-    // The leg in the sagittal plane, per kilogram of body mass.
-    LegMotion lm;
-    lm.rate = tr.rate;
+    // This leg's filtered joints: hip, knee, ankle, midtarsal.
+    auto joint_at = [&](std::size_t q, std::size_t f) { return leg_joints[f][4 * side + q]; };
+    // The segments' lengths (for their moments of inertia): the mean over a frame in ten is plenty.
     double lengths[3] = {0, 0, 0};
-    for (std::size_t f = 0; f < n; ++f) {
+    std::size_t sampled = 0;
+    for (std::size_t f = 0; f < n; f += 10, ++sampled) {
       const auto& J = tr.joints[f];
-      auto xy = [](const glm::dvec3& p) { return glm::dvec2(p.x, p.y); };
-      lm.hip.push_back(xy(J[index(hip[s])]));
-      lm.knee.push_back(xy(J[index(knee[s])]));
-      lm.ankle.push_back(xy(J[index(ankle[s])]));
-      lm.toe.push_back(xy(J[index(mid[s])]));
-      lm.force.push_back(glm::dvec2(foot_force[s][f].x, foot_force[s][f].y));
-      lm.cop.push_back(xy(cop[f]));
       lengths[0] += glm::length(J[index(knee[s])] - J[index(hip[s])]);
       lengths[1] += glm::length(J[index(ankle[s])] - J[index(knee[s])]);
       lengths[2] += glm::length(J[index(mid[s])] - J[index(ankle[s])]);
     }
-    for (double& l : lengths) l /= static_cast<double>(n);
-    for (auto* v : {&lm.hip, &lm.knee, &lm.ankle, &lm.toe}) *v = low_pass(*v, tr.rate, cutoff);
+    for (double& l : lengths) l /= static_cast<double>(sampled);
+    // The leg in the sagittal plane, per kilogram of body mass.
+    LegMotion lm;
+    lm.rate = tr.rate;
+    auto project = [&](LegMotion& m, auto plane, auto force_of) {
+      for (auto* v : {&m.hip, &m.knee, &m.ankle, &m.toe, &m.force, &m.cop}) v->resize(n);
+      for (std::size_t f = 0; f < n; ++f) {
+        m.hip[f] = plane(joint_at(0, f));
+        m.knee[f] = plane(joint_at(1, f));
+        m.ankle[f] = plane(joint_at(2, f));
+        m.toe[f] = plane(joint_at(3, f));
+        m.force[f] = force_of(foot_force[s][f]);
+        m.cop[f] = plane(cop[f]);
+      }
+    };
+    project(lm, [](const glm::dvec3& p) { return glm::dvec2(p.x, p.y); }, [](const glm::dvec3& F) { return glm::dvec2(F.x, F.y); });
     auto segment = [](double m, double com, double gyration, double length) {
       return LegSegment{m, m * (gyration * length) * (gyration * length), com};
     };
@@ -266,17 +337,7 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
     // the fore-aft axis are taken as those about the mediolateral one (long, slender segments).
     LegMotion frontal;
     frontal.rate = tr.rate;
-    for (std::size_t f = 0; f < n; ++f) {
-      const auto& J = tr.joints[f];
-      auto zy = [](const glm::dvec3& p) { return glm::dvec2(p.z, p.y); };
-      frontal.hip.push_back(zy(J[index(hip[s])]));
-      frontal.knee.push_back(zy(J[index(knee[s])]));
-      frontal.ankle.push_back(zy(J[index(ankle[s])]));
-      frontal.toe.push_back(zy(J[index(mid[s])]));
-      frontal.force.push_back(glm::dvec2(foot_force[s][f].z, foot_force[s][f].y));
-      frontal.cop.push_back(zy(cop[f]));
-    }
-    for (auto* v : {&frontal.hip, &frontal.knee, &frontal.ankle, &frontal.toe}) *v = low_pass(*v, tr.rate, cutoff);
+    project(frontal, [](const glm::dvec3& p) { return glm::dvec2(p.z, p.y); }, [](const glm::dvec3& F) { return glm::dvec2(F.z, F.y); });
     const LegDynamics fd = leg_inverse_dynamics(frontal, segs);
     // Counter-clockwise seen from behind turns the right leg's foot outwards: for the right leg that is the
     // abductors' moment on the distal segment, for the left one the adductors'.
@@ -303,7 +364,8 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
     k.total_ap[f] = total[f].x / kGravity;
     k.total_ml[f] = total[f].z / kGravity;
   }
-  for (std::size_t q = 0; q < kKineticCount; ++q) k.curve[q] = normalise_series(tr, k.frame[q], q % 2 == 0 ? Side::Right : Side::Left);
+  const CycleSampler sampler[2] = {CycleSampler(tr, Side::Right), CycleSampler(tr, Side::Left)};
+  for (std::size_t q = 0; q < kKineticCount; ++q) k.curve[q] = sampler[q % 2](k.frame[q]);
   return k;
 }
 

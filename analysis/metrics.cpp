@@ -58,8 +58,9 @@ CycleCurves normalise(const Trial& tr) {
     }
     c.toe_off_pct[static_cast<std::size_t>(s)] = mean(pct);
   }
+  const CycleSampler sampler[2] = {CycleSampler(tr, Side::Right), CycleSampler(tr, Side::Left)};
   for (std::size_t a = 0; a < kAngleCount; ++a) {
-    const CycleCurve one = normalise_series(tr, tr.angle[a], angle_side(static_cast<Angle>(a)) == 1 ? Side::Left : Side::Right);
+    const CycleCurve one = sampler[angle_side(static_cast<Angle>(a)) == 1 ? 1 : 0](tr.angle[a]);
     c.mean[a] = one.mean;
     c.sd[a] = one.sd;
     c.strides[a] = one.strides;
@@ -67,38 +68,50 @@ CycleCurves normalise(const Trial& tr) {
   return c;
 }
 
-CycleCurve normalise_series(const Trial& tr, const std::vector<double>& y, Side side) {
-  CycleCurve out;
+CycleSampler::CycleSampler(const Trial& tr, Side side) {
   const std::vector<int> strikes = frames_of(tr.events, side, true);
-  std::vector<std::array<double, 101>> cycles;
-  cycles.reserve(strikes.size());
+  strides_.reserve(strikes.size());
   for (std::size_t k = 0; k + 1 < strikes.size(); ++k) {
     const auto f0 = static_cast<std::size_t>(strikes[k]), f1 = static_cast<std::size_t>(strikes[k + 1]);
     const double t0 = tr.time[f0], t1 = tr.time[f1];
-    std::array<double, 101> cyc{};
+    std::array<At, 101> at{};
     std::size_t f = f0;
     for (int i = 0; i <= 100; ++i) {
       const double t = t0 + (t1 - t0) * i / 100.0;
       while (f + 1 < f1 && tr.time[f + 1] < t) ++f;
-      const double w = (t - tr.time[f]) / (tr.time[f + 1] - tr.time[f]);
-      cyc[static_cast<std::size_t>(i)] = y[f] + w * (y[f + 1] - y[f]);
+      at[static_cast<std::size_t>(i)] = {f, (t - tr.time[f]) / (tr.time[f + 1] - tr.time[f])};
     }
-    cycles.push_back(cyc);
+    strides_.push_back(at);
   }
-  out.strides = static_cast<int>(cycles.size());
-  // Mean and SD (n - 1) over the strides, sample by sample, without a vector per sample.
-  const double n = static_cast<double>(cycles.size());
-  for (std::size_t i = 0; i <= 100 && !cycles.empty(); ++i) {
-    double sum = 0;
-    for (const auto& cyc : cycles) sum += cyc[i];
+}
+
+CycleCurve CycleSampler::operator()(const std::vector<double>& y) const {
+  CycleCurve out;
+  out.strides = static_cast<int>(strides_.size());
+  if (strides_.empty()) return out;
+  // Mean and SD (n - 1) over the strides, sample by sample: a sum and a sum of squares about the first
+  // stride's value (shifted, so that the difference loses no precision).
+  const double n = static_cast<double>(strides_.size());
+  for (std::size_t i = 0; i <= 100; ++i) {
+    double shift = 0, sum = 0, ss = 0;
+    for (std::size_t k = 0; k < strides_.size(); ++k) {
+      const At& a = strides_[k][i];
+      const double v = y[a.frame] + a.weight * (y[a.frame + 1] - y[a.frame]) - (k == 0 ? 0.0 : shift);
+      if (k == 0) {
+        shift = v;
+        continue;
+      }
+      sum += v;
+      ss += v * v;
+    }
     const double m = sum / n;
-    double ss = 0;
-    for (const auto& cyc : cycles) ss += (cyc[i] - m) * (cyc[i] - m);
-    out.mean[i] = m;
-    out.sd[i] = cycles.size() < 2 ? 0.0 : std::sqrt(ss / (n - 1));
+    out.mean[i] = shift + m;
+    out.sd[i] = strides_.size() < 2 ? 0.0 : std::sqrt(std::max(ss - n * m * m, 0.0) / (n - 1));
   }
   return out;
 }
+
+CycleCurve normalise_series(const Trial& tr, const std::vector<double>& y, Side side) { return CycleSampler(tr, side)(y); }
 
 GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
   GaitMetrics m;

@@ -26,6 +26,21 @@ struct CycleCurve {
 };
 CycleCurve normalise_series(const Trial& trial, const std::vector<double>& y, Side side);
 
+// The same for many series of one trial and side: where each of the 101 samples of each stride falls
+// between two frames is found once.
+class CycleSampler {
+ public:
+  CycleSampler(const Trial& trial, Side side);
+  CycleCurve operator()(const std::vector<double>& y) const;
+
+ private:
+  struct At {
+    std::size_t frame;  // the sample lies between this frame and the next
+    double weight;      // of the next
+  };
+  std::vector<std::array<At, 101>> strides_;
+};
+
 struct GaitMetrics {
   int strides = 0;
   double speed_mps = 0, cadence_spm = 0, step_length_m = 0, stride_length_m = 0, stride_time_s = 0;

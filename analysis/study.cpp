@@ -1,5 +1,9 @@
 #include "analysis/study.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +23,13 @@ StudyResult run_study(const Session& session, const StudyOptions& options) {
   for (std::size_t i = 0; i < session.subjects.size(); ++i)
     out.subjects.push_back(run_subject(session, i, pattern, law, options));
   return out;
+}
+
+void reuse_large_allocations() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 128 << 20);
+#endif
 }
 
 SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& pattern, const SpeedLaw& law,

@@ -47,6 +47,12 @@ struct StudyOptions {
 
 StudyResult run_study(const Session& session, const StudyOptions& options);
 
+// For a program that walks subjects again and again (the app on every edit, the CLI over many subjects):
+// the C library keeps buffers of a trial's size (a few megabytes) in its heap for reuse instead of mapping
+// them afresh, zeroed page by page, for every trial. Recording a trial then costs about half as much.
+// Call once, first thing in main.
+void reuse_large_allocations();
+
 // One subject walking at a set speed with a pattern (its age model's profile), measured over `strides`.
 SubjectResult walk_at(double age, double speed_mps, const std::string& pattern = "normative", double height = 1.70,
                       double leg_length = 0, int strides = 10);

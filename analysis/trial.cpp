@@ -50,6 +50,21 @@ Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const
   const double t_start = w.pose().time;
   strikes = 0;
   const std::size_t max_frames = static_cast<std::size_t>(o.rate * 3600);
+  // Room for the whole trial at once: grown frame by frame, the per-frame arrays (joints, sites and
+  // rotations, about 1.5 kB a frame) are copied again and again, into fresh pages each time, which cost
+  // about half the time of recording.
+  {
+    const double f = w.pose().cycle_frequency;
+    const double seconds = o.duration > 0 ? o.duration : (f > 0 ? (o.strides + 1.5) / f + 0.2 : 10.0);
+    const auto frames = std::min(max_frames, static_cast<std::size_t>(seconds * 1.1 * o.rate) + 8);
+    for (auto* v : {&tr.time, &tr.phase, &tr.speed}) v->reserve(frames);
+    for (auto& a : tr.angle) a.reserve(frames);
+    tr.com.reserve(frames);
+    tr.joints.reserve(frames);
+    tr.sites.reserve(frames);
+    tr.local_rotation.reserve(frames);
+    tr.engine_stance.reserve(frames);
+  }
   double tail_end = -1;
   for (std::size_t f = 0; f < max_frames; ++f) {
     const double trial_time = w.pose().time - t_start;

@@ -1,6 +1,8 @@
 // Benchmarks of the engine (not tests): poses per second for one walker, and crowd throughput.
 #include "engine/walker.h"
 
+#include "analysis/study.h"
+
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -83,4 +85,12 @@ BENCHMARK(BM_Crowd)->Arg(1000)->Arg(10000)->UseRealTime()->Unit(benchmark::kMill
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// As the app and the CLI run (analysis/study.h): trial-sized buffers stay in the heap.
+int main(int argc, char** argv) {
+  agewalk::reuse_large_allocations();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

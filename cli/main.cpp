@@ -1,4 +1,5 @@
 // agewalk-cli: the headless front end. The subcommands live in commands.cpp; this is the process around them.
+#include "analysis/study.h"
 #include "cli/commands.h"
 #include "engine/atomic_file.h"
 
@@ -17,6 +18,7 @@ extern "C" void on_interrupt(int sig) {
 }
 
 int main(int argc, char** argv) {
+  agewalk::reuse_large_allocations();
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   return agewalk::cli::run_cli(std::vector<std::string>(argv + 1, argv + argc), std::cout, std::cerr);

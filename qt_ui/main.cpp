@@ -1,5 +1,6 @@
 // agewalk: the desktop app. `agewalk [SESSION] [--screenshot FILE.png] [--size WxH] [--views MODE] [--body LOOK] [--forces]
 // [--benchmark-playback SECONDS [--paced]] [--benchmark-edits N]`.
+#include "analysis/study.h"
 #include "qt_ui/main_window.h"
 #include "qt_ui/subjects_panel.h"
 #include "qt_ui/vtk_panel.h"
@@ -77,6 +78,7 @@ class EditBenchmark {
 }  // namespace
 
 int main(int argc, char** argv) {
+  agewalk::reuse_large_allocations();
   XInitThreads();  // the video export renders on a thread of its own
   agewalk::VtkPanel::prepare_surface_format();
   QApplication app(argc, argv);
