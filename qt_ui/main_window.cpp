@@ -88,7 +88,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   scroll->setWidgetResizable(true);
   add_dock("Subjects", scroll, Qt::LeftDockWidgetArea, "subjects");
   profile_editor_ = new ProfileEditor(doc_, style_, hooks, this);
-  add_dock("Profile editor", profile_editor_, Qt::LeftDockWidgetArea, "profile");
+  // Scrolled like the subjects, so that its table does not hold the window taller than a 720-line screen.
+  auto* profile_scroll = new QScrollArea;
+  profile_scroll->setWidget(profile_editor_);
+  profile_scroll->setWidgetResizable(true);
+  add_dock("Profile editor", profile_scroll, Qt::LeftDockWidgetArea, "profile");
   build_teaching();
   build_transport();
   build_menus();

@@ -3,6 +3,7 @@
 #include "qt_ui/main_window.h"
 #include "qt_ui/subjects_panel.h"
 #include "qt_ui/vtk_panel.h"
+#include "tests/support/image_difference.h"
 #include "viz/video.h"
 
 #include <gtest/gtest.h>
@@ -615,4 +616,41 @@ TEST(App, TheViewMenuShowsTheGroundReactionForces) {
   EXPECT_LT(yellow(), 5);
   EXPECT_DOUBLE_EQ(app.w.document().time(), 2.0);
   app.w.set_forces_shown(before);
+}
+
+// The window at the three sizes people run it at (1280x720, 1366x768, 1600x900), against its image
+// baselines in tests/qt_ui/baselines (vtkImageDifference, as the renderer's baselines): every panel laid out,
+// drawn and legible at each. A failing size keeps its picture and the difference in test-output/qt_ui;
+// AGEWALK_UPDATE_BASELINES=1 rewrites them (look at them before committing). With pictures only: OpenGL
+// widgets compose the window differently.
+TEST(App, TheWindowAtItsThreeSizesMatchesItsBaselines) {
+  if (g_views != "pictures") GTEST_SKIP() << "baselines are of the panels as pictures";
+  App app;
+  const std::string out = std::string(AGEWALK_BINARY_DIR) + "/test-output/qt_ui";
+  std::filesystem::create_directories(out);
+  for (const QSize size : {QSize(1280, 720), QSize(1366, 768), QSize(1600, 900)}) {
+    app.w.resize(size);
+    QTest::qWait(200);
+    app.w.document().set_time(2.0);
+    app.w.redraw();
+    ASSERT_TRUE(wait_for([&] { return !app.w.replot_pending(); }, 10000));
+    QTest::qWait(300);  // every panel painted at its new size
+    app.w.statusBar()->clearMessage();  // it may name the last replot's time
+    if (QWidget* f = QApplication::focusWidget()) f->clearFocus();  // no blinking text cursor
+    QTest::qWait(150);
+    const QImage img = app.w.grab().toImage().convertToFormat(QImage::Format_RGB888);
+    ASSERT_EQ(img.size(), size);
+    const std::string name = "app-" + std::to_string(size.width()) + "x" + std::to_string(size.height());
+    const std::string png = out + "/" + name + ".png", want = std::string(AGEWALK_SOURCE_DIR) + "/tests/qt_ui/baselines/" + name + ".png";
+    ASSERT_TRUE(img.save(QString::fromStdString(png)));
+    if (std::getenv("AGEWALK_UPDATE_BASELINES")) {
+      std::filesystem::create_directories(std::filesystem::path(want).parent_path());
+      std::filesystem::copy_file(png, want, std::filesystem::copy_options::overwrite_existing);
+      continue;
+    }
+    ASSERT_TRUE(std::filesystem::exists(want)) << want;
+    const double e = agewalk::test::image_difference(agewalk::test::read_png(png), agewalk::test::read_png(want), out + "/" + name + ".diff.png");
+    std::printf("%s: thresholded error %.4f\n", name.c_str(), e);
+    EXPECT_LT(e, 10.0) << name << ": see " << png;
+  }
 }

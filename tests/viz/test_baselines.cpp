@@ -3,6 +3,7 @@
 // image and the difference under the build's test-output folder. AGEWALK_UPDATE_BASELINES=1 rewrites
 // the baselines instead (then look at them before committing).
 #include "viz/renderer.h"
+#include "tests/support/image_difference.h"
 #include "tests/support/sample_study.h"
 
 #include <gtest/gtest.h>
@@ -30,30 +31,7 @@ std::string output(const std::string& name) {
   return dir + "/" + name;
 }
 
-vtkSmartPointer<vtkImageData> read_png(const std::string& path) {
-  vtkNew<vtkPNGReader> r;
-  r->SetFileName(path.c_str());
-  r->Update();
-  auto img = vtkSmartPointer<vtkImageData>::New();
-  img->DeepCopy(r->GetOutput());
-  return img;
-}
-
-// vtkImageDifference's thresholded error: summed over the pixels whose difference exceeds its per-pixel
-// threshold, after 3x3 averaging and allowing a shift of two pixels.
-double difference(vtkImageData* a, vtkImageData* b, const std::string& diff_png = "") {
-  vtkNew<vtkImageDifference> d;
-  d->SetInputData(a);
-  d->SetImageData(b);
-  d->Update();
-  if (!diff_png.empty()) {
-    vtkNew<vtkPNGWriter> w;
-    w->SetInputConnection(d->GetOutputPort());
-    w->SetFileName(diff_png.c_str());
-    w->Write();
-  }
-  return d->GetThresholdedError();
-}
+using test::read_png;
 
 // Renders the case, compares it with its baseline; returns the error.
 double check(const std::string& name, const RenderOptions& o, double t) {
@@ -73,7 +51,7 @@ double check(const std::string& name, const RenderOptions& o, double t) {
     ADD_FAILURE() << name << ": " << gd[0] << "x" << gd[1] << " against a baseline of " << wd[0] << "x" << wd[1];
     return 1e9;
   }
-  const double e = difference(got, want, output(name + ".diff.png"));
+  const double e = test::image_difference(got, want, output(name + ".diff.png"));
   std::printf("%s: thresholded error %.4f\n", name.c_str(), e);
   return e;
 }
@@ -199,7 +177,7 @@ TEST(Baseline, DifferentPicturesFailTheComparison) {
     r.draw(2.0);
     const std::string png = output("side-view-later.png");
     r.save_png(png);
-    const double e = difference(read_png(png), read_png(baseline("side-view")));
+    const double e = test::image_difference(read_png(png), read_png(baseline("side-view")));
     std::printf("side view 0.2 s later: %.4f\n", e);
     EXPECT_GT(e, 4 * kThreshold);
     std::remove(png.c_str());
@@ -211,7 +189,7 @@ TEST(Baseline, DifferentPicturesFailTheComparison) {
     r.draw(1.8);
     const std::string png = output("chart-panel-one.png");
     r.save_png(png);
-    const double e = difference(read_png(png), read_png(baseline("chart-panel")));
+    const double e = test::image_difference(read_png(png), read_png(baseline("chart-panel")));
     std::printf("chart panel without the second subject: %.4f\n", e);
     EXPECT_GT(e, 4 * kThreshold);
     std::remove(png.c_str());
