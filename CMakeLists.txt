@@ -42,7 +42,7 @@ find_package(VTK COMPONENTS CommonCore CommonDataModel FiltersSources FiltersCor
 # viz and everything without Qt link VTK without its Qt module.
 set(AGEWALK_VTK ${VTK_LIBRARIES})
 list(REMOVE_ITEM AGEWALK_VTK VTK::GUISupportQt)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc videoio imgcodecs freetype)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 include(cmake/Embed.cmake)

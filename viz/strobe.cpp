@@ -3,11 +3,13 @@
 #include "viz/png.h"
 
 #include "engine/atomic_file.h"
+#include "viz/fonts.h"
 #include "viz/views.h"
 
 #include <glm/geometric.hpp>
 
 #include <opencv2/core.hpp>
+#include <opencv2/freetype.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -83,7 +85,42 @@ std::vector<std::size_t> strobe_frames(const Trial& t, const StrobeOptions& o) {
   return frames;
 }
 
+// The strips' titles name the subjects in any script the fonts have: a title beyond ASCII is drawn through
+// FreeType with the font the 3D view uses for it (OpenCV's own Hershey fonts have Latin glyphs only).
+class TitleFont {
+ public:
+  TitleFont() {
+    if (script_font_file().empty()) return;
+    try {
+      ft_ = cv::freetype::createFreeType2();
+      ft_->loadFontData(script_font_file(), 0);
+    } catch (const cv::Exception&) {
+      ft_.release();
+    }
+  }
+  int width(const std::string& text) const {
+    int base = 0;
+    if (beyond_ascii(text)) return ft_->getTextSize(text, kHeight, -1, &base).width;
+    return cv::getTextSize(text, kFont, kTitleScale, 1, &base).width;
+  }
+  void draw(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar& colour) const {
+    if (beyond_ascii(text)) ft_->putText(img, text, at, kHeight, colour, -1, cv::LINE_AA, true);
+    else cv::putText(img, text, at, kFont, kTitleScale, colour, 1, cv::LINE_AA);
+  }
+
+ private:
+  static constexpr int kHeight = 15;  // px, about the Hershey title's size
+  bool beyond_ascii(const std::string& text) const {
+    if (ft_.empty()) return false;
+    for (unsigned char ch : text)
+      if (ch >= 0x80) return true;
+    return false;
+  }
+  cv::Ptr<cv::freetype::FreeType2> ft_;
+};
+
 std::string strobe_png(const StudyResult& study, const StrobeOptions& o) {
+  const TitleFont title_font;
   const int strip_h = std::max(160, o.strip_height), title_h = 24, phases_h = 38;
   const double spread = std::max(0.0, o.spread_m);
   // One scale for every subject (px per metre), from the tallest, so that a taller figure is seen taller
@@ -108,8 +145,7 @@ std::string strobe_png(const StudyResult& study, const StrobeOptions& o) {
                   spread > 0 ? ", spread apart" : " on the floor where it stood", speed_description(s, study).c_str(),
                   s.metrics.stride_length_m);
     titles.push_back(text);
-    int tb = 0;
-    width = std::max(width, cv::getTextSize(text, kFont, kTitleScale, 1, &tb).width + 16);
+    width = std::max(width, title_font.width(text) + 16);
   }
   const char* note = "right leg's phases: LR MSt TSt PSw ISw MSw TSw; limbs right green, left red";
   int base = 0;
@@ -153,7 +189,7 @@ std::string strobe_png(const StudyResult& study, const StrobeOptions& o) {
         cv::putText(img, p.abbreviation, cv::Point((a + b - sz.width) / 2, floor_y + 15), cv::FONT_HERSHEY_SIMPLEX, 0.38,
                     kInk, 1, cv::LINE_AA);
     }
-    cv::putText(img, titles[i], cv::Point(8, top + 17), kFont, kTitleScale, own, 1, cv::LINE_AA);
+    title_font.draw(img, titles[i], cv::Point(8, top + 17), own);
     cv::putText(img, note, cv::Point(8, floor_y + 31), kFont, kNoteScale, kInk, 1, cv::LINE_AA);
   }
   return png_bytes(img);

@@ -1,14 +1,19 @@
 // The chronophotograph of one stride (Marey): which frames it shows, and the picture's size and ink, written
 // where a person looks at it (build/test-output/viz).
 #include "viz/strobe.h"
+#include "viz/fonts.h"
 
+#include "tests/support/image_difference.h"
 #include "tests/support/sample_study.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 
@@ -61,4 +66,43 @@ TEST(Strobe, OneStripPerSubjectWithItsFigures) {
   write_strobe(study, dir + "/strobe-young-vs-elderly.png", o);
   write_strobe(study, dir + "/strobe-young-vs-elderly-spread.png", spread);
   EXPECT_TRUE(std::filesystem::exists(dir + "/strobe-young-vs-elderly.png"));
+}
+
+// A subject called 张伟 or Ελένη keeps the name in the strip's title: drawn with the script font, not as
+// the question marks OpenCV's own fonts print for characters they lack.
+TEST(Strobe, TitlesInChineseAndGreekKeepTheirGlyphs) {
+  if (script_font_file().empty()) GTEST_SKIP() << "no font with CJK glyphs installed";
+  StudyResult study = test::sample_study(12.0);
+  auto title_of = [&](const std::string& label) {
+    study.subjects[0].trial.label = label;
+    const std::string png = strobe_png(study, StrobeOptions{});
+    const cv::Mat img = cv::imdecode(cv::Mat(1, static_cast<int>(png.size()), CV_8UC1, const_cast<char*>(png.data())), cv::IMREAD_COLOR);
+    return img(cv::Rect(0, 0, 120, 24)).clone();  // the label at the title's start
+  };
+  const cv::Mat question_marks = title_of("??????"), chinese = title_of("张伟"), greek = title_of("Ελένη");
+  cv::Mat diff;
+  cv::absdiff(chinese, question_marks, diff);
+  EXPECT_GT(cv::countNonZero(diff.reshape(1) > 60), 40);  // other shapes than six question marks
+  cv::absdiff(greek, question_marks, diff);
+  EXPECT_GT(cv::countNonZero(diff.reshape(1) > 60), 40);
+  cv::Mat ink;
+  cv::extractChannel(chinese, ink, 1);
+  EXPECT_GT(cv::countNonZero(ink < 160), 30);  // and they are drawn
+}
+
+// The strip as a picture, against its image baseline (tests/viz/baselines/strobe.png, vtkImageDifference as
+// the renderer's baselines); AGEWALK_UPDATE_BASELINES=1 rewrites it.
+TEST(Strobe, TheSampleStripMatchesItsBaseline) {
+  const StudyResult& study = test::sample_study(12.0);
+  const std::string dir = std::string(AGEWALK_BINARY_DIR) + "/test-output/viz";
+  std::filesystem::create_directories(dir);
+  const std::string png = dir + "/strobe-baseline.png", want = std::string(AGEWALK_SOURCE_DIR) + "/tests/viz/baselines/strobe.png";
+  write_strobe(study, png, StrobeOptions{});
+  if (std::getenv("AGEWALK_UPDATE_BASELINES")) {
+    std::filesystem::copy_file(png, want, std::filesystem::copy_options::overwrite_existing);
+    return;
+  }
+  const double e = test::image_difference(test::read_png(png), test::read_png(want), dir + "/strobe-baseline.diff.png");
+  std::printf("strobe: thresholded error %.4f\n", e);
+  EXPECT_LT(e, 10.0);
 }
