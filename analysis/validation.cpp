@@ -119,10 +119,11 @@ std::string kinetics_section() {
         "belongs in the motion (a vertical path and a progression without corners at heel strike), and these figures "
         "are its test. In the frontal plane the hip abductor moment peaks at " +
         format_number("%.2f", cols[0].metrics.hip_abductor_moment_peak_nm_per_kg) + " N m/kg and the knee's at " +
-        format_number("%.2f", cols[0].metrics.knee_abductor_moment_peak_nm_per_kg) + ", about twice the published ones, and "
-        "the hip's dips into an adductor moment in loading response: the feet land under hip joints that are too far "
-        "apart (section 6, step width), so the ground force passes further inside the hip and the knee than a "
-        "person's, and the sideways force swings as the body's sideways path turns at each heel strike. The kinetics "
+        format_number("%.2f", cols[0].metrics.knee_abductor_moment_peak_nm_per_kg) + ", about twice the published ones: the "
+        "feet land under hip joints that are too far apart (section 6, step width), so the ground force passes further "
+        "inside the hip and the knee than a person's. The hip's moment also rises late, from about 12 % of the cycle "
+        "(people's first hump is near 15-20 %), because across double support the landing foot takes its share of "
+        "the force only gradually (the smooth transition above). The kinetics "
         "are shown as estimates: all the metrics in `metrics --format json|csv` and the "
         "curves in `curves`; the charts `grf`, `ankle-moment`, `ankle-power`, `knee-power`, `hip-power` and "
         "`hip-abductor-moment` in "
@@ -381,7 +382,7 @@ std::string validation_report(const std::string& winter_path, const std::string&
     rom_ankle_pattern = hi - lo;
   }
   const SubjectResult slow = walk(25, 1.70, 0.0, 0.8, "normative"), fast = walk(25, 1.70, 0.0, 1.6, "normative");
-  const SubjectResult natural = walk(25, 1.70, 0.0, 1.3, "normative");
+  const SubjectResult natural = walk(25, 1.70, 0.0, 1.3, "normative"), old_natural = walk(80, 1.70, 0.0, 1.3, "normative");
   const double com_slow = slow.metrics.com_vertical_excursion_m, com_fast = fast.metrics.com_vertical_excursion_m;
   // The COM's largest vertical acceleration at 1.3 m/s (second differences at 100 Hz, after the first stride).
   double com_acc_max = 0;
@@ -466,6 +467,11 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "mid-stance, the body must be let down further before heel strike, and the realised ankle departs further from "
         "Winter's (r 0.970 to 0.960, RMS 3.1 to 4.0 deg; late-stance plantarflexion 24 to 27 deg), past the bar of "
         "section 1. It waits for a consistent double support (above).\n"
+        "- **Sideways sway at 80 years**: the COM moves " + format_number("%.1f", 100 * old_natural.metrics.com_lateral_excursion_m) +
+        " cm sideways at 1.3 m/s, above the 3.5-7 cm quoted for healthy adults (" + format_number("%.1f", 100 * natural.metrics.com_lateral_excursion_m) +
+        " cm at 25 years). It is the age model's pelvic sway over feet that land too wide (above); the trunk, when it "
+        "still leaned with the pelvis's list, tilted away from the stance foot and took 0.6 cm off it (6.8 cm; MODEL.md: "
+        "the list now stays in the pelvis, as people's upright thorax shows).\n"
         "- **Swing clearance is held, not emergent**: with this body's foot (toe tip 0.75 foot lengths ahead of the "
         "ankle) Winter's mid-swing angles put the toe tip about 2.5 cm under the floor; the swing leg bends its hip and "
         "knee a little more so that the foot's lowest point stays 1.2 cm above it.\n";
