@@ -16,6 +16,7 @@
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFile>
+#include <QFontInfo>
 #include <QImage>
 #include <QMimeData>
 #include <QMouseEvent>
@@ -625,6 +626,10 @@ TEST(App, TheViewMenuShowsTheGroundReactionForces) {
 // widgets compose the window differently.
 TEST(App, TheWindowAtItsThreeSizesMatchesItsBaselines) {
   if (g_views != "pictures") GTEST_SKIP() << "baselines are of the panels as pictures";
+  // The widgets' text is drawn in the system's default face; the baselines were drawn in DejaVu Sans, which
+  // Debian's fontconfig installs first.
+  const QString face = QFontInfo(QApplication::font()).family();
+  if (face != "DejaVu Sans") GTEST_SKIP() << "the baselines are drawn in DejaVu Sans; this system's face is " << face.toStdString();
   App app;
   const std::string out = std::string(AGEWALK_BINARY_DIR) + "/test-output/qt_ui";
   std::filesystem::create_directories(out);
