@@ -64,6 +64,22 @@ struct KneeAndDiagram {
 
 }  // namespace
 
+// The sample study drawn at time t with these options: its pixels, B G R, top row first.
+static std::vector<unsigned char> picture(const RenderOptions& o, double t) {
+  Renderer r(study(), o);
+  r.draw(t);
+  return r.grab_bgr();
+}
+
+// Options for the 3D view alone (no charts) at a size.
+static RenderOptions scene_only(int width, int height) {
+  RenderOptions o;
+  o.width = width;
+  o.height = height;
+  o.charts.clear();
+  return o;
+}
+
 TEST(Views, NamesParseAndUnknownOnesListTheAllowedValues) {
   EXPECT_EQ(parse_layout("ghost"), Layout::Ghost);
   EXPECT_EQ(parse_camera("three-quarter"), Camera::ThreeQuarter);
@@ -145,15 +161,10 @@ TEST(Views, LayoutsAndCamerasGiveDifferentPictures) {
                                              {Layout::SideBySide, Camera::ThreeQuarter},
                                              {Layout::SideBySide, Camera::Follow}};
   for (const auto& [layout, camera] : cases) {
-    RenderOptions o;
-    o.width = 480;
-    o.height = 270;
-    o.charts.clear();
+    RenderOptions o = scene_only(480, 270);
     o.layout = layout;
     o.camera = camera;
-    Renderer r(study(), o);
-    r.draw(2.0);
-    images.push_back(r.grab_bgr());
+    images.push_back(picture(o, 2.0));
   }
   for (std::size_t i = 0; i < images.size(); ++i)
     for (std::size_t j = i + 1; j < images.size(); ++j)
@@ -208,9 +219,7 @@ TEST(Views, GaitPhasesShadeTheCycleChartsAndNameTheDiagramsStancePhases) {
     o.scene = false;
     o.charts = {kind};
     o.style.phases = phases;
-    Renderer r(study(), o);
-    r.draw(2.0);
-    return r.grab_bgr();
+    return picture(o, 2.0);
   };
   for (ChartKind k : {ChartKind::Knee, ChartKind::GaitDiagram}) {
     const auto off = render(false, k), on = render(true, k);
@@ -373,15 +382,10 @@ TEST(Views, InLanesEachWalkerCarriesItsNameOverItsHead) {
 // in the sample), shoes in the side colours; "both" draws the skeleton's side colours through it.
 // The sample study's 3D view alone at 640x360 and t = 2 s, in a style: its pixels, B G R, top row first.
 static std::vector<unsigned char> scene_pixels(const Style& style) {
-  RenderOptions o;
-  o.width = 640;
-  o.height = 360;
-  o.charts.clear();
+  RenderOptions o = scene_only(640, 360);
   o.title = false;
   o.style = style;
-  Renderer r(study(), o);
-  r.draw(2.0);
-  return r.grab_bgr();
+  return picture(o, 2.0);
 }
 
 TEST(Views, TheSolidBodyWearsEachSubjectsColourOverShoesInTheSideColours) {
@@ -496,16 +500,11 @@ TEST(Views, LabelsInChineseAndGreekKeepTheirGlyphs) {
 TEST(Views, AtEveryCameraTheHeadsStandBelowTheirLabels) {
   SKIP_WITHOUT_X;
   for (Camera camera : {Camera::Side, Camera::Front, Camera::ThreeQuarter, Camera::Follow}) {
-    RenderOptions o;
-    o.width = 480;
-    o.height = 270;
-    o.charts.clear();
+    RenderOptions o = scene_only(480, 270);
     o.title = false;
     o.camera = camera;
     o.style.body = BodyLook::Solid;
-    Renderer r(study(), o);
-    r.draw(1.8);
-    const std::vector<unsigned char> px = r.grab_bgr();
+    const std::vector<unsigned char> px = picture(o, 1.8);
     auto near = [](const unsigned char* p, int r_, int g, int b, int tol) {
       return std::abs(p[2] - r_) < tol && std::abs(p[1] - g) < tol && std::abs(p[0] - b) < tol;
     };
