@@ -25,17 +25,20 @@ namespace {
 
 const StudyResult& study() { return test::sample_study(12.0); }
 
-RenderOptions options(int w, int h, bool charts) {
+RenderOptions options(int w, int h, bool charts, BodyLook body = BodyLook::Skeleton) {
   RenderOptions o;
   o.width = w;
   o.height = h;
+  o.style.body = body;
   if (!charts) o.charts.clear();
   return o;
 }
 
-// One frame of the default two-subject layout: draw (scene update and render) and grab.
+// One frame of the default two-subject layout: draw (scene update and render) and grab. Arguments:
+// width, height, charts (1) or not (0), body (0 skeleton, 1 solid, 2 both).
 void BM_RenderFrame(benchmark::State& state) {
-  Renderer r(study(), options(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state.range(2) != 0));
+  Renderer r(study(), options(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state.range(2) != 0,
+                              static_cast<BodyLook>(state.range(3))));
   double t = 0;
   for (int i = 0; i < 30; ++i) r.draw(t += 1.0 / 30), r.grab_bgr();  // warm up
   for (auto _ : state) {
@@ -46,7 +49,8 @@ void BM_RenderFrame(benchmark::State& state) {
   }
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RenderFrame)->Args({1280, 720, 1})->Args({1280, 720, 0})->Args({1920, 1080, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RenderFrame)->Args({1280, 720, 1, 0})->Args({1280, 720, 0, 0})->Args({1920, 1080, 1, 0})
+    ->Args({1280, 720, 1, 1})->Args({1920, 1080, 1, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One picture of a desktop-app panel (a canvas: render offscreen, read back top row first for Qt):
 // 0 the 3D view, 1 the three joint-angle charts, 2 the gait diagram, 3 the two COM charts; at the sizes
@@ -126,10 +130,12 @@ void BM_ChartRedraw(benchmark::State& state) {
 BENCHMARK(BM_ChartRedraw)->Args({int(ChartKind::Knee), 460})->Args({int(ChartKind::GaitDiagram), 500})
     ->Args({int(ChartKind::ComTop), 300})->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// A fixed export: 10 s of the clock at 30 fps (300 frames), H.264, the default layout.
+// A fixed export: 10 s of the clock at 30 fps (300 frames), H.264, the default layout. Arguments: width,
+// height, body (0 skeleton, 1 solid).
 void BM_Export(benchmark::State& state) {
   const std::string path = "/tmp/agewalk-bench-" + std::to_string(::getpid()) + ".mp4";
-  Renderer r(study(), options(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), true));
+  Renderer r(study(), options(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), true,
+                              static_cast<BodyLook>(state.range(2))));
   VideoOptions vo;
   vo.fps = 30;
   vo.duration = 10;
@@ -141,7 +147,7 @@ void BM_Export(benchmark::State& state) {
   std::remove(path.c_str());
   state.counters["fps"] = fps;
 }
-BENCHMARK(BM_Export)->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_Export)->Args({1280, 720, 0})->Args({1920, 1080, 0})->Args({1280, 720, 1})->Args({1920, 1080, 1})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

@@ -3,12 +3,8 @@
 #include "viz/skeleton_figure.h"
 
 #include <vtkActor.h>
-#include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
-#include <vtkCellData.h>
-#include <vtkCubeSource.h>
-#include <vtkDoubleArray.h>
-#include <vtkGlyph3D.h>
+#include <vtkFloatArray.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -16,10 +12,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
-#include <vtkRegularPolygonSource.h>
 #include <vtkRenderer.h>
-#include <vtkSphereSource.h>
-#include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <glm/geometric.hpp>
@@ -30,15 +23,6 @@
 namespace agewalk {
 
 namespace {
-
-// Shading: some ambient light, so that faces turned from the light (a shoe's top seen from the side) are
-// never black.
-void shade(vtkActor* a) {
-  a->GetProperty()->SetAmbient(0.3);
-  a->GetProperty()->SetDiffuse(0.75);
-  a->GetProperty()->SetSpecular(0.12);
-  a->GetProperty()->SetSpecularPower(20);
-}
 
 enum Girth { kThighTop, kThighMid, kKnee, kCalf, kAnkle, kShoulder, kElbow, kWrist, kNeck, kWaist };
 
@@ -88,39 +72,64 @@ const std::array<std::pair<int, Girth>, 10> kBalls = {{{J(Joint::RKnee), kKnee},
 
 double unit(double x) { return std::clamp(x, 0.0, 1.0); }
 
-// An actor drawing `source` in one colour, shaded, placed by a matrix of its own (see place()).
-vtkSmartPointer<vtkActor> placed_actor(vtkRenderer* ren, vtkAlgorithm* source, const double rgb[3], double opacity) {
-  vtkNew<vtkPolyDataMapper> m;
-  m->SetInputConnection(source->GetOutputPort());
-  auto a = vtkSmartPointer<vtkActor>::New();
-  a->SetMapper(m);
-  a->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
-  a->GetProperty()->SetOpacity(opacity);
-  shade(a);
-  vtkNew<vtkMatrix4x4> mat;
-  a->SetUserMatrix(mat);
-  ren->AddActor(a);
-  return a;
+constexpr int kTubeSides = 18;
+
+// A unit sphere (latitude rings between the poles), as points with their normals and triangles.
+BodyShape unit_sphere(int around, int rings) {
+  BodyShape s;
+  s.points.push_back({0, 1, 0});
+  for (int i = 1; i < rings; ++i) {
+    const double th = M_PI * i / rings;
+    for (int k = 0; k < around; ++k) {
+      const double ph = 2.0 * M_PI * k / around;
+      s.points.push_back({std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)});
+    }
+  }
+  s.points.push_back({0, -1, 0});
+  s.normals = s.points;
+  const int last = static_cast<int>(s.points.size()) - 1;
+  auto at = [&](int ring, int k) { return 1 + (ring - 1) * around + (k % around); };
+  for (int k = 0; k < around; ++k) {
+    s.triangles.push_back({0, at(1, k + 1), at(1, k)});
+    for (int i = 1; i + 1 < rings; ++i) {
+      s.triangles.push_back({at(i, k), at(i, k + 1), at(i + 1, k + 1)});
+      s.triangles.push_back({at(i, k), at(i + 1, k + 1), at(i + 1, k)});
+    }
+    s.triangles.push_back({last, at(rings - 1, k), at(rings - 1, k + 1)});
+  }
+  return s;
 }
 
-// A unit sphere, scaled by its matrix into an ellipsoid.
-vtkSmartPointer<vtkActor> ellipsoid(vtkRenderer* ren, const double rgb[3], double opacity, int resolution = 24) {
-  vtkNew<vtkSphereSource> s;
-  s->SetRadius(1.0);
-  s->SetThetaResolution(resolution);
-  s->SetPhiResolution(resolution * 2 / 3);
-  return placed_actor(ren, s, rgb, opacity);
-}
-
-// A box from (0,0,-0.5) to (1,1,0.5), placed by its matrix: x along the sole, y up from it, z across.
-vtkSmartPointer<vtkActor> box(vtkRenderer* ren, const double rgb[3], double opacity) {
-  vtkNew<vtkCubeSource> c;
-  c->SetBounds(0, 1, 0, 1, -0.5, 0.5);
-  return placed_actor(ren, c, rgb, opacity);
+// A box from (0,0,-0.5) to (1,1,0.5): x along the sole, y up from it, z across; each face its own corners,
+// so that the faces are flat-shaded.
+BodyShape unit_box() {
+  BodyShape s;
+  const glm::dvec3 lo(0, 0, -0.5), hi(1, 1, 0.5);
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign = 0; sign < 2; ++sign) {
+      glm::dvec3 n(0);
+      n[axis] = sign ? 1 : -1;
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const int first = static_cast<int>(s.points.size());
+      for (int c = 0; c < 4; ++c) {
+        glm::dvec3 q;
+        q[axis] = sign ? hi[axis] : lo[axis];
+        q[u] = (c == 1 || c == 2) ? hi[u] : lo[u];
+        q[v] = (c >= 2) ? hi[v] : lo[v];
+        s.points.push_back(q);
+        s.normals.push_back(n);
+      }
+      // Wound counter-clockwise seen from outside.
+      if (sign)
+        s.triangles.push_back({first, first + 1, first + 2}), s.triangles.push_back({first, first + 2, first + 3});
+      else
+        s.triangles.push_back({first, first + 2, first + 1}), s.triangles.push_back({first, first + 3, first + 2});
+    }
+  return s;
 }
 
 // Places an actor whose model spans the unit axes: columns ex, ey, ez (scaled axes) and origin o.
-void place(vtkActor* a, const glm::dvec3& o, const glm::dvec3& ex, const glm::dvec3& ey, const glm::dvec3& ez) {
+void place_actor(vtkActor* a, const glm::dvec3& o, const glm::dvec3& ex, const glm::dvec3& ey, const glm::dvec3& ez) {
   vtkMatrix4x4* m = a->GetUserMatrix();
   for (int r = 0; r < 3; ++r) {
     m->SetElement(r, 0, ex[r]);
@@ -142,6 +151,9 @@ void frame(const glm::dvec3& up_in, const glm::dvec3& right_in, glm::dvec3& fwd,
 
 }  // namespace
 
+// The whole body is one mesh whose points are posed here, frame by frame: one drawing call per body, where
+// a pipeline per part (a tube filter, a glyph filter, an actor for each ellipsoid and shoe) cost the
+// software renderer as much as the rest of the frame.
 BodyFigure::BodyFigure(vtkRenderer* ren, const SubjectResult& s, std::size_t subject, const Style& style, double opacity,
                        double lane_z)
     : lane_z_(lane_z) {
@@ -149,100 +161,137 @@ BodyFigure::BodyFigure(vtkRenderer* ren, const SubjectResult& s, std::size_t sub
   // Clothes: a light shade of the subject's colour on the upper body, a darker one on the legs; skin on the
   // head and hands; shoes in the side colours.
   // (Not so light that an orange top reads as skin.)
-  const double top[3] = {0.78 * own.r / 255.0 + 0.22, 0.78 * own.g / 255.0 + 0.22, 0.78 * own.b / 255.0 + 0.22};
-  const double legs[3] = {0.62 * own.r / 255.0, 0.62 * own.g / 255.0, 0.62 * own.b / 255.0};
-  const double skin[3] = {0.87, 0.72, 0.60};
-  const double right[3] = {style.right.r / 255.0, style.right.g / 255.0, style.right.b / 255.0};
-  const double left[3] = {style.left.r / 255.0, style.left.g / 255.0, style.left.b / 255.0};
+  auto rgb = [](double r, double g, double b) {
+    return std::array<unsigned char, 3>{static_cast<unsigned char>(std::lround(255 * r)), static_cast<unsigned char>(std::lround(255 * g)),
+                                        static_cast<unsigned char>(std::lround(255 * b))};
+  };
+  const auto top = rgb(0.78 * own.r / 255.0 + 0.22, 0.78 * own.g / 255.0 + 0.22, 0.78 * own.b / 255.0 + 0.22);
+  const auto legs = rgb(0.62 * own.r / 255.0, 0.62 * own.g / 255.0, 0.62 * own.b / 255.0);
+  const auto skin = rgb(0.87, 0.72, 0.60);
+  const auto right = rgb(style.right.r / 255.0, style.right.g / 255.0, style.right.b / 255.0);
+  const auto left = rgb(style.left.r / 255.0, style.left.g / 255.0, style.left.b / 255.0);
 
-  limbs_ = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> lp;
-  lp->SetNumberOfPoints(kLimbPoints);
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkUnsignedCharArray> colours;
-  colours->SetNumberOfComponents(3);
+  sphere_ = unit_sphere(24, 16);
+  small_sphere_ = unit_sphere(16, 10);
+  hand_sphere_ = unit_sphere(12, 8);
+  box_ = unit_box();
+
+  vtkNew<vtkCellArray> tris;
+  colours_ = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colours_->SetNumberOfComponents(3);
   vtkIdType next = 0;
+  auto add_shape = [&](const BodyShape* shape, const std::array<unsigned char, 3>& c) {
+    parts_.push_back({shape, next});
+    for (const auto& t : shape->triangles) {
+      const vtkIdType ids[3] = {next + t[0], next + t[1], next + t[2]};
+      tris->InsertNextCell(3, ids);
+    }
+    for (std::size_t k = 0; k < shape->points.size(); ++k) colours_->InsertNextTypedTuple(c.data());
+    next += static_cast<vtkIdType>(shape->points.size());
+  };
+  // The limbs: a ring of points around each point of the polyline, and a cap at each end.
   for (const Limb& l : kLimbs) {
-    lines->InsertNextCell(l.points);
-    for (int p = 0; p < l.points; ++p) lines->InsertCellPoint(next++);
-    const double* c = l.leg ? legs : top;
-    const unsigned char rgb[3] = {static_cast<unsigned char>(255 * c[0]), static_cast<unsigned char>(255 * c[1]),
-                                  static_cast<unsigned char>(255 * c[2])};
-    colours->InsertNextTypedTuple(rgb);
+    const auto& c = l.leg ? legs : top;
+    tubes_.push_back(next);
+    for (int p = 0; p < l.points; ++p) {
+      for (int k = 0; k < kTubeSides; ++k) colours_->InsertNextTypedTuple(c.data());
+      if (p > 0)
+        for (int k = 0; k < kTubeSides; ++k) {
+          const vtkIdType a = next + (p - 1) * kTubeSides, b = next + p * kTubeSides;
+          const vtkIdType k1 = (k + 1) % kTubeSides;
+          const vtkIdType t1[3] = {a + k, b + k1, b + k}, t2[3] = {a + k, a + k1, b + k1};  // facing out
+          tris->InsertNextCell(3, t1);
+          tris->InsertNextCell(3, t2);
+        }
+    }
+    next += l.points * kTubeSides;
+    for (int end = 0; end < 2; ++end) {  // a centre and its ring, facing along the limb
+      for (int k = 0; k <= kTubeSides; ++k) colours_->InsertNextTypedTuple(c.data());
+      for (int k = 0; k < kTubeSides; ++k) {
+        const vtkIdType ring = next + 1, k1 = (k + 1) % kTubeSides;
+        const vtkIdType t[3] = {next, ring + (end ? k : k1), ring + (end ? k1 : k)};
+        tris->InsertNextCell(3, t);
+      }
+      next += kTubeSides + 1;
+    }
   }
-  vtkNew<vtkDoubleArray> radii;
-  radii->SetName("radius");
-  radii->SetNumberOfTuples(kLimbPoints);
-  limbs_->SetPoints(lp);
-  limbs_->SetLines(lines);
-  limbs_->GetCellData()->SetScalars(colours);
-  limbs_->GetPointData()->SetScalars(radii);
-  vtkNew<vtkTubeFilter> tubes;
-  tubes->SetInputData(limbs_);
-  tubes->SetVaryRadiusToVaryRadiusByAbsoluteScalar();
-  tubes->SetNumberOfSides(18);
-  tubes->CappingOn();
-  vtkNew<vtkPolyDataMapper> tm;
-  tm->SetInputConnection(tubes->GetOutputPort());
-  tm->SetScalarModeToUseCellData();
-  auto ta = vtkSmartPointer<vtkActor>::New();
-  ta->SetMapper(tm);
+  // The joints rounded by a ball as wide as the limb there; the arms' in the top's colour.
+  for (const auto& b : kBalls) add_shape(&small_sphere_, b.second == kKnee || b.second == kAnkle ? legs : top);
+  chest_ = parts_.size(), add_shape(&sphere_, top);
+  add_shape(&sphere_, top);    // belly
+  add_shape(&sphere_, legs);   // pelvis
+  add_shape(&sphere_, skin);   // head
+  for (int k = 0; k < 2; ++k) add_shape(&hand_sphere_, skin);
+  for (int k = 0; k < 2; ++k) add_shape(&box_, k == 0 ? right : left), add_shape(&box_, k == 0 ? right : left);  // rear, toes
+  points_ = vtkSmartPointer<vtkPoints>::New();
+  points_->SetDataTypeToFloat();
+  points_->SetNumberOfPoints(next);
+  normals_ = vtkSmartPointer<vtkFloatArray>::New();
+  normals_->SetNumberOfComponents(3);
+  normals_->SetNumberOfTuples(next);
+  mesh_ = vtkSmartPointer<vtkPolyData>::New();
+  mesh_->SetPoints(points_);
+  mesh_->SetPolys(tris);
+  mesh_->GetPointData()->SetNormals(normals_);
+  mesh_->GetPointData()->SetScalars(colours_);
+  vtkNew<vtkPolyDataMapper> m;
+  m->SetInputData(mesh_);
+  m->SetColorModeToDirectScalars();
+  body_ = vtkSmartPointer<vtkActor>::New();
+  body_->SetMapper(m);
+  body_->GetProperty()->SetOpacity(opacity);
+  // Some ambient light, so that faces turned from the light (a shoe's top seen from the side) are never black.
+  body_->GetProperty()->SetAmbient(0.3);
+  body_->GetProperty()->SetDiffuse(0.75);
+  body_->GetProperty()->SetSpecular(0.12);
+  body_->GetProperty()->SetSpecularPower(20);
+  ren->AddActor(body_);
 
-  joints_ = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> jp;
-  jp->SetNumberOfPoints(static_cast<vtkIdType>(kBalls.size()));
-  vtkNew<vtkDoubleArray> jr;
-  jr->SetName("radius");
-  jr->SetNumberOfTuples(static_cast<vtkIdType>(kBalls.size()));
-  joints_->SetPoints(jp);
-  joints_->GetPointData()->SetScalars(jr);
-  vtkNew<vtkSphereSource> ball;
-  ball->SetRadius(1.0);
-  ball->SetThetaResolution(18);
-  ball->SetPhiResolution(12);
-  vtkNew<vtkGlyph3D> glyphs;
-  glyphs->SetInputData(joints_);
-  glyphs->SetSourceConnection(ball->GetOutputPort());
-  glyphs->SetScaleModeToScaleByScalar();
-  glyphs->SetScaleFactor(1.0);
-  vtkNew<vtkPolyDataMapper> jm;
-  jm->SetInputConnection(glyphs->GetOutputPort());
-  jm->ScalarVisibilityOff();
-  auto ja = vtkSmartPointer<vtkActor>::New();
-  ja->SetMapper(jm);
-  ja->GetProperty()->SetColor(legs[0], legs[1], legs[2]);
-  for (vtkActor* a : {ta.Get(), ja.Get()}) {
-    a->GetProperty()->SetOpacity(opacity);
-    shade(a);
-    a->SetPosition(0, 0, lane_z_);
-    ren->AddActor(a);
+  // A soft shadow on the floor under the body: a disc darkest in the middle, fading to the floor at its rim
+  // (colours blended into the floor's, so the shadow is opaque unless the body is translucent). Under the
+  // metre lines and the footprints.
+  {
+    constexpr int kSides = 40;
+    constexpr std::array<double, 4> kRadius = {0.0, 0.45, 0.75, 1.0}, kDarkness = {0.30, 0.28, 0.14, 0.0};
+    const double shade_rgb[3] = {0.15, 0.15, 0.17};
+    const bool translucent = opacity < 1.0;
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkUnsignedCharArray> rgba;
+    rgba->SetNumberOfComponents(translucent ? 4 : 3);
+    for (std::size_t r = 0; r < kRadius.size(); ++r)
+      for (int k = 0; k < (r == 0 ? 1 : kSides); ++k) {
+        const double a = 2.0 * M_PI * k / kSides;
+        pts->InsertNextPoint(kRadius[r] * std::cos(a), 0, kRadius[r] * std::sin(a));
+        const double d = kDarkness[r];
+        unsigned char c[4];
+        for (int i = 0; i < 3; ++i)
+          c[i] = static_cast<unsigned char>(std::lround(255 * (translucent ? shade_rgb[i] : kGroundRgb[i] + d * (shade_rgb[i] - kGroundRgb[i]))));
+        c[3] = static_cast<unsigned char>(std::lround(255 * d * opacity));
+        rgba->InsertNextTypedTuple(c);
+      }
+    vtkNew<vtkCellArray> disc_tris;
+    auto ring = [](std::size_t r, int k) { return r == 0 ? vtkIdType{0} : static_cast<vtkIdType>(1 + (r - 1) * kSides + (k % kSides)); };
+    for (int k = 0; k < kSides; ++k) {
+      const vtkIdType fan[3] = {0, ring(1, k + 1), ring(1, k)};
+      disc_tris->InsertNextCell(3, fan);
+      for (std::size_t r = 1; r + 1 < kRadius.size(); ++r) {
+        const vtkIdType q[4] = {ring(r, k), ring(r, k + 1), ring(r + 1, k + 1), ring(r + 1, k)};
+        disc_tris->InsertNextCell(4, q);
+      }
+    }
+    vtkNew<vtkPolyData> disc;
+    disc->SetPoints(pts);
+    disc->SetPolys(disc_tris);
+    disc->GetPointData()->SetScalars(rgba);
+    vtkNew<vtkPolyDataMapper> dm;
+    dm->SetInputData(disc);
+    dm->SetColorModeToDirectScalars();
+    shadow_ = vtkSmartPointer<vtkActor>::New();
+    shadow_->SetMapper(dm);
+    shadow_->GetProperty()->SetLighting(false);
+    vtkNew<vtkMatrix4x4> sm;
+    shadow_->SetUserMatrix(sm);
   }
-  placed_ = {ta, ja};
-
-  chest_ = ellipsoid(ren, top, opacity);
-  belly_ = ellipsoid(ren, top, opacity);
-  pelvis_ = ellipsoid(ren, legs, opacity);
-  head_ = ellipsoid(ren, skin, opacity);
-  for (int k = 0; k < 2; ++k) {
-    hands_[k] = ellipsoid(ren, skin, opacity, 12);
-    rear_[k] = box(ren, k == 0 ? right : left, opacity);
-    toes_[k] = box(ren, k == 0 ? right : left, opacity);
-  }
-  // A soft shadow on the floor under the body: nested discs, darker towards the middle.
-  vtkNew<vtkRegularPolygonSource> disc;
-  disc->SetNumberOfSides(40);
-  disc->SetRadius(1.0);
-  disc->SetNormal(0, 1, 0);
-  disc->SetCenter(0, 0, 0);
-  vtkNew<vtkPolyDataMapper> dm;
-  dm->SetInputConnection(disc->GetOutputPort());
-  shadow_ = vtkSmartPointer<vtkActor>::New();
-  shadow_->SetMapper(dm);
-  shadow_->GetProperty()->SetColor(0.15, 0.15, 0.17);
-  shadow_->GetProperty()->SetOpacity(0.22 * opacity);
-  shadow_->GetProperty()->SetLighting(false);
-  vtkNew<vtkMatrix4x4> sm;
-  shadow_->SetUserMatrix(sm);
   ren->AddActor(shadow_);
   resize(s);
 }
@@ -280,67 +329,111 @@ void BodyFigure::resize(const SubjectResult& s) {
   size_ = z;
   const double girth[] = {z.thigh_top, 0.5 * (z.thigh_top + z.knee) * 1.05, z.knee, z.calf, z.ankle,
                           z.shoulder, z.elbow, z.wrist, z.neck, z.waist};
-  vtkDataArray* radii = limbs_->GetPointData()->GetScalars();
-  vtkIdType p = 0;
+  radii_.clear();
   for (const Limb& l : kLimbs)
-    for (int k = 0; k < l.points; ++k) radii->SetTuple1(p++, girth[l.girth[static_cast<std::size_t>(k)]]);
-  radii->Modified();
-  vtkDataArray* jr = joints_->GetPointData()->GetScalars();
-  for (std::size_t k = 0; k < kBalls.size(); ++k) jr->SetTuple1(static_cast<vtkIdType>(k), girth[kBalls[k].second]);
-  jr->Modified();
+    for (int k = 0; k < l.points; ++k) radii_.push_back(girth[l.girth[static_cast<std::size_t>(k)]]);
+  for (const auto& b : kBalls) radii_.push_back(girth[b.second]);
+}
+
+void BodyFigure::place(std::size_t part, const glm::dvec3& o, const glm::dvec3& ex, const glm::dvec3& ey, const glm::dvec3& ez) {
+  const Part& pt = parts_[part];
+  const glm::dmat3 m(ex, ey, ez);
+  const glm::dmat3 n = glm::inverse(glm::transpose(m));  // normals turn with the inverse transpose
+  float* p = static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(3 * pt.first);
+  float* q = normals_->GetPointer(3 * pt.first);
+  const auto& sp = pt.shape->points;
+  const auto& sn = pt.shape->normals;
+  for (std::size_t k = 0; k < sp.size(); ++k) {
+    const glm::dvec3 a = o + m * sp[k];
+    glm::dvec3 b = n * sn[k];
+    const double len = glm::length(b);
+    if (len > 0) b /= len;
+    for (int i = 0; i < 3; ++i) p[3 * k + i] = static_cast<float>(a[i]), q[3 * k + i] = static_cast<float>(b[i]);
+  }
 }
 
 void BodyFigure::pose(const Trial& tr, double f, double dx) {
   const glm::dvec3 shift(dx, 0, lane_z_);
-  for (auto& a : placed_) a->SetPosition(dx, 0, lane_z_);
-  auto P = [&](int k) { return trial_point(tr, f, k); };
+  auto P = [&](int k) { return trial_point(tr, f, k) + shift; };
   const glm::dvec3 root = P(J(Joint::HumanoidRoot)), rs = P(J(Joint::RShoulder)), ls = P(J(Joint::LShoulder));
   const glm::dvec3 mid_shoulder = 0.5 * (rs + ls);
   // Point -1 of a limb: between the shoulders.
   auto at = [&](int k) { return k == -1 ? mid_shoulder : P(k); };
-  vtkPoints* lp = limbs_->GetPoints();
-  vtkIdType p = 0;
-  for (const Limb& l : kLimbs)
+  float* pts = static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(0);
+  float* nrm = normals_->GetPointer(0);
+  auto put = [&](vtkIdType id, const glm::dvec3& a, const glm::dvec3& n) {
+    for (int i = 0; i < 3; ++i) pts[3 * id + i] = static_cast<float>(a[i]), nrm[3 * id + i] = static_cast<float>(n[i]);
+  };
+  std::size_t r = 0;
+  for (std::size_t limb = 0; limb < kLimbs.size(); ++limb) {
+    const Limb& l = kLimbs[limb];
+    std::array<glm::dvec3, 3> line{};
     for (int k = 0; k < l.points; ++k) {
       const auto i = static_cast<std::size_t>(k);
       const glm::dvec3 a = at(l.from[i]), b = at(l.to[i]);
-      const glm::dvec3 q = a + unit(l.along[i]) * (b - a);
-      lp->SetPoint(p++, q.x, q.y, q.z);
+      line[i] = a + unit(l.along[i]) * (b - a);
     }
-  lp->Modified();
-  vtkPoints* jp = joints_->GetPoints();
-  for (std::size_t k = 0; k < kBalls.size(); ++k) {
-    const glm::dvec3 q = P(kBalls[k].first);
-    jp->SetPoint(static_cast<vtkIdType>(k), q.x, q.y, q.z);
+    const auto n = static_cast<std::size_t>(l.points);
+    const glm::dvec3 span = line[n - 1] - line[0];
+    const glm::dvec3 axis = glm::length(span) > 1e-9 ? glm::normalize(span) : glm::dvec3(0, -1, 0);
+    // The rings' frame: across the limb, kept from twisting by the walkway's sideways axis.
+    glm::dvec3 u = glm::cross(axis, glm::dvec3(0, 0, 1));
+    if (glm::length(u) < 1e-6) u = glm::cross(axis, glm::dvec3(1, 0, 0));
+    u = glm::normalize(u);
+    const glm::dvec3 v = glm::cross(axis, u);
+    vtkIdType id = tubes_[limb];
+    for (std::size_t k = 0; k < n; ++k) {
+      const double rad = radii_[r + k];
+      for (int s = 0; s < kTubeSides; ++s) {
+        const double a = 2.0 * M_PI * s / kTubeSides;
+        const glm::dvec3 dir = std::cos(a) * u + std::sin(a) * v;
+        put(id++, line[k] + rad * dir, dir);
+      }
+    }
+    for (int end = 0; end < 2; ++end) {
+      const std::size_t k = end ? n - 1 : 0;
+      const glm::dvec3 out = end ? axis : -axis;
+      const double rad = radii_[r + k];
+      put(id++, line[k], out);
+      for (int s = 0; s < kTubeSides; ++s) {
+        const double a = 2.0 * M_PI * s / kTubeSides;
+        put(id++, line[k] + rad * (std::cos(a) * u + std::sin(a) * v), out);
+      }
+    }
+    r += n;
   }
-  jp->Modified();
+  for (std::size_t k = 0; k < kBalls.size(); ++k) {
+    const double rad = radii_[r + k];
+    place(k, P(kBalls[k].first), glm::dvec3(rad, 0, 0), glm::dvec3(0, rad, 0), glm::dvec3(0, 0, rad));
+  }
+  const std::size_t chest = chest_, belly = chest + 1, pelvis = chest + 2, head = chest + 3, hands = chest + 4, shoes = chest + 6;
 
   const Sizes& z = size_;
   glm::dvec3 fwd, up, right;
   // The chest: an ellipsoid over the upper trunk, turned with the shoulders.
   frame(mid_shoulder - root, rs - ls, fwd, up, right);
   const double trunk = glm::length(mid_shoulder - root);
-  place(chest_, root + 0.64 * (mid_shoulder - root) + shift, fwd * z.chest_depth, up * (0.40 * trunk), right * z.chest_width);
+  place(chest, root + 0.64 * (mid_shoulder - root), fwd * z.chest_depth, up * (0.40 * trunk), right * z.chest_width);
   // The abdomen joins it to the pelvis.
-  place(belly_, root + 0.28 * (mid_shoulder - root) + shift, fwd * (0.92 * z.chest_depth), up * (0.26 * trunk),
+  place(belly, root + 0.28 * (mid_shoulder - root), fwd * (0.92 * z.chest_depth), up * (0.26 * trunk),
         right * (0.86 * z.chest_width));
   // The pelvis, turned with the hips.
   const glm::dvec3 rh = P(J(Joint::RHip)), lh = P(J(Joint::LHip));
   frame(mid_shoulder - root, rh - lh, fwd, up, right);
-  place(pelvis_, 0.5 * (rh + lh) + up * (0.25 * z.pelvis_height) + shift, fwd * z.pelvis_depth, up * z.pelvis_height,
+  place(pelvis, 0.5 * (rh + lh) + up * (0.25 * z.pelvis_height), fwd * z.pelvis_depth, up * z.pelvis_height,
         right * z.pelvis_width);
   // The head: between the skull base and the top of the head, a little deeper than wide.
   const glm::dvec3 base = P(J(Joint::Skullbase)), crown = P(site_point(Site::HeadTop));
   frame(crown - base, rs - ls, fwd, up, right);
-  const double head = glm::length(crown - base);
-  place(head_, base + 0.5 * (crown - base) + fwd * (0.08 * head) + shift, fwd * (0.5 * head * 0.86), up * (0.5 * head * 1.02),
-        right * (0.5 * head * 0.74));
+  const double head_size = glm::length(crown - base);
+  place(head, base + 0.5 * (crown - base) + fwd * (0.08 * head_size), fwd * (0.5 * head_size * 0.86), up * (0.5 * head_size * 1.02),
+        right * (0.5 * head_size * 0.74));
   for (int k = 0; k < 2; ++k) {
     // Hands: flattened ellipsoids from the wrist to the finger tips.
     const glm::dvec3 wrist = P(J(k == 0 ? Joint::RWrist : Joint::LWrist)), tip = P(site_point(k == 0 ? Site::RHand : Site::LHand));
     frame(tip - wrist, rs - ls, fwd, up, right);
     const double len = glm::length(tip - wrist);
-    place(hands_[static_cast<std::size_t>(k)], wrist + 0.5 * (tip - wrist) + shift, fwd * z.hand_thickness, up * (0.5 * len),
+    place(hands + static_cast<std::size_t>(k), wrist + 0.5 * (tip - wrist), fwd * z.hand_thickness, up * (0.5 * len),
           right * (0.5 * z.hand_width));
     // Shoes: the rear foot, from behind the heel to the ball, with its sole on the foot's sole plane (found
     // from the ankle, the midtarsal joint and the heel point, which lie in the foot's own sagittal plane);
@@ -355,15 +448,18 @@ void BodyFigure::pose(const Trial& tr, double f, double dx) {
     // The sole passes through the ball; the heel point is a little above it (the heel's rounded back).
     const double back = glm::dot(heel - ballp, sole_fwd) - z.heel_margin;
     const glm::dvec3 origin = ballp + back * sole_fwd;
-    place(rear_[static_cast<std::size_t>(k)], origin + shift, sole_fwd * (-back), sole_up * z.shoe_height, across * z.foot_width);
+    place(shoes + 2 * static_cast<std::size_t>(k), origin, sole_fwd * (-back), sole_up * z.shoe_height, across * z.foot_width);
     const glm::dvec3 toe_fwd = glm::normalize(toe - ballp);
     const glm::dvec3 toe_up = glm::normalize(glm::cross(across, toe_fwd));
-    place(toes_[static_cast<std::size_t>(k)], ballp + shift, toe_fwd * glm::length(toe - ballp), toe_up * z.toe_height,
+    place(shoes + 2 * static_cast<std::size_t>(k) + 1, ballp, toe_fwd * glm::length(toe - ballp), toe_up * z.toe_height,
           across * (0.92 * z.foot_width));
   }
   // The shadow under the pelvis, on the floor.
-  place(shadow_, glm::dvec3(root.x, 0.002, root.z) + shift, glm::dvec3(z.shadow_length, 0, 0), glm::dvec3(0, 1, 0),
-        glm::dvec3(0, 0, z.shadow_width));
+  points_->Modified();
+  normals_->Modified();
+  mesh_->Modified();
+  place_actor(shadow_, glm::dvec3(root.x, 0.0005, root.z), glm::dvec3(z.shadow_length, 0, 0), glm::dvec3(0, 1, 0),
+              glm::dvec3(0, 0, z.shadow_width));
 }
 
 }  // namespace agewalk

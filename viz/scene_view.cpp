@@ -42,7 +42,6 @@ namespace agewalk {
 
 namespace {
 
-const double kGround[3] = {0.93, 0.93, 0.90};
 constexpr double kLaneWidth = 1.2;  // m between lanes
 constexpr Colour kForceColour{235, 185, 0};  // the ground reaction force arrows: no subject or side has it
 
@@ -176,7 +175,7 @@ struct SceneView::Impl {
     pm->SetInputConnection(plane->GetOutputPort());
     vtkNew<vtkActor> ground;
     ground->SetMapper(pm);
-    ground->GetProperty()->SetColor(kGround[0], kGround[1], kGround[2]);
+    ground->GetProperty()->SetColor(kGroundRgb[0], kGroundRgb[1], kGroundRgb[2]);
     ground->GetProperty()->SetLighting(false);  // flat: the headlight grazes it, and unlit is cheaper to fill
     v.renderer->AddActor(ground);
     // Metre lines across the walkway, and the lane edges.
@@ -249,7 +248,7 @@ struct SceneView::Impl {
       // Drawn over the scene (in world coordinates, as a 2-D overlay): the force runs up along the stance
       // leg, which would hide it. The arrow in one colour that no subject or side has, the butterfly in the
       // foot's side colour.
-      auto on_top = [&](vtkPolyData* pd, Colour c, double opacity, float width) {
+      auto on_top = [&](vtkPolyData* pd, Colour c, double alpha, float width) {
         vtkNew<vtkCoordinate> world;
         world->SetCoordinateSystemToWorld();
         vtkNew<vtkPolyDataMapper2D> m;
@@ -258,7 +257,7 @@ struct SceneView::Impl {
         vtkNew<vtkActor2D> a;
         a->SetMapper(m);
         a->GetProperty()->SetColor(c.r / 255.0, c.g / 255.0, c.b / 255.0);
-        a->GetProperty()->SetOpacity(opacity);
+        a->GetProperty()->SetOpacity(alpha);
         a->GetProperty()->SetLineWidth(width);
         ren->AddActor2D(a);
       };
@@ -468,7 +467,7 @@ struct SceneView::Impl {
       const Colour c = e.side == Side::Right ? style.right : style.left;
       const double rgb[3] = {double(c.r), double(c.g), double(c.b)};
       unsigned char mix[3];
-      for (int k = 0; k < 3; ++k) mix[k] = static_cast<unsigned char>(rgb[k] + fade * (255 * kGround[k] - rgb[k]));
+      for (int k = 0; k < 3; ++k) mix[k] = static_cast<unsigned char>(rgb[k] + fade * (255 * kGroundRgb[k] - rgb[k]));
       pcol->InsertNextTypedTuple(mix);
     }
     w.prints->SetPoints(pp);
