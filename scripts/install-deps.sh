@@ -14,8 +14,10 @@ packages=(
   # visualisation and video (VTK's Debian build brings Qt 5 with it), and rendering without a display
   libvtk9-dev libx11-dev libvtk9-qt-dev qtbase5-dev libqt5opengl5-dev libopencv-dev
   xvfb xauth ffmpeg
-  # labels in any script: one face with Latin, Greek, Cyrillic and CJK, for the 3D view, charts and the app
-  fonts-wqy-zenhei
+  # labels in any script: one face with Latin, Greek, Cyrillic and CJK, one with symbols and emoji (in
+  # outline, as VTK and OpenCV draw text), for the 3D view, charts, strips and the app; FreeType to ask
+  # which of them has a label's characters
+  fonts-wqy-zenhei fonts-symbola libfreetype-dev
   # H.264 at x264's fast presets through OpenCV's GStreamer backend (appsrc, videoconvert, x264enc, mp4mux)
   gstreamer1.0-plugins-base gstreamer1.0-plugins-good gstreamer1.0-plugins-ugly
 )

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <stdexcept>
 
 namespace agewalk {
@@ -89,34 +90,36 @@ std::vector<std::size_t> strobe_frames(const Trial& t, const StrobeOptions& o) {
 // FreeType with the font the 3D view uses for it (OpenCV's own Hershey fonts have Latin glyphs only).
 class TitleFont {
  public:
-  TitleFont() {
-    if (script_font_file().empty()) return;
-    try {
-      ft_ = cv::freetype::createFreeType2();
-      ft_->loadFontData(script_font_file(), 0);
-    } catch (const cv::Exception&) {
-      ft_.release();
-    }
-  }
   int width(const std::string& text) const {
     int base = 0;
-    if (beyond_ascii(text)) return ft_->getTextSize(text, kHeight, -1, &base).width;
+    if (cv::freetype::FreeType2* ft = face_for(text)) return ft->getTextSize(text, kHeight, -1, &base).width;
     return cv::getTextSize(text, kFont, kTitleScale, 1, &base).width;
   }
   void draw(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar& colour) const {
-    if (beyond_ascii(text)) ft_->putText(img, text, at, kHeight, colour, -1, cv::LINE_AA, true);
+    if (cv::freetype::FreeType2* ft = face_for(text)) ft->putText(img, text, at, kHeight, colour, -1, cv::LINE_AA, true);
     else cv::putText(img, text, at, kFont, kTitleScale, colour, 1, cv::LINE_AA);
   }
 
  private:
   static constexpr int kHeight = 15;  // px, about the Hershey title's size
-  bool beyond_ascii(const std::string& text) const {
-    if (ft_.empty()) return false;
-    for (unsigned char ch : text)
-      if (ch >= 0x80) return true;
-    return false;
+  // The FreeType face for a text beyond ASCII (loaded once per font file), or null for OpenCV's own font.
+  cv::freetype::FreeType2* face_for(const std::string& text) const {
+    const std::string& file = font_file_for(text);
+    if (file.empty()) return nullptr;
+    auto it = faces_.find(file);
+    if (it == faces_.end()) {
+      cv::Ptr<cv::freetype::FreeType2> ft;
+      try {
+        ft = cv::freetype::createFreeType2();
+        ft->loadFontData(file, 0);
+      } catch (const cv::Exception&) {
+        ft.release();
+      }
+      it = faces_.emplace(file, ft).first;
+    }
+    return it->second.get();
   }
-  cv::Ptr<cv::freetype::FreeType2> ft_;
+  mutable std::map<std::string, cv::Ptr<cv::freetype::FreeType2>> faces_;
 };
 
 std::string strobe_png(const StudyResult& study, const StrobeOptions& o) {

@@ -29,6 +29,9 @@
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTest>
+#include <QTextLayout>
+#include <QGlyphRun>
+#include <QHeaderView>
 #include <QTimer>
 #include <X11/Xlib.h>
 
@@ -40,6 +43,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 using namespace agewalk;
@@ -348,8 +352,9 @@ TEST(App, ClickingOrDraggingInAChartScrubsTheClock) {
   QTest::mouseRelease(diagram, Qt::LeftButton, Qt::NoModifier, QPoint(mid.x() + 60, mid.y()));
   EXPECT_GT(app.w.document().time(), t_mid);
   for (VtkPanel* p : app.w.panels())
-    if (p->on_screen())
+    if (p->on_screen()) {
       for (ChartView* c : p->charts()) EXPECT_DOUBLE_EQ(c->time(), app.w.document().time());
+    }
 }
 
 // The kinetics tab, behind the joint angles: out of sight it is not drawn; brought forward it draws the
@@ -369,7 +374,9 @@ TEST(App, TheKineticsTabDrawsBothSubjectsOnTheOneClockWhenShown) {
   const int frames = kinetics->frames_rendered();
   QTest::qWait(100);
   // Nothing drawn out of sight (OpenGL widgets may still repaint what they last drew).
-  if (g_views == "pictures") EXPECT_EQ(kinetics->frames_rendered(), frames);
+  if (g_views == "pictures") {
+    EXPECT_EQ(kinetics->frames_rendered(), frames);
+  }
   for (ChartView* c : kinetics->charts()) EXPECT_NE(c->time(), 1.5);
   dock->raise();
   auto at_clock = [&] {
@@ -617,6 +624,36 @@ TEST(App, TheViewMenuShowsTheGroundReactionForces) {
   EXPECT_LT(yellow(), 5);
   EXPECT_DOUBLE_EQ(app.w.document().time(), 2.0);
   app.w.set_forces_shown(before);
+}
+
+// A subject called "Oma 👵" keeps its emoji in the A-versus-B table's header: every character of the label
+// finds a glyph (Qt falls back through fontconfig to the installed symbols face; before it was installed,
+// the table showed a box).
+TEST(App, AnEmojiInALabelHasAGlyphInTheTable) {
+  App app;
+  const std::string path = temp("emoji.agewalk.json");
+  {
+    std::ofstream f(path);
+    f << R"({"format": "agewalk-session/1", "subjects": [{"label": "Enkelin \ud83d\udeb6", "age": 25},
+             {"label": "Oma \ud83d\udc75", "age": 80}]})";
+  }
+  ASSERT_TRUE(app.w.open_session(QString::fromStdString(path)));
+  QTableWidget* table = app.w.metrics_table();
+  QTableWidgetItem* header = table->horizontalHeaderItem(2);
+  ASSERT_NE(header, nullptr);
+  const QString label = header->text();
+  ASSERT_TRUE(label.contains(QString::fromUtf8("\U0001F475"))) << label.toStdString();
+  QTextLayout layout(label, table->horizontalHeader()->font());
+  layout.beginLayout();
+  layout.createLine();
+  layout.endLayout();
+  int glyphs = 0, missing = 0;
+  for (const QGlyphRun& run : layout.glyphRuns())
+    for (quint32 g : run.glyphIndexes()) ++glyphs, missing += g == 0;
+  std::printf("'%s': %d glyphs, %d missing\n", label.toStdString().c_str(), glyphs, missing);
+  EXPECT_GE(glyphs, 5);
+  EXPECT_EQ(missing, 0);
+  std::remove(path.c_str());
 }
 
 // The window at the three sizes people run it at (1280x720, 1366x768, 1600x900), against its image

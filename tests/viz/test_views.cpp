@@ -492,6 +492,26 @@ TEST(Views, LabelsInChineseAndGreekKeepTheirGlyphs) {
   EXPECT_GT(chinese, latin / 2);
   EXPECT_GT(greek, latin / 2);
   EXPECT_GT(mixed, latin + chinese / 2);
+  // Emoji, beyond the Basic Multilingual Plane: drawn with the symbols font (from a copy whose full-Unicode
+  // character map comes first, the only map VTK reads), not left blank.
+  if (font_file_for("Oma \U0001F475").find("Symbola") == std::string::npos) GTEST_SKIP() << "no emoji font: install fonts-symbola";
+  const std::size_t oma = ink("Oma"), oma_emoji = ink("Oma \U0001F475"), emoji = ink("\U0001F475\U0001F6B6");
+  std::printf("ink: Oma %zu, Oma + older woman %zu, older woman + pedestrian %zu px\n", oma, oma_emoji, emoji);
+  EXPECT_GT(emoji, oma / 2);      // blank before: VTK had read the map without emoji
+  EXPECT_GT(oma_emoji, emoji);    // the name in the same face as its emoji
+}
+
+// Each text takes the installed face with the most of its characters; ASCII keeps VTK's own font.
+TEST(Fonts, EachTextTakesTheFaceThatHasItsCharacters) {
+  EXPECT_EQ(font_file_for("young 25 y"), "");
+  if (script_font_file().find("wqy") != std::string::npos) {
+    EXPECT_NE(font_file_for("\u5F20\u4F1F").find("wqy"), std::string::npos);
+    EXPECT_NE(font_file_for("\u5F20\u4F1F \U0001F475").find("wqy"), std::string::npos);  // two CJK, one emoji
+  }
+  const std::string emoji = font_file_for("Oma \U0001F475\uFE0F");  // the variation selector needs no glyph
+  if (emoji.find("Symbola") == std::string::npos) GTEST_SKIP() << "no emoji font: install fonts-symbola";
+  EXPECT_NE(emoji.find("full-unicode-map-first"), std::string::npos) << emoji;
+  EXPECT_NE(font_file_for("\u5F20 \U0001F475\U0001F6B6").find("Symbola"), std::string::npos);
 }
 
 // Small pictures, raised cameras: each walker's head stands below the label over it (the lowest row of the
