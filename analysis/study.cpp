@@ -1,5 +1,7 @@
 #include "analysis/study.h"
 
+#include "engine/cpu_state.h"
+
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
@@ -34,6 +36,7 @@ void reuse_large_allocations() {
 
 SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& pattern, const SpeedLaw& law,
                           const StudyOptions& options, const Profile* profile) {
+  clear_upper_vector_state();
   Subject s = session.subjects.at(i);
   if (session.match_speed) {
     s.speed.kind = SpeedSpec::Kind::Value;

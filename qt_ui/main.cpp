@@ -43,7 +43,10 @@ class EditBenchmark {
       QTimer::singleShot(0, &w_, [this] { step(); });
       return;
     }
-    if (made_ > static_cast<int>(times_.size())) times_.push_back(w_.last_edit_to_replot_ms());
+    if (made_ > static_cast<int>(times_.size())) {
+      times_.push_back(w_.last_edit_to_replot_ms());
+      recompute_.push_back(w_.document().last_recompute_ms());
+    }
     if (static_cast<int>(times_.size()) == n_ + 2) {
       report();
       return;
@@ -60,19 +63,20 @@ class EditBenchmark {
   }
   void report() {
     // The first edit of each kind warms up (first use of its code paths and shaders): reported apart.
-    std::vector<double> t(times_.begin() + 2, times_.end());
+    std::vector<double> t(times_.begin() + 2, times_.end()), r(recompute_.begin() + 2, recompute_.end());
     std::sort(t.begin(), t.end());
+    std::sort(r.begin(), r.end());
     double sum = 0;
     for (double x : t) sum += x;
     std::printf("edit to replot over %d edits: median %.1f ms, mean %.1f, worst %.1f; first age and hip edits %.1f and "
-                "%.1f ms (%dx%d window, every panel, %s)\n",
+                "%.1f ms (%dx%d window, every panel, %s); of which the subject's re-run: median %.1f ms\n",
                 n_, t[t.size() / 2], sum / static_cast<double>(t.size()), t.back(), times_[0], times_[1], w_.width(),
-                w_.height(), backend_name());
+                w_.height(), backend_name(), r[r.size() / 2]);
     QCoreApplication::exit(0);
   }
   agewalk::MainWindow& w_;
   int n_ = 0, made_ = 0;
-  std::vector<double> times_;
+  std::vector<double> times_, recompute_;
 };
 
 }  // namespace

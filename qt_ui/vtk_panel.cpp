@@ -3,6 +3,7 @@
 #include <QSurfaceFormat>
 
 #include "viz/canvas.h"
+#include "engine/cpu_state.h"
 
 #include <QMouseEvent>
 #include <QWheelEvent>
@@ -103,6 +104,7 @@ void VtkPanel::show_time(double t) {
   for (auto& c : charts_) c->update(t);
   if (gl_) {
     gl_->renderWindow()->Render();
+    clear_upper_vector_state();
   } else {
     // The 3D view changes with every move; a chart panel's picture only when a chart image was redrawn
     // (new data, size or page), else only its cursors move, which paintEvent draws.

@@ -1,5 +1,6 @@
 #include "viz/canvas.h"
 
+#include "engine/cpu_state.h"
 #include "viz/pixels.h"
 #include "viz/x_display.h"
 
@@ -24,6 +25,7 @@ Canvas::Canvas(int width, int height) : impl_(std::make_unique<Impl>()) {
   vtkRenderWindow* w = impl_->window;
   w->SetDisplayId(x_display());
   w->SetOffScreenRendering(1);
+  w->SwapBuffersOff();  // read back, never shown: no copy to the hidden X window (a round trip to the X server)
   w->SetMultiSamples(0);
   resize(width, height);
 }
@@ -45,6 +47,7 @@ const std::uint8_t* Canvas::render() {
   impl_->bgra.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
   vtk_pixels_to_bgr(impl_->rgba->GetPointer(0), 4, width, height, 4, impl_->bgra.data());
   ++impl_->renders;
+  clear_upper_vector_state();
   return impl_->bgra.data();
 }
 

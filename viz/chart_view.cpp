@@ -5,11 +5,13 @@
 #include "viz/views.h"
 
 #include "viz/chart_kind.h"
+#include "engine/cpu_state.h"
 #include "viz/pixels.h"
 #include "viz/x_display.h"
 
 #include <vtkActor2D.h>
 #include <vtkAxis.h>
+#include <vtkPropCollection.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkChartXY.h>
@@ -30,6 +32,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <vector>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -103,6 +106,7 @@ struct ChartView::Impl {
 
     canvas->SetDisplayId(x_display());
     canvas->SetOffScreenRendering(1);
+    canvas->SwapBuffersOff();  // read back, never shown: no copy to the hidden X window
     canvas->SetMultiSamples(0);
     canvas->AddRenderer(canvas_renderer);
     canvas_renderer->SetBackground(1, 1, 1);
@@ -217,7 +221,16 @@ struct ChartView::Impl {
   void draw_image() {
     ++redraws;
     canvas->SetSize(width, height);
-    canvas_renderer->RemoveAllViewProps();
+    // What the last drawing added goes; the context actor stays: removing it would release its device's
+    // shaders, buffers and text textures (vtkViewport::RemoveViewProp), which every redraw then rebuilt.
+    {
+      std::vector<vtkProp*> drop;
+      vtkPropCollection* props = canvas_renderer->GetViewProps();
+      props->InitTraversal();
+      while (vtkProp* prop = props->GetNextProp())
+        if (prop != canvas_actor.Get()) drop.push_back(prop);
+      for (vtkProp* prop : drop) canvas_renderer->RemoveViewProp(prop);
+    }
     ChartCanvas c = canvas_of();
     if (!spec.fill) {
       if (spec.after_layout) spec.after_layout(c);
@@ -229,12 +242,13 @@ struct ChartView::Impl {
         canvas_actor->SetScene(canvas_scene);
         canvas_scene->SetRenderer(canvas_renderer);
       }
-      canvas_renderer->AddActor(canvas_actor);
+      if (!canvas_renderer->HasViewProp(canvas_actor)) canvas_renderer->AddActor(canvas_actor);
       canvas_scene->ClearItems();
       vtkNew<vtkChartXY> chart;
       canvas_scene->AddItem(chart);
       spec.fill(chart, c);
       canvas->Render();  // lays the axes out and draws
+      clear_upper_vector_state();
       vtkAxis* bx = chart->GetAxis(vtkAxis::BOTTOM);
       vtkAxis* ly = chart->GetAxis(vtkAxis::LEFT);
       px0 = bx->GetPoint1()[0];
@@ -250,6 +264,7 @@ struct ChartView::Impl {
     }
     grabber->Modified();
     grabber->Update();
+    clear_upper_vector_state();
     if (host) {
       keep_picture(grabber->GetOutput());
       return;

@@ -1,7 +1,7 @@
 #include "viz/renderer.h"
 
-
 #include "engine/atomic_file.h"
+#include "engine/cpu_state.h"
 #include "viz/fonts.h"
 #include "viz/pixels.h"
 #include "viz/x_display.h"
@@ -48,6 +48,7 @@ struct Renderer::Impl {
   Impl(const StudyResult& s, const RenderOptions& o) : study(s), options(o) {
     window->SetDisplayId(x_display());
     window->SetOffScreenRendering(1);
+    window->SwapBuffersOff();  // read back, never shown: no copy to the hidden X window
     window->SetSize(o.width, o.height);
     window->SetMultiSamples(o.multisampling ? 4 : 0);
     if (options.style.font_px <= 0)
@@ -104,12 +105,14 @@ void Renderer::draw(double t) {
   if (impl_->scene) impl_->scene->update(t);
   for (auto& c : impl_->charts) c->update(t);
   impl_->window->Render();
+  clear_upper_vector_state();
 }
 
 const std::vector<unsigned char>& Renderer::grab_rgb() {
   vtkWindowToImageFilter* grab = impl_->grabber;
   grab->Modified();
   grab->Update();
+  clear_upper_vector_state();
   vtkImageData* img = grab->GetOutput();
   int dims[3];
   img->GetDimensions(dims);
