@@ -21,3 +21,6 @@ add_library(agewalk_analysis STATIC
   trial.cpp
   validation.cpp)
 target_link_libraries(agewalk_analysis PUBLIC agewalk_engine PRIVATE agewalk_warnings)
+# The leg's inverse dynamics run frames side by side in the vector registers (`#pragma omp simd`, no
+# OpenMP runtime).
+set_source_files_properties(kinetics.cpp PROPERTIES COMPILE_OPTIONS -fopenmp-simd)

@@ -1,14 +1,13 @@
 #include "analysis/kinetics.h"
 
 #include <algorithm>
+#include <memory>
 #include <type_traits>
 #include <cmath>
 
 namespace agewalk {
 
 namespace {
-
-double cross(const glm::dvec2& a, const glm::dvec2& b) { return a.x * b.y - a.y * b.x; }
 
 // d/dt by central differences, one-sided at the ends.
 template <class T>
@@ -50,7 +49,10 @@ void low_pass_interleaved(double* data, std::size_t frames, std::size_t channels
   const double a0 = b.a0, a1 = b.a1, a2 = b.a2, b1 = b.b1, b2 = b.b2;
   // Padded with a reflection of the first samples, so that the start does not ring.
   const std::size_t pad = b.pad(n);
-  std::vector<double> in((n + pad) * c), out((n + pad) * c);
+  // Uninitialised: every element is written before it is read (a zeroed vector would be filled twice).
+  const std::unique_ptr<double[]> in_store(new double[(n + pad) * c]), out_store(new double[(n + pad) * c]);
+  double* in = in_store.get();
+  double* out = out_store.get();
   auto pass = [&](bool backwards) {
     // Frame i of the series in the direction of the pass.
     auto at = [&](std::size_t i) { return data + (backwards ? n - 1 - i : i) * c; };
@@ -59,8 +61,8 @@ void low_pass_interleaved(double* data, std::size_t frames, std::size_t channels
       const double* mirror = at(pad - i);
       for (std::size_t k = 0; k < c; ++k) in[i * c + k] = 2.0 * first[k] - mirror[k];
     }
-    for (std::size_t i = 0; i < n; ++i) std::copy(at(i), at(i) + c, in.begin() + static_cast<std::ptrdiff_t>((pad + i) * c));
-    std::copy(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(2 * c), out.begin());
+    for (std::size_t i = 0; i < n; ++i) std::copy(at(i), at(i) + c, in + (pad + i) * c);
+    std::copy(in, in + 2 * c, out);
     for (std::size_t i = 2; i < n + pad; ++i) {
       const double* x0 = &in[i * c];
       const double* x1 = x0 - c;
@@ -70,7 +72,7 @@ void low_pass_interleaved(double* data, std::size_t frames, std::size_t channels
       const double* y2 = y1 - c;
       for (std::size_t k = 0; k < c; ++k) y0[k] = a0 * x0[k] + a1 * x1[k] + a2 * x2[k] + b1 * y1[k] + b2 * y2[k];
     }
-    for (std::size_t i = 0; i < n; ++i) std::copy(&out[(pad + i) * c], &out[(pad + i) * c] + c, at(i));
+    for (std::size_t i = 0; i < n; ++i) std::copy(out + (pad + i) * c, out + (pad + i + 1) * c, at(i));
   };
   pass(false);
   pass(true);
@@ -110,52 +112,116 @@ template std::vector<double> low_pass(const std::vector<double>&, double, double
 template std::vector<glm::dvec2> low_pass(const std::vector<glm::dvec2>&, double, double);
 template std::vector<glm::dvec3> low_pass(const std::vector<glm::dvec3>&, double, double);
 
-LegDynamics leg_inverse_dynamics(const LegMotion& m, const std::array<LegSegment, 3>& seg, double g) {
-  const std::size_t n = m.hip.size();
-  LegDynamics out;
-  out.hip.assign(n, 0.0), out.knee.assign(n, 0.0), out.ankle.assign(n, 0.0);
-  // Segments from proximal to distal end: thigh hip->knee, shank knee->ankle, foot ankle->toe.
-  const std::vector<glm::dvec2>* ends[3][2] = {{&m.hip, &m.knee}, {&m.knee, &m.ankle}, {&m.ankle, &m.toe}};
-  std::array<std::vector<double>, 3> alpha;
-  std::array<std::vector<glm::dvec2>, 3> com, acc;
-  std::array<std::vector<double>, 3> omega;
-  for (int s = 0; s < 3; ++s) {
-    const auto& p = *ends[s][0];
-    const auto& d = *ends[s][1];
-    com[s].resize(n);
-    for (std::size_t i = 0; i < n; ++i) com[s][i] = p[i] + seg[s].com * (d[i] - p[i]);
-    acc[s] = derivative(derivative(com[s], m.rate), m.rate);
-    // The segment's angular velocity from its direction and that direction's rate of change (the angle's
-    // derivative, without the angle: no arc tangent per frame and nothing to unwrap).
-    std::vector<glm::dvec2> dir(n);
-    for (std::size_t i = 0; i < n; ++i) dir[i] = d[i] - p[i];
-    const std::vector<glm::dvec2> turn = derivative(dir, m.rate);
-    omega[s].resize(n);
-    for (std::size_t i = 0; i < n; ++i) omega[s][i] = cross(dir[i], turn[i]) / std::max(glm::dot(dir[i], dir[i]), 1e-12);
-    alpha[s] = derivative(omega[s], m.rate);
-  }
-  out.thigh_omega = omega[0], out.shank_omega = omega[1], out.foot_omega = omega[2];
-  const glm::dvec2 gravity(0, -g);
-  for (std::size_t i = 0; i < n; ++i) {
-    // What the distal neighbour (or the ground) does to the segment: a force at a point, and a moment.
-    glm::dvec2 force = m.force.empty() ? glm::dvec2(0) : m.force[i];
-    glm::dvec2 at = m.cop.empty() ? m.toe[i] : m.cop[i];
-    double moment = 0;
-    double* result[3] = {&out.hip[i], &out.knee[i], &out.ankle[i]};
-    for (int s = 2; s >= 0; --s) {
-      const LegSegment& q = seg[static_cast<std::size_t>(s)];
-      const glm::dvec2 c = com[s][i], joint = (*ends[s][0])[i];
-      // m a = F_p + F_d + m g; I alpha = M_p + M_d + (r_p - c) x F_p + (r_d - c) x F_d.
-      const glm::dvec2 f_p = q.mass * (acc[s][i] - gravity) - force;
-      const double m_p = q.inertia * alpha[s][i] - moment - cross(joint - c, f_p) - cross(at - c, force);
-      *result[s] = m_p;
-      // The segment above feels the opposite, at this segment's proximal joint.
-      force = -f_p;
-      moment = -m_p;
-      at = joint;
+namespace {
+
+// The leg's dynamics in both planes at once: sagittal (x forward, y up; rotation about z) and frontal (z,
+// y; rotation about x, counter-clockwise seen from behind). The two share the vertical force, so one pass
+// of the Newton-Euler chain gives both; each plane's numbers are exactly what the planar solution gives.
+// joint(q, i): joint q (hip, knee, ankle, toe) at frame i; force(i) and at(i): the ground's force on the
+// foot and its point of application.
+struct BothPlanes {
+  LegDynamics sagittal, frontal;  // frontal: the hip's and the knee's moments only (what is reported)
+};
+
+template <class Joint, class Force, class At>
+BothPlanes leg_dynamics(std::size_t n, double rate, Joint&& joint, Force&& force_at, At&& point_at,
+                        const std::array<LegSegment, 3>& seg, double g) {
+  BothPlanes out;
+  LegDynamics& S = out.sagittal;
+  S.hip.resize(n), S.knee.resize(n), S.ankle.resize(n), S.thigh_omega.resize(n), S.shank_omega.resize(n), S.foot_omega.resize(n);
+  out.frontal.hip.resize(n), out.frontal.knee.resize(n);
+  if (n < 2) return out;
+  // The joints (hip, knee, ankle, toe), the ground's force and its point, and the joints' velocities, as one
+  // array per coordinate: the frames side by side in the vector registers below. Every derivative is
+  // derivative()'s (central differences, one-sided at the ends), so the numbers are the same.
+  const std::unique_ptr<double[]> store(new double[34 * n]);  // every element written before it is read
+  auto column = [&](std::size_t c) { return store.get() + c * n; };
+  double *j[3][4], *v[3][4];  // [coordinate][joint]
+  for (std::size_t q = 0; q < 4; ++q) {
+    for (std::size_t c = 0; c < 3; ++c) j[c][q] = column(4 * c + q), v[c][q] = column(12 + 4 * c + q);
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::dvec3 p = joint(q, i);
+      j[0][q][i] = p.x, j[1][q][i] = p.y, j[2][q][i] = p.z;
     }
   }
+  double *fx = column(24), *fy = column(25), *fz = column(26), *ax = column(27), *ay = column(28), *az = column(29);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec3 f = force_at(i), a = point_at(i);
+    fx[i] = f.x, fy[i] = f.y, fz[i] = f.z, ax[i] = a.x, ay[i] = a.y, az[i] = a.z;
+  }
+  const double half = 0.5 * rate;
+  for (std::size_t c = 0; c < 3; ++c)
+    for (std::size_t q = 0; q < 4; ++q) {
+      const double* x = j[c][q];
+      double* d = v[c][q];
+      d[0] = (x[1] - x[0]) * rate;
+      for (std::size_t i = 1; i + 1 < n; ++i) d[i] = (x[i + 1] - x[i - 1]) * half;
+      d[n - 1] = (x[n - 1] - x[n - 2]) * rate;
+    }
+  // Segments from proximal to distal end: thigh hip->knee, shank knee->ankle, foot ankle->toe. Each
+  // segment's angular velocity in each plane from its direction there and that direction's rate of change
+  // (the angle's derivative, without the angle: no arc tangent per frame and nothing to unwrap).
+  double* omega[2][3] = {{S.thigh_omega.data(), S.shank_omega.data(), S.foot_omega.data()}, {column(30), column(31), column(32)}};
+  auto spin = [&](std::size_t s, std::size_t i, std::size_t lo, std::size_t hi, double h) {
+    const double ux = j[0][s + 1][i] - j[0][s][i], uy = j[1][s + 1][i] - j[1][s][i], uz = j[2][s + 1][i] - j[2][s][i];
+    const double dx = ((j[0][s + 1][hi] - j[0][s][hi]) - (j[0][s + 1][lo] - j[0][s][lo])) * h;
+    const double dy = ((j[1][s + 1][hi] - j[1][s][hi]) - (j[1][s + 1][lo] - j[1][s][lo])) * h;
+    const double dz = ((j[2][s + 1][hi] - j[2][s][hi]) - (j[2][s + 1][lo] - j[2][s][lo])) * h;
+    omega[0][s][i] = (ux * dy - uy * dx) / std::max(ux * ux + uy * uy, 1e-12);
+    omega[1][s][i] = (uz * dy - uy * dz) / std::max(uz * uz + uy * uy, 1e-12);
+  };
+  for (std::size_t s = 0; s < 3; ++s) {
+    spin(s, 0, 0, 1, rate);
+#pragma omp simd
+    for (std::size_t i = 1; i < n - 1; ++i) spin(s, i, i - 1, i + 1, half);
+    spin(s, n - 1, n - 2, n - 1, rate);
+  }
+  double* result[2][3] = {{S.hip.data(), S.knee.data(), S.ankle.data()}, {out.frontal.hip.data(), out.frontal.knee.data(), column(33)}};
+  // Frame i, given its derivatives' neighbours (lo, hi) and their factor: derivative() again.
+  auto frame = [&](std::size_t i, std::size_t lo, std::size_t hi, double h) {
+    double acc[3][4];
+#pragma GCC unroll 4
+    for (std::size_t q = 0; q < 4; ++q)
+      for (std::size_t c = 0; c < 3; ++c) acc[c][q] = (v[c][q][hi] - v[c][q][lo]) * h;
+    // What the distal neighbour (or the ground) does to the segment: a force at a point, and a moment
+    // (sagittal about z, frontal about x, counter-clockwise in (x, y) and in (z, y)).
+    double Fx = fx[i], Fy = fy[i], Fz = fz[i], Ax = ax[i], Ay = ay[i], Az = az[i], Ms = 0, Mf = 0;
+#pragma GCC unroll 3
+    for (std::size_t up = 0; up < 3; ++up) {
+      const std::size_t k = 2 - up;  // foot, shank, thigh
+      const LegSegment& q = seg[k];
+      const double px = j[0][k][i], py = j[1][k][i], pz = j[2][k][i];
+      const double cx = px + q.com * (j[0][k + 1][i] - px), cy = py + q.com * (j[1][k + 1][i] - py),
+                   cz = pz + q.com * (j[2][k + 1][i] - pz);
+      const double gx = acc[0][k] + q.com * (acc[0][k + 1] - acc[0][k]), gy = acc[1][k] + q.com * (acc[1][k + 1] - acc[1][k]),
+                   gz = acc[2][k] + q.com * (acc[2][k + 1] - acc[2][k]);
+      const double alpha_s = (omega[0][k][hi] - omega[0][k][lo]) * h, alpha_f = (omega[1][k][hi] - omega[1][k][lo]) * h;
+      // m a = F_p + F_d + m g; I alpha = M_p + M_d + (r_p - c) x F_p + (r_d - c) x F_d.
+      const double Px = q.mass * gx - Fx, Py = q.mass * (gy + g) - Fy, Pz = q.mass * gz - Fz;
+      const double rx = px - cx, ry = py - cy, rz = pz - cz, dx = Ax - cx, dy = Ay - cy, dz = Az - cz;
+      const double ms = q.inertia * alpha_s - Ms - (rx * Py - ry * Px) - (dx * Fy - dy * Fx);
+      const double mf = q.inertia * alpha_f - Mf - (rz * Py - ry * Pz) - (dz * Fy - dy * Fz);
+      result[0][k][i] = ms;
+      result[1][k][i] = mf;
+      // The segment above feels the opposite, at this segment's proximal joint.
+      Fx = -Px, Fy = -Py, Fz = -Pz, Ms = -ms, Mf = -mf, Ax = px, Ay = py, Az = pz;
+    }
+  };
+  frame(0, 0, 1, rate);
+#pragma omp simd
+  for (std::size_t i = 1; i < n - 1; ++i) frame(i, i - 1, i + 1, half);
+  frame(n - 1, n - 2, n - 1, rate);
   return out;
+}
+
+}  // namespace
+
+LegDynamics leg_inverse_dynamics(const LegMotion& m, const std::array<LegSegment, 3>& seg, double g) {
+  const std::vector<glm::dvec2>* joints[4] = {&m.hip, &m.knee, &m.ankle, &m.toe};
+  auto joint = [&](std::size_t q, std::size_t i) { return glm::dvec3((*joints[q])[i], 0.0); };
+  auto force = [&](std::size_t i) { return m.force.empty() ? glm::dvec3(0) : glm::dvec3(m.force[i], 0.0); };
+  auto at = [&](std::size_t i) { return glm::dvec3(m.cop.empty() ? m.toe[i] : m.cop[i], 0.0); };
+  return leg_dynamics(m.hip.size(), m.rate, joint, force, at, seg, g).sagittal;
 }
 
 namespace {
@@ -201,16 +267,19 @@ double transition(double tau) {
 Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const KineticsOptions& options) {
   Kinetics k;
   const std::size_t n = tr.frames();
-  for (auto& v : k.frame) v.assign(n, 0.0);
   for (auto& c : k.cop) c.assign(n, glm::dvec3(0));
   k.total_vertical.assign(n, 0.0), k.total_ap.assign(n, 0.0), k.total_ml.assign(n, 0.0);
-  if (n < 3) return k;
+  if (n < 3) {
+    for (auto& v : k.frame) v.assign(n, 0.0);
+    return k;
+  }
   // The whole body's external force per kilogram: what its centre of mass needs, m (a + g).
   const double cutoff = options.cutoff_hz;
   const std::vector<glm::dvec3> a = derivative(derivative(low_pass(tr.com, tr.rate, cutoff), tr.rate), tr.rate);
   std::vector<glm::dvec3> total(n);
   for (std::size_t f = 0; f < n; ++f) total[f] = a[f] + glm::dvec3(0, kGravity, 0);
 
+  const double per_weight = 1.0 / kGravity;  // N/kg to body weights (a product: a division per value is slow)
   const StanceFrames st[2] = {stance_frames(tr, Side::Right), stance_frames(tr, Side::Left)};
   std::vector<glm::dvec3> foot_force[2] = {std::vector<glm::dvec3>(n, glm::dvec3(0)), std::vector<glm::dvec3>(n, glm::dvec3(0))};
   for (std::size_t f = 0; f < n; ++f) {
@@ -251,14 +320,15 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
 
   // Both legs' joints (hip, knee, ankle, midtarsal, right then left), filtered once, in three dimensions,
   // for both planes: the 24 channels run through the filter together.
-  std::vector<std::array<glm::dvec3, 8>> leg_joints(n);
+  const std::unique_ptr<std::array<glm::dvec3, 8>[]> leg_joints_store(new std::array<glm::dvec3, 8>[n]);
+  std::array<glm::dvec3, 8>* leg_joints = leg_joints_store.get();
   for (std::size_t f = 0; f < n; ++f)
     for (int s = 0; s < 2; ++s) {
       const Joint leg[4] = {hip[s], knee[s], ankle[s], mid[s]};
       for (int q = 0; q < 4; ++q) leg_joints[f][static_cast<std::size_t>(4 * s + q)] = tr.joints[f][index(leg[q])];
     }
   static_assert(sizeof(std::array<glm::dvec3, 8>) == 24 * sizeof(double));
-  low_pass_interleaved(&leg_joints.data()->front().x, n, 24, tr.rate, cutoff);
+  low_pass_interleaved(&leg_joints->front().x, n, 24, tr.rate, cutoff);
 
   for (int s = 0; s < 2; ++s) {
     const auto side = static_cast<std::size_t>(s);
@@ -266,7 +336,7 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
     // to the ball by heel off (when the heel has risen 1 cm), then on to halfway from the ball to the toe tip
     // by toe off.
     std::vector<double> cop_along(n, 0.0);
-    std::vector<glm::dvec3> cop(n, glm::dvec3(0));
+    std::vector<glm::dvec3>& cop = k.cop[side];  // zero while the foot is off the ground
     std::vector<std::vector<std::size_t>> frames_of_span(st[s].spans.size());
     for (std::size_t f = 0; f < n; ++f)
       if (st[s].interval[f] >= 0) frames_of_span[static_cast<std::size_t>(st[s].interval[f])].push_back(f);
@@ -282,22 +352,23 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
           heel_off = tr.time[f];
           break;
         }
+      // The rates at which the two stretches are covered (1/s; products in the loop, not divisions).
+      const double loading = 1.0 / std::max(heel_off - span.begin, 1e-6), rolling = 1.0 / std::max(span.end - heel_off, 1e-6);
       for (std::size_t f : frames) {
         const glm::dvec3 h = tr.sites[f][index(heel[s])], b = tr.sites[f][index(ball[s])], t = tr.sites[f][index(toe[s])];
         glm::dvec2 along(t.x - h.x, t.z - h.z);
         const double length = std::max(glm::length(along), 1e-6);
-        along /= length;
+        along *= 1.0 / length;
         const double to_ball = glm::dot(glm::dvec2(b.x - h.x, b.z - h.z), along);
         const double end = to_ball + 0.5 * (length - to_ball);
         const double time = tr.time[f];
         double c;
-        if (time <= heel_off) c = to_ball * std::clamp((time - span.begin) / std::max(heel_off - span.begin, 1e-6), 0.0, 1.0);
-        else c = to_ball + (end - to_ball) * std::clamp((time - heel_off) / std::max(span.end - heel_off, 1e-6), 0.0, 1.0);
+        if (time <= heel_off) c = to_ball * std::clamp((time - span.begin) * loading, 0.0, 1.0);
+        else c = to_ball + (end - to_ball) * std::clamp((time - heel_off) * rolling, 0.0, 1.0);
         cop_along[f] = c;
         cop[f] = glm::dvec3(h.x + c * along.x, 0.0, h.z + c * along.y);
       }
     }
-    k.cop[side] = cop;
     // This leg's filtered joints: hip, knee, ankle, midtarsal.
     auto joint_at = [&](std::size_t q, std::size_t f) { return leg_joints[f][4 * side + q]; };
     // The segments' lengths (for their moments of inertia): the mean over a frame in ten is plenty.
@@ -310,59 +381,55 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
       lengths[2] += glm::length(J[index(mid[s])] - J[index(ankle[s])]);
     }
     for (double& l : lengths) l /= static_cast<double>(sampled);
-    // The leg in the sagittal plane, per kilogram of body mass.
-    LegMotion lm;
-    lm.rate = tr.rate;
-    auto project = [&](LegMotion& m, auto plane, auto force_of) {
-      for (auto* v : {&m.hip, &m.knee, &m.ankle, &m.toe, &m.force, &m.cop}) v->resize(n);
-      for (std::size_t f = 0; f < n; ++f) {
-        m.hip[f] = plane(joint_at(0, f));
-        m.knee[f] = plane(joint_at(1, f));
-        m.ankle[f] = plane(joint_at(2, f));
-        m.toe[f] = plane(joint_at(3, f));
-        m.force[f] = force_of(foot_force[s][f]);
-        m.cop[f] = plane(cop[f]);
-      }
-    };
-    project(lm, [](const glm::dvec3& p) { return glm::dvec2(p.x, p.y); }, [](const glm::dvec3& F) { return glm::dvec2(F.x, F.y); });
+    // The leg in the sagittal plane and, seen from behind, in the frontal one (across the walking direction,
+    // +z the right, and up), per kilogram of body mass. The force on a stance foot acts at its centre of
+    // pressure; the segments' radii of gyration about the fore-aft axis are taken as those about the
+    // mediolateral one (long, slender segments).
     auto segment = [](double m, double com, double gyration, double length) {
       return LegSegment{m, m * (gyration * length) * (gyration * length), com};
     };
     const std::array<LegSegment, 3> segs = {segment(mass.thigh, mass.thigh_com, mass.thigh_gyration, lengths[0]),
                                             segment(mass.shank, mass.shank_com, mass.shank_gyration, lengths[1]),
                                             segment(mass.foot, mass.foot_com, mass.foot_gyration, lengths[2])};
-    const LegDynamics d = leg_inverse_dynamics(lm, segs);
-    // The same leg in the frontal plane, seen from behind: across the walking direction (+z, the right) and
-    // up. The force on a stance foot acts at its centre of pressure; the segments' radii of gyration about
-    // the fore-aft axis are taken as those about the mediolateral one (long, slender segments).
-    LegMotion frontal;
-    frontal.rate = tr.rate;
-    project(frontal, [](const glm::dvec3& p) { return glm::dvec2(p.z, p.y); }, [](const glm::dvec3& F) { return glm::dvec2(F.z, F.y); });
-    const LegDynamics fd = leg_inverse_dynamics(frontal, segs);
+    BothPlanes both = leg_dynamics(
+        n, tr.rate, joint_at, [&](std::size_t f) { return foot_force[s][f]; }, [&](std::size_t f) { return cop[f]; }, segs, kGravity);
+    LegDynamics& d = both.sagittal;
+    LegDynamics& fd = both.frontal;
     // Counter-clockwise seen from behind turns the right leg's foot outwards: for the right leg that is the
     // abductors' moment on the distal segment, for the left one the adductors'.
     const double outwards = s == 0 ? 1.0 : -1.0;
+    auto frame_of = [&](Kinetic q) -> std::vector<double>& { return k.frame[index(q) + side]; };
+    for (Kinetic q : {Kinetic::GrfVerticalR, Kinetic::GrfApR, Kinetic::GrfMlR, Kinetic::CopXR}) frame_of(q).resize(n);
+    double *vertical = frame_of(Kinetic::GrfVerticalR).data(), *ap = frame_of(Kinetic::GrfApR).data(),
+           *ml = frame_of(Kinetic::GrfMlR).data(), *along = frame_of(Kinetic::CopXR).data();
     for (std::size_t f = 0; f < n; ++f) {
-      auto put = [&](Kinetic q, double v) { k.frame[index(q) + side][f] = v; };
-      put(Kinetic::GrfVerticalR, foot_force[s][f].y / kGravity);
-      put(Kinetic::GrfApR, foot_force[s][f].x / kGravity);
-      put(Kinetic::GrfMlR, foot_force[s][f].z / kGravity);
-      put(Kinetic::CopXR, st[s].interval[f] >= 0 ? cop_along[f] : 0.0);
-      // Internal moments: plantarflexor, knee extensor and hip extensor positive.
-      put(Kinetic::AnkleMomentR, -d.ankle[f]);
-      put(Kinetic::KneeMomentR, d.knee[f]);
-      put(Kinetic::HipMomentR, -d.hip[f]);
-      put(Kinetic::AnklePowerR, d.ankle[f] * (d.foot_omega[f] - d.shank_omega[f]));
-      put(Kinetic::KneePowerR, d.knee[f] * (d.shank_omega[f] - d.thigh_omega[f]));
-      put(Kinetic::HipPowerR, d.hip[f] * (d.thigh_omega[f] - pelvis_omega[f]));
-      put(Kinetic::HipAbductorMomentR, outwards * fd.hip[f]);
-      put(Kinetic::KneeAbductorMomentR, outwards * fd.knee[f]);
+      vertical[f] = foot_force[s][f].y * per_weight;
+      ap[f] = foot_force[s][f].x * per_weight;
+      ml[f] = foot_force[s][f].z * per_weight;
+      along[f] = st[s].interval[f] >= 0 ? cop_along[f] : 0.0;
+      // Powers (moment x the joint's angular velocity), written over the segments' angular velocities, and
+      // the internal moments, written over the solution's: plantarflexor, knee extensor and hip extensor
+      // positive. Then the arrays become the curves' without a copy.
+      const double ankle_power = d.ankle[f] * (d.foot_omega[f] - d.shank_omega[f]);
+      const double knee_power = d.knee[f] * (d.shank_omega[f] - d.thigh_omega[f]);
+      const double hip_power = d.hip[f] * (d.thigh_omega[f] - pelvis_omega[f]);
+      d.foot_omega[f] = ankle_power, d.shank_omega[f] = knee_power, d.thigh_omega[f] = hip_power;
+      d.ankle[f] = -d.ankle[f], d.hip[f] = -d.hip[f];
+      fd.hip[f] *= outwards, fd.knee[f] *= outwards;
     }
+    frame_of(Kinetic::AnkleMomentR) = std::move(d.ankle);
+    frame_of(Kinetic::KneeMomentR) = std::move(d.knee);
+    frame_of(Kinetic::HipMomentR) = std::move(d.hip);
+    frame_of(Kinetic::AnklePowerR) = std::move(d.foot_omega);
+    frame_of(Kinetic::KneePowerR) = std::move(d.shank_omega);
+    frame_of(Kinetic::HipPowerR) = std::move(d.thigh_omega);
+    frame_of(Kinetic::HipAbductorMomentR) = std::move(fd.hip);
+    frame_of(Kinetic::KneeAbductorMomentR) = std::move(fd.knee);
   }
   for (std::size_t f = 0; f < n; ++f) {
-    k.total_vertical[f] = total[f].y / kGravity;
-    k.total_ap[f] = total[f].x / kGravity;
-    k.total_ml[f] = total[f].z / kGravity;
+    k.total_vertical[f] = total[f].y * per_weight;
+    k.total_ap[f] = total[f].x * per_weight;
+    k.total_ml[f] = total[f].z * per_weight;
   }
   const CycleSampler sampler[2] = {CycleSampler(tr, Side::Right), CycleSampler(tr, Side::Left)};
   for (std::size_t q = 0; q < kKineticCount; ++q) k.curve[q] = sampler[q % 2](k.frame[q]);

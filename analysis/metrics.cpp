@@ -90,23 +90,25 @@ CycleCurve CycleSampler::operator()(const std::vector<double>& y) const {
   out.strides = static_cast<int>(strides_.size());
   if (strides_.empty()) return out;
   // Mean and SD (n - 1) over the strides, sample by sample: a sum and a sum of squares about the first
-  // stride's value (shifted, so that the difference loses no precision).
+  // stride's value (shifted, so that the difference loses no precision). Stride by stride, each along its
+  // 101 samples.
+  const double* v = y.data();
+  auto value = [v](const At& a) { return v[a.frame] + a.weight * (v[a.frame + 1] - v[a.frame]); };
+  std::array<double, 101> shift{}, sum{}, ss{};
+  for (std::size_t i = 0; i <= 100; ++i) shift[i] = value(strides_[0][i]);
+  for (std::size_t k = 1; k < strides_.size(); ++k) {
+    const std::array<At, 101>& at = strides_[k];
+    for (std::size_t i = 0; i <= 100; ++i) {
+      const double d = value(at[i]) - shift[i];
+      sum[i] += d;
+      ss[i] += d * d;
+    }
+  }
   const double n = static_cast<double>(strides_.size());
   for (std::size_t i = 0; i <= 100; ++i) {
-    double shift = 0, sum = 0, ss = 0;
-    for (std::size_t k = 0; k < strides_.size(); ++k) {
-      const At& a = strides_[k][i];
-      const double v = y[a.frame] + a.weight * (y[a.frame + 1] - y[a.frame]) - (k == 0 ? 0.0 : shift);
-      if (k == 0) {
-        shift = v;
-        continue;
-      }
-      sum += v;
-      ss += v * v;
-    }
-    const double m = sum / n;
-    out.mean[i] = shift + m;
-    out.sd[i] = strides_.size() < 2 ? 0.0 : std::sqrt(std::max(ss - n * m * m, 0.0) / (n - 1));
+    const double m = sum[i] / n;
+    out.mean[i] = shift[i] + m;
+    out.sd[i] = strides_.size() < 2 ? 0.0 : std::sqrt(std::max(ss[i] - n * m * m, 0.0) / (n - 1));
   }
   return out;
 }
