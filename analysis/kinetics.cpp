@@ -42,6 +42,10 @@ struct Butterworth {
 
 // The filter of low_pass() over `frames` frames of `channels` interleaved values each (frame-major), in
 // place: the channels run side by side through each step of the recursion, which a single series cannot.
+// Built for the baseline and for AVX2, as solve_both_planes() below.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void low_pass_interleaved(double* data, std::size_t frames, std::size_t channels, double rate, double cutoff_hz) {
   const std::size_t n = frames, c = channels;
   if (cutoff_hz <= 0 || n < 4 || cutoff_hz >= 0.5 * rate || c == 0) return;
@@ -123,32 +127,23 @@ struct BothPlanes {
   LegDynamics sagittal, frontal;  // frontal: the hip's and the knee's moments only (what is reported)
 };
 
-template <class Joint, class Force, class At>
-BothPlanes leg_dynamics(std::size_t n, double rate, Joint&& joint, Force&& force_at, At&& point_at,
-                        const std::array<LegSegment, 3>& seg, double g) {
-  BothPlanes out;
+// The solution itself, on the columns leg_dynamics() below gathered: the joints (hip, knee, ankle, toe) per
+// coordinate in columns 0-11, the ground's force and its point in 24-29, the rest scratch. The frames run
+// side by side in the vector registers. Every derivative is derivative()'s (central differences, one-sided
+// at the ends), so the numbers are the same. Built twice, for the x86-64 baseline and for AVX2 (four frames
+// a step instead of two; picked when the program loads, by its CPU; no fused multiply-add, so the same
+// numbers either way).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void solve_both_planes(std::size_t n, double rate, double* store, const std::array<LegSegment, 3>& seg, double g,
+                       BothPlanes& out) {
   LegDynamics& S = out.sagittal;
-  S.hip.resize(n), S.knee.resize(n), S.ankle.resize(n), S.thigh_omega.resize(n), S.shank_omega.resize(n), S.foot_omega.resize(n);
-  out.frontal.hip.resize(n), out.frontal.knee.resize(n);
-  if (n < 2) return out;
-  // The joints (hip, knee, ankle, toe), the ground's force and its point, and the joints' velocities, as one
-  // array per coordinate: the frames side by side in the vector registers below. Every derivative is
-  // derivative()'s (central differences, one-sided at the ends), so the numbers are the same.
-  const std::unique_ptr<double[]> store(new double[34 * n]);  // every element written before it is read
-  auto column = [&](std::size_t c) { return store.get() + c * n; };
+  auto column = [&](std::size_t c) { return store + c * n; };
   double *j[3][4], *v[3][4];  // [coordinate][joint]
-  for (std::size_t q = 0; q < 4; ++q) {
+  for (std::size_t q = 0; q < 4; ++q)
     for (std::size_t c = 0; c < 3; ++c) j[c][q] = column(4 * c + q), v[c][q] = column(12 + 4 * c + q);
-    for (std::size_t i = 0; i < n; ++i) {
-      const glm::dvec3 p = joint(q, i);
-      j[0][q][i] = p.x, j[1][q][i] = p.y, j[2][q][i] = p.z;
-    }
-  }
-  double *fx = column(24), *fy = column(25), *fz = column(26), *ax = column(27), *ay = column(28), *az = column(29);
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::dvec3 f = force_at(i), a = point_at(i);
-    fx[i] = f.x, fy[i] = f.y, fz[i] = f.z, ax[i] = a.x, ay[i] = a.y, az[i] = a.z;
-  }
+  const double *fx = column(24), *fy = column(25), *fz = column(26), *ax = column(27), *ay = column(28), *az = column(29);
   const double half = 0.5 * rate;
   for (std::size_t c = 0; c < 3; ++c)
     for (std::size_t q = 0; q < 4; ++q) {
@@ -211,6 +206,28 @@ BothPlanes leg_dynamics(std::size_t n, double rate, Joint&& joint, Force&& force
 #pragma omp simd
   for (std::size_t i = 1; i < n - 1; ++i) frame(i, i - 1, i + 1, half);
   frame(n - 1, n - 2, n - 1, rate);
+}
+
+template <class Joint, class Force, class At>
+BothPlanes leg_dynamics(std::size_t n, double rate, Joint&& joint, Force&& force_at, At&& point_at,
+                        const std::array<LegSegment, 3>& seg, double g) {
+  BothPlanes out;
+  LegDynamics& S = out.sagittal;
+  S.hip.resize(n), S.knee.resize(n), S.ankle.resize(n), S.thigh_omega.resize(n), S.shank_omega.resize(n), S.foot_omega.resize(n);
+  out.frontal.hip.resize(n), out.frontal.knee.resize(n);
+  if (n < 2) return out;
+  const std::unique_ptr<double[]> store(new double[34 * n]);  // every element written before it is read
+  double* columns = store.get();
+  for (std::size_t q = 0; q < 4; ++q)
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::dvec3 p = joint(q, i);
+      columns[q * n + i] = p.x, columns[(4 + q) * n + i] = p.y, columns[(8 + q) * n + i] = p.z;
+    }
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::dvec3 f = force_at(i), a = point_at(i);
+    for (std::size_t c = 0; c < 3; ++c) columns[(24 + c) * n + i] = f[static_cast<glm::length_t>(c)], columns[(27 + c) * n + i] = a[static_cast<glm::length_t>(c)];
+  }
+  solve_both_planes(n, rate, columns, seg, g, out);
   return out;
 }
 
