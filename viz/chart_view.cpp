@@ -60,6 +60,7 @@ struct ChartView::Impl {
   vtkNew<vtkRenderWindow> canvas;
   vtkNew<vtkRenderer> canvas_renderer;
   vtkNew<vtkWindowToImageFilter> grabber;
+  vtkNew<vtkUnsignedCharArray> pixels;  // the canvas read back for a host (RGB, bottom row first)
   vtkSmartPointer<vtkContextActor> canvas_actor;
   vtkSmartPointer<vtkContextScene> canvas_scene;
 
@@ -262,29 +263,22 @@ struct ChartView::Impl {
       ChartCanvas laid_out = canvas_of();  // with the axes just laid out
       if (spec.after_layout && spec.after_layout(laid_out)) canvas->Render();
     }
+    if (host) {  // read straight into the picture's buffer: no image pipeline to run
+      canvas->GetPixelData(0, 0, width - 1, height - 1, 0, pixels, 0);
+      clear_upper_vector_state();
+      picture.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+      vtk_pixels_to_bgr(pixels->GetPointer(0), 3, width, height, 4, picture.data());
+      return;
+    }
     grabber->Modified();
     grabber->Update();
     clear_upper_vector_state();
-    if (host) {
-      keep_picture(grabber->GetOutput());
-      return;
-    }
     vtkNew<vtkImageData> image;
     image->DeepCopy(grabber->GetOutput());
     texture->SetInputData(image);
     texture->Modified();
     overlay->TexturedBackgroundOn();
   }
-
-  // The grabbed RGB image (bottom row first) as the host's picture (top row first, B G R A).
-  void keep_picture(vtkImageData* image) {
-    int dims[3];
-    image->GetDimensions(dims);
-    const auto w = static_cast<std::size_t>(dims[0]), h = static_cast<std::size_t>(dims[1]);
-    picture.resize(w * h * 4);
-    vtk_pixels_to_bgr(static_cast<const std::uint8_t*>(image->GetScalarPointer()), 3, dims[0], dims[1], 4, picture.data());
-  }
-
 };
 
 ChartView::ChartView(vtkRenderWindow* window, Rect area, ChartKind kind, const Style& style)
