@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <set>
 
 using namespace agewalk;
@@ -549,4 +550,37 @@ TEST(Views, AtEveryCameraTheHeadsStandBelowTheirLabels) {
       EXPECT_GT(head_top, label_bottom + 1) << "camera " << static_cast<int>(camera) << ", walker " << half;
     }
   }
+}
+
+// Every layout from every camera at 1280x720 with the solid body, written where a person looks at them
+// (build/test-output/viz/views): both subjects' clothes show in each (the young walker's blue, the elderly
+// walker's orange), and so does at least one shoe's side colour.
+TEST(Views, EveryLayoutFromEveryCameraShowsBothSolidBodiesAt1280x720) {
+  SKIP_WITHOUT_X;
+  const std::string dir = std::string(AGEWALK_BINARY_DIR) + "/test-output/viz/views";
+  std::filesystem::create_directories(dir);
+  for (Layout layout : {Layout::SideBySide, Layout::Stacked, Layout::Lanes, Layout::Ghost})
+    for (Camera camera : {Camera::Side, Camera::Front, Camera::Top, Camera::ThreeQuarter, Camera::Follow}) {
+      RenderOptions o = scene_only(1280, 720);
+      o.layout = layout;
+      o.camera = camera;
+      o.style.body = BodyLook::Solid;
+      Renderer r(study(), o);
+      r.draw(3.0);
+      const std::string file = dir + "/solid-" + name(layout) + "-" + name(camera) + ".png";
+      r.save_png(file);
+      const std::vector<unsigned char>& px = r.grab_bgr();
+      std::size_t blue = 0, orange = 0, green = 0;
+      for (std::size_t i = 0; i + 2 < px.size(); i += 3) {
+        const int b = px[i], g = px[i + 1], red = px[i + 2];
+        blue += b > red + 60 && b > g + 30;
+        orange += red > b + 80 && red > g + 25 && g > b;
+        green += g > red + 50 && g > b + 40;
+      }
+      std::printf("%-13s %-13s blue %6zu  orange %6zu  green %5zu px\n", name(layout), name(camera), blue, orange, green);
+      // Measured: at least 5,300 blue, 3,300 orange (the translucent ghost) and 400 green pixels.
+      EXPECT_GT(blue, 2500u) << file;
+      EXPECT_GT(orange, 1500u) << file;
+      EXPECT_GT(green, 150u) << file;
+    }
 }
