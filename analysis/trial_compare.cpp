@@ -1,5 +1,7 @@
 #include "analysis/trial_compare.h"
 
+#include <cctype>
+
 #include "analysis/format.h"
 #include "analysis/normative_fit.h"
 #include "engine/error.h"
@@ -24,15 +26,43 @@ TrialComparison compare_trial_with_model(const TrialInfo& trial, TrialPerson per
   const MarkerGait& g = *trial.gait;
   if (g.steps == 0 || g.strides == 0) throw LoadError(file, "", "holds too few gait events for a stride to compare");
   if (g.hip[0].strides == 0 && g.hip[1].strides == 0) throw LoadError(file, "", "has no angles to compare: " + g.angles_problem);
-  if (!(person.age >= L::kAgeMin && person.age <= L::kAgeMax))
-    throw LoadError("--age", "", "must be in [" + format_number("%g", L::kAgeMin) + ", " + format_number("%g", L::kAgeMax) + "] years, got " + format_number("%g", person.age));
   TrialComparison c;
   c.trial = trial;
+  const FilePerson& in_file = trial.person;
+  // Which of the file's parameters gave a value (the first source naming the key).
+  auto source = [&](const char* what) {
+    for (const std::string& f : in_file.sources) {
+      std::string u = f;
+      for (char& ch : u) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      if (u.find(what) != std::string::npos) return f;
+    }
+    return std::string("the file");
+  };
+  c.age_from = "given";
+  if (person.age <= 0) {
+    if (!in_file.age) throw LoadError(file, "", "says no age (no SUBJECTS:AGE or PROCESSING:Age): give --age");
+    person.age = *in_file.age, c.age_from = source("AGE");
+  }
+  if (!(person.age >= L::kAgeMin && person.age <= L::kAgeMax))
+    throw LoadError("--age", "", "must be in [" + format_number("%g", L::kAgeMin) + ", " + format_number("%g", L::kAgeMax) + "] years, got " + format_number("%g", person.age));
+  c.sex_from = "given";
+  if (!person.sex) {
+    if (in_file.sex) {
+      person.sex = *in_file.sex;
+      c.sex_from = source("SEX");
+      if (c.sex_from == "the file") c.sex_from = source("GENDER");
+    } else {
+      person.sex = Sex::Female, c.sex_from = "not said";
+    }
+  }
+  c.height_from = "given";
+  if (person.height <= 0 && in_file.height_m) person.height = *in_file.height_m, c.height_from = source("HEIGHT");
   if (person.height <= 0) {
     // The thigh's top (the trochanter) above the floor as 0.530 of the height (the model's leg).
     if (!(g.thigh_top_height_m > 0)) throw LoadError(file, "", "says no height: give --height (the markers hold no thigh top and heel)");
     person.height = g.thigh_top_height_m / 0.530;
     c.height_from_markers = true;
+    c.height_from = "the markers";
   }
   if (!(person.height >= L::kHeightMin && person.height <= L::kHeightMax))
     throw LoadError(c.height_from_markers ? file : "--height", "", "gives a height of " + format_number("%.2f", person.height) +
@@ -43,7 +73,7 @@ TrialComparison compare_trial_with_model(const TrialInfo& trial, TrialPerson per
   Subject sub;
   sub.label = "model";
   sub.age = person.age;
-  sub.sex = person.sex;
+  sub.sex = *person.sex;
   sub.height = person.height;
   sub.speed.kind = SpeedSpec::Kind::Value;
   sub.speed.value = speed;
@@ -92,9 +122,12 @@ TrialComparison compare_trial_with_model(const TrialInfo& trial, TrialPerson per
 }
 
 std::string trial_comparison_table(const TrialComparison& c) {
-  std::string out = c.trial.path + " beside the model of the same person: " + format_number("%.0f", c.person.age) + " years, " +
-                    std::string(name(c.person.sex)) + ", " + format_number("%.2f m", c.person.height) +
-                    (c.height_from_markers ? " (from the markers)" : "") + ", at the trial's " +
+  auto from = [](const std::string& f) {
+    return f == "given" ? std::string() : f == "not said" ? " (" + f + ")" : " (from " + f + ")";
+  };
+  std::string out = c.trial.path + " beside the model of the same person: " + format_number("%.0f", c.person.age) + " years" +
+                    from(c.age_from) + ", " + std::string(name(*c.person.sex)) + from(c.sex_from) + ", " +
+                    format_number("%.2f m", c.person.height) + from(c.height_from) + ", at the trial's " +
                     format_number("%.2f m/s", c.model.metrics.speed_mps) + "\n";
   char line[200];
   std::snprintf(line, sizeof line, "  %-22s %10s %10s %10s  %s\n", "metric", "this trial", "model", "trial-model", "unit");
@@ -113,8 +146,9 @@ std::string trial_comparison_table(const TrialComparison& c) {
 std::string trial_comparison_json(const TrialComparison& c) {
   nlohmann::ordered_json j;
   j["file"] = c.trial.path;
-  j["person"] = {{"age", c.person.age}, {"sex", std::string(name(c.person.sex))}, {"height_m", c.person.height},
-                 {"height_from_markers", c.height_from_markers}};
+  j["person"] = {{"age", c.person.age}, {"sex", std::string(name(*c.person.sex))}, {"height_m", c.person.height},
+                 {"height_from_markers", c.height_from_markers}, {"age_from", c.age_from}, {"sex_from", c.sex_from},
+                 {"height_from", c.height_from}};
   j["model_speed_mps"] = c.model.metrics.speed_mps;
   j["metrics"] = nlohmann::ordered_json::array();
   for (const TrialComparisonRow& r : c.rows)

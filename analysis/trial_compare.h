@@ -7,15 +7,19 @@
 #include "analysis/trial_info.h"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace agewalk {
 
+// Who walked. Given values win; what is not given comes from the file's SUBJECTS or PROCESSING parameters
+// (FilePerson); else the height from the markers (the thigh's top, standing, over 0.530 of the height) and
+// the sex female; the age must be given or in the file.
 struct TrialPerson {
-  double age = 0;     // years; required
-  Sex sex = Sex::Female;
-  double height = 0;  // m; 0: from the markers (the thigh's top, standing, over 0.530 of the height)
+  double age = 0;            // years; 0: the file's
+  std::optional<Sex> sex;    // none: the file's, else female
+  double height = 0;         // m; 0: the file's, else from the markers
 };
 
 struct TrialComparisonRow {
@@ -25,8 +29,9 @@ struct TrialComparisonRow {
 
 struct TrialComparison {
   TrialInfo trial;
-  TrialPerson person;          // as used (the height estimated when it was not given)
+  TrialPerson person;          // as used: every value set
   bool height_from_markers = false;
+  std::string age_from, sex_from, height_from;  // "given", the file's parameter, "the markers" or "not said"
   SubjectResult model;         // at the trial's speed
   std::vector<TrialComparisonRow> rows;  // lab and model side by side
   // The lab's curves (both sides' mean) against the model's (right side) over the cycle: r and RMS (deg).

@@ -3,6 +3,7 @@
 #include "analysis/format.h"
 #include "engine/error.h"
 #include "engine/json_reader.h"
+#include "engine/subject.h"
 
 #include <nlohmann/json.hpp>
 
@@ -34,6 +35,73 @@ std::string read_binary_file(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+std::string upper(std::string s) {
+  for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return s;
+}
+
+}  // namespace
+
+FilePerson person_in_file(const C3dFile& file) {
+  using L = SubjectLimits;
+  FilePerson p;
+  // The first parameter found of `names` (GROUP:NAME, any case), as the file spells it.
+  auto find = [&](std::initializer_list<const char*> names) -> std::pair<std::string, const C3dParameter*> {
+    for (const char* n : names)
+      for (const auto& [key, param] : file.parameters)
+        if (upper(key) == n) return {key, &param};
+    return {"", nullptr};
+  };
+  auto number = [&](std::initializer_list<const char*> names, auto use) {
+    const auto [key, param] = find(names);
+    if (!param) return;
+    if (param->numbers.empty() || !std::isfinite(param->numbers.front())) {
+      p.problems.push_back(key + ": not a number");
+      return;
+    }
+    if (use(param->numbers.front(), key)) p.sources.push_back(key);
+  };
+  number({"SUBJECTS:AGE", "SUBJECT:AGE", "PROCESSING:AGE"}, [&](double v, const std::string& key) {
+    if (v < L::kAgeMin || v > L::kAgeMax) {
+      p.problems.push_back(key + " " + format_number("%g", v) + ": outside the model's " + format_number("%g", L::kAgeMin) + "-" +
+                           format_number("%g", L::kAgeMax) + " years");
+      return false;
+    }
+    p.age = v;
+    return true;
+  });
+  number({"SUBJECTS:HEIGHT", "SUBJECT:HEIGHT", "PROCESSING:HEIGHT"}, [&](double v, const std::string& key) {
+    const double m = v <= 3 ? v : v >= 100 && v <= 300 ? v / 100 : v >= 1000 ? v / 1000 : -1;
+    if (!(m >= L::kHeightMin && m <= L::kHeightMax)) {
+      p.problems.push_back(key + " " + format_number("%g", v) + ": not a height of " + format_number("%g", L::kHeightMin) + "-" +
+                           format_number("%g", L::kHeightMax) + " m (in m, cm or mm)");
+      return false;
+    }
+    p.height_m = m;
+    return true;
+  });
+  number({"SUBJECTS:MASS", "SUBJECTS:WEIGHT", "SUBJECT:MASS", "SUBJECT:WEIGHT", "PROCESSING:BODYMASS", "PROCESSING:MASS"},
+         [&](double v, const std::string& key) {
+           if (v < L::kMassMin || v > L::kMassMax) {
+             p.problems.push_back(key + " " + format_number("%g", v) + ": outside the model's " + format_number("%g", L::kMassMin) + "-" +
+                                  format_number("%g", L::kMassMax) + " kg");
+             return false;
+           }
+           p.mass_kg = v;
+           return true;
+         });
+  const auto [key, param] = find({"SUBJECTS:SEX", "SUBJECTS:GENDER", "SUBJECT:SEX", "SUBJECT:GENDER", "PROCESSING:SEX", "PROCESSING:GENDER"});
+  if (param) {
+    const std::string v = param->strings.empty() ? "" : upper(param->strings.front());
+    if (v == "F" || v == "FEMALE" || v == "W" || v == "WOMAN") p.sex = Sex::Female, p.sources.push_back(key);
+    else if (v == "M" || v == "MALE" || v == "MAN") p.sex = Sex::Male, p.sources.push_back(key);
+    else p.problems.push_back(key + " '" + (param->strings.empty() ? "" : param->strings.front()) + "': not female or male");
+  }
+  return p;
+}
+
 TrialInfo describe_trial(const std::string& path, const std::vector<MarkerSet>& extra_sets) {
   const auto dot = path.find_last_of('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot);
@@ -46,6 +114,7 @@ TrialInfo describe_trial(const std::string& path, const std::vector<MarkerSet>& 
   std::vector<MarkerSet> sets = builtin_marker_sets();
   sets.insert(sets.end(), extra_sets.begin(), extra_sets.end());
   t.marker_set = recognise_marker_set(t.file.labels, sets);
+  t.person = person_in_file(t.file);
   try {
     const double rate = t.file.analog_rate > 0 ? t.file.analog_rate : 1.0;
     // On the file's clock, as its events: frame 1 at time 0.
@@ -151,6 +220,17 @@ std::string trial_info_json(const TrialInfo& t) {
   } else {
     j["gait"] = {{"problem", t.gait_problem}};
   }
+  {
+    const FilePerson& p = t.person;
+    nlohmann::ordered_json q = nlohmann::ordered_json::object();
+    if (p.age) q["age"] = *p.age;
+    if (p.sex) q["sex"] = *p.sex == Sex::Male ? "male" : "female";
+    if (p.height_m) q["height_m"] = *p.height_m;
+    if (p.mass_kg) q["mass_kg"] = *p.mass_kg;
+    q["from"] = p.sources;
+    if (!p.problems.empty()) q["problems"] = p.problems;
+    j["person"] = q;
+  }
   j["labels"] = c.labels;
   j["marker_set"] = {{"name", t.marker_set.recognised ? t.marker_set.set : ""},
                      {"recognised", t.marker_set.recognised},
@@ -185,6 +265,19 @@ std::string trial_info_table(const TrialInfo& t) {
   if (!t.plates_problem.empty()) out += "    (not read: " + t.plates_problem + ")\n";
   row("events", std::to_string(c.events.size()));
   for (const C3dEvent& e : c.events) out += "    " + format_number("%7.3f s", e.time) + "  " + e.context + " " + e.label + "\n";
+  {
+    const FilePerson& p = t.person;
+    std::string says;
+    auto add = [&](const std::string& w) { says += (says.empty() ? "" : ", ") + w; };
+    if (p.age) add(format_number("%g years", *p.age));
+    if (p.sex) add(*p.sex == Sex::Male ? "male" : "female");
+    if (p.height_m) add(format_number("%.2f m", *p.height_m));
+    if (p.mass_kg) add(format_number("%.1f kg", *p.mass_kg));
+    std::string from;
+    for (const std::string& f : p.sources) from += (from.empty() ? "" : ", ") + f;
+    row("person", p.empty() ? "not said (no SUBJECTS or PROCESSING age, sex, height or mass)" : says + " (" + from + ")");
+    for (const std::string& q : p.problems) out += "    (not used: " + q + ")\n";
+  }
   row("marker set", marker_set_words(t.marker_set));
   if (t.gait) {
     const MarkerGait& g = *t.gait;
@@ -200,8 +293,8 @@ std::string trial_info_table(const TrialInfo& t) {
     for (int s = 0; s < 2; ++s) {
       const auto k = static_cast<std::size_t>(s);
       if (g.hip[k].strides == 0) continue;
-      auto range = [](const CycleCurve& c) {
-        return *std::max_element(c.mean.begin(), c.mean.end()) - *std::min_element(c.mean.begin(), c.mean.end());
+      auto range = [](const CycleCurve& curve) {
+        return *std::max_element(curve.mean.begin(), curve.mean.end()) - *std::min_element(curve.mean.begin(), curve.mean.end());
       };
       row(s == 0 ? "right angles" : "left angles",
           "hip ROM " + format_number("%.1f", range(g.hip[k])) + ", knee " + format_number("%.1f", g.knee[k].mean[0]) +

@@ -155,8 +155,8 @@ int trial_compare_command(const TrialCompareArgs& a, std::ostream& out) {
   std::vector<MarkerSet> sets;
   for (const std::string& f : a.marker_sets) sets.push_back(MarkerSet::load(f));
   TrialPerson person;
-  person.age = a.age;
-  person.sex = a.sex == "male" ? Sex::Male : Sex::Female;
+  person.age = a.age;  // 0 (not given): the file's
+  if (!a.sex.empty()) person.sex = a.sex == "male" ? Sex::Male : Sex::Female;
   person.height = a.height;
   const TrialComparison c = compare_trial_with_model(describe_trial(a.file, sets), person);
   if (!a.figures.empty()) {
@@ -318,9 +318,11 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       "compare", "A recorded walk beside the model of the same person: the model walker of its age, sex and height at "
                  "the speed the trial measured, its gait measured the same way");
   trial_compare->add_option("file", tc.file, "C3D file")->required();
-  trial_compare->add_option("--age", tc.age, "The person's age (years)")->required()->check(in_range(SubjectLimits::kAgeMin, SubjectLimits::kAgeMax));
-  trial_compare->add_option("--sex", tc.sex, "female or male")->check(CLI::IsMember({"female", "male"}))->capture_default_str();
-  trial_compare->add_option("--height", tc.height, "The person's height (m); without it, from the markers (the thigh's top over 0.530)")
+  trial_compare->add_option("--age", tc.age, "The person's age (years); without it, the file's (SUBJECTS:AGE, PROCESSING:Age)")
+      ->check(in_range(SubjectLimits::kAgeMin, SubjectLimits::kAgeMax));
+  trial_compare->add_option("--sex", tc.sex, "female or male; without it, the file's (SUBJECTS:SEX or GENDER), else female")
+      ->check(CLI::IsMember({"female", "male"}));
+  trial_compare->add_option("--height", tc.height, "The person's height (m); without it, the file's (SUBJECTS:HEIGHT, PROCESSING:Height), else from the markers (the thigh's top over 0.530)")
       ->check(in_range(SubjectLimits::kHeightMin, SubjectLimits::kHeightMax));
   trial_compare->add_option("--format", tc.format, "Output format")->check(CLI::IsMember({"table", "json"}))->capture_default_str();
   trial_compare->add_option("--figures", tc.figures, "Folder for the figures (PNG): trial-hip.png, trial-knee.png, trial-ankle.png");

@@ -54,8 +54,8 @@ struct TrialInfoArgs {
 };
 struct TrialCompareArgs {
   std::string file;
-  double age = 0, height = 0;
-  std::string sex = "female";
+  double age = 0, height = 0;  // 0: the file's (the height else from the markers)
+  std::string sex;             // "": the file's, else female
   std::string format = "table";  // table, json
   std::string figures;           // folder for the hip, knee and ankle figures; "" for none
   std::vector<std::string> marker_sets;

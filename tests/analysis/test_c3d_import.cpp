@@ -2,6 +2,7 @@
 // both data kinds built by hand, and the one clear error a file that is not (or no longer) a C3D gets.
 #include "analysis/c3d_file.h"
 #include "analysis/marker_set.h"
+#include "analysis/trial_compare.h"
 #include "analysis/trial_info.h"
 #include "analysis/normative_fit.h"
 #include "analysis/validation.h"
@@ -200,7 +201,7 @@ TEST(C3dImport, TheQualisysPlatesGiveAStanceOfEachFootAsALabReadsIt) {
     ASSERT_GT(last, first + 500) << p;  // a stance of more than 0.25 s
     double min_fz = 1e9;
     for (std::size_t i = first + (last - first) / 3; i < first + 2 * (last - first) / 3; ++i) min_fz = std::min(min_fz, fp.force[i][2]);
-    std::printf("plate %zu: stance %.3f-%.3f s, peak %.0f N, valley %.0f N\n", p + 1, first / 2000.0, last / 2000.0, peak, min_fz);
+    std::printf("plate %zu: stance %.3f-%.3f s, peak %.0f N, valley %.0f N\n", p + 1, static_cast<double>(first) / 2000.0, static_cast<double>(last) / 2000.0, peak, min_fz);
     EXPECT_GT(peak, 600.0);
     EXPECT_LT(peak, 1200.0);
     EXPECT_LT(min_fz, 0.7 * peak);  // the mid-stance valley
@@ -442,4 +443,72 @@ TEST(C3dImport, TheQualisysWalksAnglesFromItsMarkersHaveTheShapeOfWintersStride)
     EXPECT_NEAR(range(g.ankle[s].mean), 30, 8);
     EXPECT_NEAR(g.toe_off_pct[s], 61, 3);
   }
+}
+
+// Who walked, from the file: Vicon's PROCESSING group (Height in mm, Bodymass in kg) and the SUBJECTS group's
+// age and sex; a height in centimetres or metres is read as such; values no person has are named, not used.
+// The model beside the trial takes them where nothing is given, and what is given wins.
+TEST(C3dImport, ThePersonComesFromTheFilesSubjectsAndProcessingParameters) {
+  auto number = [](double v) {
+    C3dParameter p;
+    p.type = 4;
+    p.numbers = {v};
+    return p;
+  };
+  auto text = [](const std::string& v) {
+    C3dParameter p;
+    p.type = -1;
+    p.strings = {v};
+    return p;
+  };
+  C3dFile f;
+  f.parameters["PROCESSING:Height"] = number(1620);
+  f.parameters["PROCESSING:Bodymass"] = number(64);
+  f.parameters["SUBJECTS:AGE"] = number(71);
+  f.parameters["SUBJECTS:GENDER"] = text("F");
+  const FilePerson p = person_in_file(f);
+  ASSERT_TRUE(p.age && p.height_m && p.mass_kg && p.sex);
+  EXPECT_DOUBLE_EQ(*p.age, 71);
+  EXPECT_DOUBLE_EQ(*p.height_m, 1.62);
+  EXPECT_DOUBLE_EQ(*p.mass_kg, 64);
+  EXPECT_EQ(*p.sex, Sex::Female);
+  EXPECT_EQ(p.sources.size(), 4u);
+  EXPECT_TRUE(p.problems.empty());
+  C3dFile cm;
+  cm.parameters["SUBJECT:HEIGHT"] = number(175);
+  cm.parameters["SUBJECT:SEX"] = text("male");
+  EXPECT_DOUBLE_EQ(*person_in_file(cm).height_m, 1.75);
+  EXPECT_EQ(*person_in_file(cm).sex, Sex::Male);
+  C3dFile bad;
+  bad.parameters["SUBJECTS:AGE"] = number(-3);
+  bad.parameters["PROCESSING:Height"] = number(17);
+  bad.parameters["SUBJECTS:SEX"] = text("?");
+  const FilePerson b = person_in_file(bad);
+  EXPECT_TRUE(b.empty());
+  ASSERT_EQ(b.problems.size(), 3u);
+  EXPECT_NE(b.problems[0].find("SUBJECTS:AGE"), std::string::npos) << b.problems[0];
+  EXPECT_TRUE(person_in_file(C3dFile{}).empty());
+
+  TrialInfo t = describe_trial(sample("Qualisys.c3d"));
+  EXPECT_TRUE(t.person.empty());  // the sample says nothing of its person
+  t.file.parameters.insert(f.parameters.begin(), f.parameters.end());
+  t.person = person_in_file(t.file);
+  const TrialComparison c = compare_trial_with_model(t, TrialPerson{});
+  EXPECT_DOUBLE_EQ(c.person.age, 71);
+  EXPECT_DOUBLE_EQ(c.person.height, 1.62);
+  EXPECT_EQ(*c.person.sex, Sex::Female);
+  EXPECT_EQ(c.age_from, "SUBJECTS:AGE");
+  EXPECT_EQ(c.height_from, "PROCESSING:Height");
+  EXPECT_EQ(c.sex_from, "SUBJECTS:GENDER");
+  EXPECT_DOUBLE_EQ(c.model.subject.subject.age, 71);
+  TrialPerson given;
+  given.age = 40;
+  given.height = 1.70;
+  const TrialComparison g = compare_trial_with_model(t, given);
+  EXPECT_DOUBLE_EQ(g.person.age, 40);
+  EXPECT_DOUBLE_EQ(g.person.height, 1.70);
+  EXPECT_EQ(g.age_from, "given");
+  EXPECT_NE(trial_comparison_table(c).find("(from SUBJECTS:AGE)"), std::string::npos) << trial_comparison_table(c);
+  EXPECT_NE(trial_info_table(t).find("71 years, female, 1.62 m, 64.0 kg"), std::string::npos) << trial_info_table(t);
+  EXPECT_EQ(nlohmann::json::parse(trial_info_json(t))["person"]["mass_kg"], 64);
 }
