@@ -74,60 +74,6 @@ double unit(double x) { return std::clamp(x, 0.0, 1.0); }
 
 constexpr int kTubeSides = 18;
 
-// A unit sphere (latitude rings between the poles), as points with their normals and triangles.
-BodyShape unit_sphere(int around, int rings) {
-  BodyShape s;
-  s.points.push_back({0, 1, 0});
-  for (int i = 1; i < rings; ++i) {
-    const double th = M_PI * i / rings;
-    for (int k = 0; k < around; ++k) {
-      const double ph = 2.0 * M_PI * k / around;
-      s.points.push_back({std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)});
-    }
-  }
-  s.points.push_back({0, -1, 0});
-  s.normals = s.points;
-  const int last = static_cast<int>(s.points.size()) - 1;
-  auto at = [&](int ring, int k) { return 1 + (ring - 1) * around + (k % around); };
-  for (int k = 0; k < around; ++k) {
-    s.triangles.push_back({0, at(1, k + 1), at(1, k)});
-    for (int i = 1; i + 1 < rings; ++i) {
-      s.triangles.push_back({at(i, k), at(i, k + 1), at(i + 1, k + 1)});
-      s.triangles.push_back({at(i, k), at(i + 1, k + 1), at(i + 1, k)});
-    }
-    s.triangles.push_back({last, at(rings - 1, k), at(rings - 1, k + 1)});
-  }
-  return s;
-}
-
-// A box from (0,0,-0.5) to (1,1,0.5): x along the sole, y up from it, z across; each face its own corners,
-// so that the faces are flat-shaded.
-BodyShape unit_box() {
-  BodyShape s;
-  const glm::dvec3 lo(0, 0, -0.5), hi(1, 1, 0.5);
-  for (int axis = 0; axis < 3; ++axis)
-    for (int sign = 0; sign < 2; ++sign) {
-      glm::dvec3 n(0);
-      n[axis] = sign ? 1 : -1;
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      const int first = static_cast<int>(s.points.size());
-      for (int c = 0; c < 4; ++c) {
-        glm::dvec3 q;
-        q[axis] = sign ? hi[axis] : lo[axis];
-        q[u] = (c == 1 || c == 2) ? hi[u] : lo[u];
-        q[v] = (c >= 2) ? hi[v] : lo[v];
-        s.points.push_back(q);
-        s.normals.push_back(n);
-      }
-      // Wound counter-clockwise seen from outside.
-      if (sign)
-        s.triangles.push_back({first, first + 1, first + 2}), s.triangles.push_back({first, first + 2, first + 3});
-      else
-        s.triangles.push_back({first, first + 2, first + 1}), s.triangles.push_back({first, first + 3, first + 2});
-    }
-  return s;
-}
-
 // Places an actor whose model spans the unit axes: columns ex, ey, ez (scaled axes) and origin o.
 void place_actor(vtkActor* a, const glm::dvec3& o, const glm::dvec3& ex, const glm::dvec3& ey, const glm::dvec3& ez) {
   vtkMatrix4x4* m = a->GetUserMatrix();
@@ -171,81 +117,18 @@ BodyFigure::BodyFigure(vtkRenderer* ren, const SubjectResult& s, std::size_t sub
   const auto right = rgb(style.right.r / 255.0, style.right.g / 255.0, style.right.b / 255.0);
   const auto left = rgb(style.left.r / 255.0, style.left.g / 255.0, style.left.b / 255.0);
 
-  sphere_ = unit_sphere(24, 16);
-  small_sphere_ = unit_sphere(16, 10);
-  hand_sphere_ = unit_sphere(12, 8);
-  box_ = unit_box();
-
-  vtkNew<vtkCellArray> tris;
-  colours_ = vtkSmartPointer<vtkUnsignedCharArray>::New();
-  colours_->SetNumberOfComponents(3);
-  vtkIdType next = 0;
-  auto add_shape = [&](const BodyShape* shape, const std::array<unsigned char, 3>& c) {
-    parts_.push_back({shape, next});
-    for (const auto& t : shape->triangles) {
-      const vtkIdType ids[3] = {next + t[0], next + t[1], next + t[2]};
-      tris->InsertNextCell(3, ids);
-    }
-    for (std::size_t k = 0; k < shape->points.size(); ++k) colours_->InsertNextTypedTuple(c.data());
-    next += static_cast<vtkIdType>(shape->points.size());
-  };
-  // The limbs: a ring of points around each point of the polyline, and a cap at each end.
-  for (const Limb& l : kLimbs) {
-    const auto& c = l.leg ? legs : top;
-    tubes_.push_back(next);
-    for (int p = 0; p < l.points; ++p) {
-      for (int k = 0; k < kTubeSides; ++k) colours_->InsertNextTypedTuple(c.data());
-      if (p > 0)
-        for (int k = 0; k < kTubeSides; ++k) {
-          const vtkIdType a = next + (p - 1) * kTubeSides, b = next + p * kTubeSides;
-          const vtkIdType k1 = (k + 1) % kTubeSides;
-          const vtkIdType t1[3] = {a + k, b + k1, b + k}, t2[3] = {a + k, a + k1, b + k1};  // facing out
-          tris->InsertNextCell(3, t1);
-          tris->InsertNextCell(3, t2);
-        }
-    }
-    next += l.points * kTubeSides;
-    for (int end = 0; end < 2; ++end) {  // a centre and its ring, facing along the limb
-      for (int k = 0; k <= kTubeSides; ++k) colours_->InsertNextTypedTuple(c.data());
-      for (int k = 0; k < kTubeSides; ++k) {
-        const vtkIdType ring = next + 1, k1 = (k + 1) % kTubeSides;
-        const vtkIdType t[3] = {next, ring + (end ? k : k1), ring + (end ? k1 : k)};
-        tris->InsertNextCell(3, t);
-      }
-      next += kTubeSides + 1;
-    }
-  }
-  // The joints rounded by a ball as wide as the limb there; the arms' in the top's colour.
-  for (const auto& b : kBalls) add_shape(&small_sphere_, b.second == kKnee || b.second == kAnkle ? legs : top);
-  chest_ = parts_.size(), add_shape(&sphere_, top);
-  add_shape(&sphere_, top);    // belly
-  add_shape(&sphere_, legs);   // pelvis
-  add_shape(&sphere_, skin);   // head
-  for (int k = 0; k < 2; ++k) add_shape(&hand_sphere_, skin);
-  for (int k = 0; k < 2; ++k) add_shape(&box_, k == 0 ? right : left), add_shape(&box_, k == 0 ? right : left);  // rear, toes
-  points_ = vtkSmartPointer<vtkPoints>::New();
-  points_->SetDataTypeToFloat();
-  points_->SetNumberOfPoints(next);
-  normals_ = vtkSmartPointer<vtkFloatArray>::New();
-  normals_->SetNumberOfComponents(3);
-  normals_->SetNumberOfTuples(next);
-  mesh_ = vtkSmartPointer<vtkPolyData>::New();
-  mesh_->SetPoints(points_);
-  mesh_->SetPolys(tris);
-  mesh_->GetPointData()->SetNormals(normals_);
-  mesh_->GetPointData()->SetScalars(colours_);
-  vtkNew<vtkPolyDataMapper> m;
-  m->SetInputData(mesh_);
-  m->SetColorModeToDirectScalars();
-  body_ = vtkSmartPointer<vtkActor>::New();
-  body_->SetMapper(m);
-  body_->GetProperty()->SetOpacity(opacity);
+  // The limbs as tubes; the joints rounded by a ball as wide as the limb there (the arms' in the top's
+  // colour); then chest, belly, pelvis, head, hands and shoes (rear foot, toes).
+  for (const Limb& l : kLimbs) tubes_.push_back(mesh_.add_tube(l.points, kTubeSides, l.leg ? legs : top));
+  for (const auto& b : kBalls) balls_.push_back(mesh_.add_sphere(16, 10, b.second == kKnee || b.second == kAnkle ? legs : top));
+  chest_ = mesh_.add_sphere(24, 16, top);
+  mesh_.add_sphere(24, 16, top);   // belly
+  mesh_.add_sphere(24, 16, legs);  // pelvis
+  mesh_.add_sphere(24, 16, skin);  // head
+  for (int k = 0; k < 2; ++k) mesh_.add_sphere(12, 8, skin);
+  for (int k = 0; k < 2; ++k) mesh_.add_box(k == 0 ? right : left), mesh_.add_box(k == 0 ? right : left);
   // Some ambient light, so that faces turned from the light (a shoe's top seen from the side) are never black.
-  body_->GetProperty()->SetAmbient(0.3);
-  body_->GetProperty()->SetDiffuse(0.75);
-  body_->GetProperty()->SetSpecular(0.12);
-  body_->GetProperty()->SetSpecularPower(20);
-  ren->AddActor(body_);
+  mesh_.finish(ren, opacity, 0.3, 0.75, 0.12, 20);
 
   // A soft shadow on the floor under the body: a disc darkest in the middle, fading to the floor at its rim
   // (colours blended into the floor's, so the shadow is opaque unless the body is translucent). Under the
@@ -335,23 +218,6 @@ void BodyFigure::resize(const SubjectResult& s) {
   for (const auto& b : kBalls) radii_.push_back(girth[b.second]);
 }
 
-void BodyFigure::place(std::size_t part, const glm::dvec3& o, const glm::dvec3& ex, const glm::dvec3& ey, const glm::dvec3& ez) {
-  const Part& pt = parts_[part];
-  const glm::dmat3 m(ex, ey, ez);
-  const glm::dmat3 n = glm::inverse(glm::transpose(m));  // normals turn with the inverse transpose
-  float* p = static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(3 * pt.first);
-  float* q = normals_->GetPointer(3 * pt.first);
-  const auto& sp = pt.shape->points;
-  const auto& sn = pt.shape->normals;
-  for (std::size_t k = 0; k < sp.size(); ++k) {
-    const glm::dvec3 a = o + m * sp[k];
-    glm::dvec3 b = n * sn[k];
-    const double len = glm::length(b);
-    if (len > 0) b /= len;
-    for (int i = 0; i < 3; ++i) p[3 * k + i] = static_cast<float>(a[i]), q[3 * k + i] = static_cast<float>(b[i]);
-  }
-}
-
 void BodyFigure::pose(const Trial& tr, double f, double dx) {
   const glm::dvec3 shift(dx, 0, lane_z_);
   auto P = [&](int k) { return trial_point(tr, f, k) + shift; };
@@ -359,11 +225,6 @@ void BodyFigure::pose(const Trial& tr, double f, double dx) {
   const glm::dvec3 mid_shoulder = 0.5 * (rs + ls);
   // Point -1 of a limb: between the shoulders.
   auto at = [&](int k) { return k == -1 ? mid_shoulder : P(k); };
-  float* pts = static_cast<vtkFloatArray*>(points_->GetData())->GetPointer(0);
-  float* nrm = normals_->GetPointer(0);
-  auto put = [&](vtkIdType id, const glm::dvec3& a, const glm::dvec3& n) {
-    for (int i = 0; i < 3; ++i) pts[3 * id + i] = static_cast<float>(a[i]), nrm[3 * id + i] = static_cast<float>(n[i]);
-  };
   std::size_t r = 0;
   for (std::size_t limb = 0; limb < kLimbs.size(); ++limb) {
     const Limb& l = kLimbs[limb];
@@ -373,39 +234,10 @@ void BodyFigure::pose(const Trial& tr, double f, double dx) {
       const glm::dvec3 a = at(l.from[i]), b = at(l.to[i]);
       line[i] = a + unit(l.along[i]) * (b - a);
     }
-    const auto n = static_cast<std::size_t>(l.points);
-    const glm::dvec3 span = line[n - 1] - line[0];
-    const glm::dvec3 axis = glm::length(span) > 1e-9 ? glm::normalize(span) : glm::dvec3(0, -1, 0);
-    // The rings' frame: across the limb, kept from twisting by the walkway's sideways axis.
-    glm::dvec3 u = glm::cross(axis, glm::dvec3(0, 0, 1));
-    if (glm::length(u) < 1e-6) u = glm::cross(axis, glm::dvec3(1, 0, 0));
-    u = glm::normalize(u);
-    const glm::dvec3 v = glm::cross(axis, u);
-    vtkIdType id = tubes_[limb];
-    for (std::size_t k = 0; k < n; ++k) {
-      const double rad = radii_[r + k];
-      for (int s = 0; s < kTubeSides; ++s) {
-        const double a = 2.0 * M_PI * s / kTubeSides;
-        const glm::dvec3 dir = std::cos(a) * u + std::sin(a) * v;
-        put(id++, line[k] + rad * dir, dir);
-      }
-    }
-    for (int end = 0; end < 2; ++end) {
-      const std::size_t k = end ? n - 1 : 0;
-      const glm::dvec3 out = end ? axis : -axis;
-      const double rad = radii_[r + k];
-      put(id++, line[k], out);
-      for (int s = 0; s < kTubeSides; ++s) {
-        const double a = 2.0 * M_PI * s / kTubeSides;
-        put(id++, line[k] + rad * (std::cos(a) * u + std::sin(a) * v), out);
-      }
-    }
-    r += n;
+    mesh_.place_tube(tubes_[limb], line.data(), &radii_[r]);
+    r += static_cast<std::size_t>(l.points);
   }
-  for (std::size_t k = 0; k < kBalls.size(); ++k) {
-    const double rad = radii_[r + k];
-    place(k, P(kBalls[k].first), glm::dvec3(rad, 0, 0), glm::dvec3(0, rad, 0), glm::dvec3(0, 0, rad));
-  }
+  for (std::size_t k = 0; k < kBalls.size(); ++k) mesh_.place_ball(balls_[k], P(kBalls[k].first), radii_[r + k]);
   const std::size_t chest = chest_, belly = chest + 1, pelvis = chest + 2, head = chest + 3, hands = chest + 4, shoes = chest + 6;
 
   const Sizes& z = size_;
@@ -413,27 +245,27 @@ void BodyFigure::pose(const Trial& tr, double f, double dx) {
   // The chest: an ellipsoid over the upper trunk, turned with the shoulders.
   frame(mid_shoulder - root, rs - ls, fwd, up, right);
   const double trunk = glm::length(mid_shoulder - root);
-  place(chest, root + 0.64 * (mid_shoulder - root), fwd * z.chest_depth, up * (0.40 * trunk), right * z.chest_width);
+  mesh_.place(chest, root + 0.64 * (mid_shoulder - root), fwd * z.chest_depth, up * (0.40 * trunk), right * z.chest_width);
   // The abdomen joins it to the pelvis.
-  place(belly, root + 0.28 * (mid_shoulder - root), fwd * (0.92 * z.chest_depth), up * (0.26 * trunk),
+  mesh_.place(belly, root + 0.28 * (mid_shoulder - root), fwd * (0.92 * z.chest_depth), up * (0.26 * trunk),
         right * (0.86 * z.chest_width));
   // The pelvis, turned with the hips.
   const glm::dvec3 rh = P(J(Joint::RHip)), lh = P(J(Joint::LHip));
   frame(mid_shoulder - root, rh - lh, fwd, up, right);
-  place(pelvis, 0.5 * (rh + lh) + up * (0.25 * z.pelvis_height), fwd * z.pelvis_depth, up * z.pelvis_height,
+  mesh_.place(pelvis, 0.5 * (rh + lh) + up * (0.25 * z.pelvis_height), fwd * z.pelvis_depth, up * z.pelvis_height,
         right * z.pelvis_width);
   // The head: between the skull base and the top of the head, a little deeper than wide.
   const glm::dvec3 base = P(J(Joint::Skullbase)), crown = P(site_point(Site::HeadTop));
   frame(crown - base, rs - ls, fwd, up, right);
   const double head_size = glm::length(crown - base);
-  place(head, base + 0.5 * (crown - base) + fwd * (0.08 * head_size), fwd * (0.5 * head_size * 0.86), up * (0.5 * head_size * 1.02),
+  mesh_.place(head, base + 0.5 * (crown - base) + fwd * (0.08 * head_size), fwd * (0.5 * head_size * 0.86), up * (0.5 * head_size * 1.02),
         right * (0.5 * head_size * 0.74));
   for (int k = 0; k < 2; ++k) {
     // Hands: flattened ellipsoids from the wrist to the finger tips.
     const glm::dvec3 wrist = P(J(k == 0 ? Joint::RWrist : Joint::LWrist)), tip = P(site_point(k == 0 ? Site::RHand : Site::LHand));
     frame(tip - wrist, rs - ls, fwd, up, right);
     const double len = glm::length(tip - wrist);
-    place(hands + static_cast<std::size_t>(k), wrist + 0.5 * (tip - wrist), fwd * z.hand_thickness, up * (0.5 * len),
+    mesh_.place(hands + static_cast<std::size_t>(k), wrist + 0.5 * (tip - wrist), fwd * z.hand_thickness, up * (0.5 * len),
           right * (0.5 * z.hand_width));
     // Shoes: the rear foot, from behind the heel to the ball, with its sole on the foot's sole plane (found
     // from the ankle, the midtarsal joint and the heel point, which lie in the foot's own sagittal plane);
@@ -448,16 +280,14 @@ void BodyFigure::pose(const Trial& tr, double f, double dx) {
     // The sole passes through the ball; the heel point is a little above it (the heel's rounded back).
     const double back = glm::dot(heel - ballp, sole_fwd) - z.heel_margin;
     const glm::dvec3 origin = ballp + back * sole_fwd;
-    place(shoes + 2 * static_cast<std::size_t>(k), origin, sole_fwd * (-back), sole_up * z.shoe_height, across * z.foot_width);
+    mesh_.place(shoes + 2 * static_cast<std::size_t>(k), origin, sole_fwd * (-back), sole_up * z.shoe_height, across * z.foot_width);
     const glm::dvec3 toe_fwd = glm::normalize(toe - ballp);
     const glm::dvec3 toe_up = glm::normalize(glm::cross(across, toe_fwd));
-    place(shoes + 2 * static_cast<std::size_t>(k) + 1, ballp, toe_fwd * glm::length(toe - ballp), toe_up * z.toe_height,
+    mesh_.place(shoes + 2 * static_cast<std::size_t>(k) + 1, ballp, toe_fwd * glm::length(toe - ballp), toe_up * z.toe_height,
           across * (0.92 * z.foot_width));
   }
   // The shadow under the pelvis, on the floor.
-  points_->Modified();
-  normals_->Modified();
-  mesh_->Modified();
+  mesh_.done();
   place_actor(shadow_, glm::dvec3(root.x, 0.0005, root.z), glm::dvec3(z.shadow_length, 0, 0), glm::dvec3(0, 1, 0),
               glm::dvec3(0, 0, z.shadow_width));
 }

@@ -6,20 +6,16 @@
 #pragma once
 
 #include "analysis/study.h"
+#include "viz/posed_mesh.h"
 #include "viz/views.h"
 
-#include <glm/vec3.hpp>
 #include <vtkSmartPointer.h>
 
 #include <array>
 #include <vector>
 
 class vtkActor;
-class vtkFloatArray;
-class vtkPoints;
-class vtkPolyData;
 class vtkRenderer;
-class vtkUnsignedCharArray;
 
 namespace agewalk {
 
@@ -27,12 +23,6 @@ namespace agewalk {
 // rather than drawn translucent: one translucent actor in a view costs the software rasteriser a third of
 // the frame rate (VTK's order-independent translucency pass fills the whole viewport).
 constexpr double kGroundRgb[3] = {0.93, 0.93, 0.90};
-
-// A body part's model (a unit sphere or box), placed by a matrix each frame.
-struct BodyShape {
-  std::vector<glm::dvec3> points, normals;
-  std::vector<std::array<int, 3>> triangles;
-};
 
 class BodyFigure {
  public:
@@ -52,23 +42,11 @@ class BodyFigure {
     double hand_width = 0, hand_thickness = 0, foot_width = 0, shoe_height = 0, toe_height = 0, heel_margin = 0;
     double shadow_length = 0, shadow_width = 0;
   } size_;
-  struct Part {
-    const BodyShape* shape;
-    long long first;  // its first point in the mesh
-  };
-  // Writes a part's points and normals: the model's axes scaled and turned to ex, ey, ez, at o.
-  void place(std::size_t part, const glm::dvec3& o, const glm::dvec3& ex, const glm::dvec3& ey, const glm::dvec3& ez);
-
-  BodyShape sphere_, small_sphere_, hand_sphere_, box_;
-  std::vector<Part> parts_;         // the joints' balls, then chest, belly, pelvis, head, hands, shoes
-  std::size_t chest_ = 0;           // the chest's index in parts_
-  std::vector<long long> tubes_;    // each limb's first point: its rings, then its two caps
-  std::vector<double> radii_;       // each limb point's radius, then each ball's
-  vtkSmartPointer<vtkPolyData> mesh_;
-  vtkSmartPointer<vtkPoints> points_;
-  vtkSmartPointer<vtkFloatArray> normals_;
-  vtkSmartPointer<vtkUnsignedCharArray> colours_;
-  vtkSmartPointer<vtkActor> body_, shadow_;
+  PosedMesh mesh_;
+  std::vector<std::size_t> tubes_, balls_;  // the mesh's parts: each limb, each joint's ball
+  std::size_t chest_ = 0;                   // then chest, belly, pelvis, head, hands, shoes
+  std::vector<double> radii_;               // each limb point's radius, then each ball's
+  vtkSmartPointer<vtkActor> shadow_;
 };
 
 }  // namespace agewalk

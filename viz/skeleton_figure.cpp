@@ -1,18 +1,5 @@
 #include "viz/skeleton_figure.h"
 
-#include <vtkActor.h>
-#include <vtkCellArray.h>
-#include <vtkCellData.h>
-#include <vtkGlyph3D.h>
-#include <vtkNew.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkPolyDataMapper.h>
-#include <vtkProperty.h>
-#include <vtkRenderer.h>
-#include <vtkSphereSource.h>
-#include <vtkTubeFilter.h>
-#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -59,100 +46,44 @@ glm::dvec3 trial_point(const Trial& t, double f, int k) {
   return at(i) + w * (at(j) - at(i));
 }
 
+// One mesh for the whole figure (viz/posed_mesh.h): bones as tubes, joints as balls and the head, posed on
+// the CPU each frame in one drawing call.
 SkeletonFigure::SkeletonFigure(vtkRenderer* ren, const SubjectResult& s, std::size_t subject, const Style& style,
                                double opacity, double lane_z)
     : lane_z_(lane_z) {
-  // Skeleton: bones as tubes coloured by side, joints as spheres.
-  bones_ = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> bp;
-  bp->SetNumberOfPoints(2 * kBoneCount);
-  vtkNew<vtkCellArray> bl;
-  vtkNew<vtkUnsignedCharArray> colours;
-  colours->SetNumberOfComponents(3);
   // Limbs in the side colours (right, left); the trunk, pelvis and shoulders in the subject's own colour, so
   // that subjects are told apart in every layout (lanes, ghost) by the same colour as their curves.
   const Colour own = style.subjects[subject % style.subjects.size()];
-  const unsigned char trunk[3] = {static_cast<unsigned char>(0.8 * own.r), static_cast<unsigned char>(0.8 * own.g),
-                                  static_cast<unsigned char>(0.8 * own.b)};
-  for (int b = 0; b < kBoneCount; ++b) {
-    bl->InsertNextCell(2);
-    bl->InsertCellPoint(2 * b);
-    bl->InsertCellPoint(2 * b + 1);
-    const Colour c = kBones[b].side == 0 ? style.right : style.left;
-    const unsigned char rgb[3] = {c.r, c.g, c.b};
-    colours->InsertNextTypedTuple(kBones[b].side < 0 ? trunk : rgb);
+  const Rgb trunk = {static_cast<unsigned char>(0.8 * own.r), static_cast<unsigned char>(0.8 * own.g),
+                     static_cast<unsigned char>(0.8 * own.b)};
+  for (const Bone& b : kBones) {
+    const Colour c = b.side == 0 ? style.right : style.left;
+    bones_.push_back(mesh_.add_tube(2, 10, b.side < 0 ? trunk : Rgb{c.r, c.g, c.b}));
   }
-  bones_->SetPoints(bp);
-  bones_->SetLines(bl);
-  bones_->GetCellData()->SetScalars(colours);
-  tubes_ = vtkSmartPointer<vtkTubeFilter>::New();
-  tubes_->SetInputData(bones_);
-  tubes_->SetNumberOfSides(10);
-  tubes_->CappingOn();
-  vtkNew<vtkPolyDataMapper> tm;
-  tm->SetInputConnection(tubes_->GetOutputPort());
-  tm->SetScalarModeToUseCellData();
-  vtkNew<vtkActor> ta;
-  ta->SetMapper(tm);
-  joints_ = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> jp;
-  jp->SetNumberOfPoints(kJointCount);
-  joints_->SetPoints(jp);
-  ball_ = vtkSmartPointer<vtkSphereSource>::New();
-  ball_->SetThetaResolution(12);
-  ball_->SetPhiResolution(8);
-  vtkNew<vtkGlyph3D> glyphs;
-  glyphs->SetInputData(joints_);
-  glyphs->SetSourceConnection(ball_->GetOutputPort());
-  glyphs->ScalingOff();
-  vtkNew<vtkPolyDataMapper> jm;
-  jm->SetInputConnection(glyphs->GetOutputPort());
-  vtkNew<vtkActor> ja;
-  ja->SetMapper(jm);
-  ja->GetProperty()->SetColor(0.25, 0.28, 0.34);
-  // A head: a sphere over the skull base.
-  skull_ = vtkSmartPointer<vtkSphereSource>::New();
-  skull_->SetThetaResolution(20);
-  skull_->SetPhiResolution(14);
-  vtkNew<vtkPolyDataMapper> hm;
-  hm->SetInputConnection(skull_->GetOutputPort());
-  head_ = vtkSmartPointer<vtkActor>::New();
-  head_->SetMapper(hm);
-  head_->GetProperty()->SetColor(0.86, 0.72, 0.60);
-  for (vtkActor* a : {ta.Get(), ja.Get(), head_.Get()}) {
-    a->GetProperty()->SetOpacity(opacity);
-    a->SetPosition(0, 0, lane_z_);
-    ren->AddActor(a);
-  }
-  moved_ = {ta.Get(), ja.Get()};
+  for (std::size_t j = 0; j < kJointCount; ++j) joints_.push_back(mesh_.add_sphere(12, 8, Rgb{64, 71, 87}));
+  head_ = mesh_.add_sphere(20, 14, Rgb{219, 184, 153});  // skin
+  mesh_.finish(ren, opacity, 0.0, 1.0, 0.0, 1.0);       // VTK's default shading
   resize(s);
 }
 
 void SkeletonFigure::resize(const SubjectResult& s) {
-  tubes_->SetRadius(0.022 * scale_of(s));
-  ball_->SetRadius(0.032 * scale_of(s));
-  skull_->SetRadius(0.5 * s.subject.body.dims().head * 0.72);
+  bone_radius_ = 0.022 * scale_of(s);
+  ball_radius_ = 0.032 * scale_of(s);
+  head_radius_ = 0.5 * s.subject.body.dims().head * 0.72;
 }
 
 void SkeletonFigure::pose(const Trial& tr, double f, double dx) {
-  for (vtkActor* a : moved_) a->SetPosition(dx, 0, lane_z_);
-  vtkPoints* bp = bones_->GetPoints();
+  const glm::dvec3 shift(dx, 0, lane_z_);
+  const double radii[2] = {bone_radius_, bone_radius_};
   for (int b = 0; b < kBoneCount; ++b) {
-    const glm::dvec3 a = trial_point(tr, f, kBones[b].a), c = trial_point(tr, f, kBones[b].b);
-    bp->SetPoint(2 * b, a.x, a.y, a.z);
-    bp->SetPoint(2 * b + 1, c.x, c.y, c.z);
+    const glm::dvec3 line[2] = {trial_point(tr, f, kBones[b].a) + shift, trial_point(tr, f, kBones[b].b) + shift};
+    mesh_.place_tube(bones_[static_cast<std::size_t>(b)], line, radii);
   }
-  bp->Modified();
-  vtkPoints* jp = joints_->GetPoints();
-  for (std::size_t j = 0; j < kJointCount; ++j) {
-    const glm::dvec3 p = trial_point(tr, f, static_cast<int>(j));
-    jp->SetPoint(static_cast<vtkIdType>(j), p.x, p.y, p.z);
-  }
-  jp->Modified();
+  for (std::size_t j = 0; j < kJointCount; ++j) mesh_.place_ball(joints_[j], trial_point(tr, f, static_cast<int>(j)) + shift, ball_radius_);
   const glm::dvec3 a = trial_point(tr, f, static_cast<int>(index(Joint::Skullbase)));
   const glm::dvec3 b = trial_point(tr, f, site_point(Site::HeadTop));
-  const glm::dvec3 hc = a + 0.55 * (b - a);
-  head_->SetPosition(hc.x + dx, hc.y, hc.z + lane_z_);
+  mesh_.place_ball(head_, a + 0.55 * (b - a) + shift, head_radius_);
+  mesh_.done();
 }
 
 }  // namespace agewalk

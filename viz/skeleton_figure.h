@@ -4,18 +4,14 @@
 #pragma once
 
 #include "analysis/study.h"
+#include "viz/posed_mesh.h"
 #include "viz/views.h"
 
 #include <glm/vec3.hpp>
-#include <vtkSmartPointer.h>
 
 #include <vector>
 
-class vtkActor;
-class vtkPolyData;
 class vtkRenderer;
-class vtkSphereSource;
-class vtkTubeFilter;
 
 namespace agewalk {
 
@@ -35,11 +31,10 @@ class SkeletonFigure {
 
  private:
   double lane_z_ = 0;
-  vtkSmartPointer<vtkPolyData> bones_, joints_;
-  std::vector<vtkSmartPointer<vtkActor>> moved_;  // tubes and joints: placed by the actor's position
-  vtkSmartPointer<vtkActor> head_;
-  vtkSmartPointer<vtkTubeFilter> tubes_;
-  vtkSmartPointer<vtkSphereSource> ball_, skull_;
+  PosedMesh mesh_;
+  std::vector<std::size_t> bones_, joints_;  // the mesh's parts, then the head
+  std::size_t head_ = 0;
+  double bone_radius_ = 0, ball_radius_ = 0, head_radius_ = 0;
 };
 
 }  // namespace agewalk
