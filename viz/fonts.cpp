@@ -98,7 +98,10 @@ std::string with_full_unicode_map_first(const std::string& path) {
   dir /= "agewalk";
   std::filesystem::create_directories(dir, ec);
   const std::filesystem::path out = dir / (std::filesystem::path(path).stem().string() + "-full-unicode-map-first.ttf");
-  if (std::filesystem::exists(out, ec) && std::filesystem::file_size(out, ec) == copy.size()) return out.string();
+  // A copy made from this font (as large, and newer than the font: a font updated since is copied again).
+  if (std::filesystem::exists(out, ec) && std::filesystem::file_size(out, ec) == copy.size() &&
+      std::filesystem::last_write_time(out, ec) >= std::filesystem::last_write_time(path, ec) && !ec)
+    return out.string();
   const std::filesystem::path tmp = out.string() + ".tmp" + std::to_string(::getpid());
   {
     std::ofstream o(tmp, std::ios::binary);
