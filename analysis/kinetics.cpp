@@ -149,6 +149,10 @@ void solve_both_planes(std::size_t n, double rate, double* store, const std::arr
     for (std::size_t q = 0; q < 4; ++q) {
       const double* x = j[c][q];
       double* d = v[c][q];
+      if (n == 1) {  // one frame: nothing moves
+        d[0] = 0;
+        continue;
+      }
       d[0] = (x[1] - x[0]) * rate;
       for (std::size_t i = 1; i + 1 < n; ++i) d[i] = (x[i + 1] - x[i - 1]) * half;
       d[n - 1] = (x[n - 1] - x[n - 2]) * rate;
@@ -166,6 +170,10 @@ void solve_both_planes(std::size_t n, double rate, double* store, const std::arr
     omega[1][s][i] = (uz * dy - uy * dz) / std::max(uz * uz + uy * uy, 1e-12);
   };
   for (std::size_t s = 0; s < 3; ++s) {
+    if (n == 1) {
+      spin(s, 0, 0, 0, 0.0);
+      continue;
+    }
     spin(s, 0, 0, 1, rate);
 #pragma omp simd
     for (std::size_t i = 1; i < n - 1; ++i) spin(s, i, i - 1, i + 1, half);
@@ -202,6 +210,10 @@ void solve_both_planes(std::size_t n, double rate, double* store, const std::arr
       Fx = -Px, Fy = -Py, Fz = -Pz, Ms = -ms, Mf = -mf, Ax = px, Ay = py, Az = pz;
     }
   };
+  if (n == 1) {  // standing still for an instant: the weights and the ground's force alone
+    frame(0, 0, 0, 0.0);
+    return;
+  }
   frame(0, 0, 1, rate);
 #pragma omp simd
   for (std::size_t i = 1; i < n - 1; ++i) frame(i, i - 1, i + 1, half);
@@ -215,7 +227,7 @@ BothPlanes leg_dynamics(std::size_t n, double rate, Joint&& joint, Force&& force
   LegDynamics& S = out.sagittal;
   S.hip.resize(n), S.knee.resize(n), S.ankle.resize(n), S.thigh_omega.resize(n), S.shank_omega.resize(n), S.foot_omega.resize(n);
   out.frontal.hip.resize(n), out.frontal.knee.resize(n);
-  if (n < 2) return out;
+  if (n == 0) return out;
   const std::unique_ptr<double[]> store(new double[34 * n]);  // every element written before it is read
   double* columns = store.get();
   for (std::size_t q = 0; q < 4; ++q)

@@ -38,9 +38,22 @@ TrialComparison compare_trial_with_model(const TrialInfo& trial, TrialPerson per
     }
     return std::string("the file");
   };
+  // The file's value of a kind that could not be used, as its problem says (naming the parameter and why).
+  auto unusable = [&](const char* what) {
+    for (const std::string& q : in_file.problems) {
+      std::string u = q.substr(0, q.find(' '));
+      for (char& ch : u) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      if (u.find(what) != std::string::npos) return q;
+    }
+    return std::string();
+  };
   c.age_from = "given";
   if (person.age <= 0) {
-    if (!in_file.age) throw LoadError(file, "", "says no age (no SUBJECTS:AGE or PROCESSING:Age): give --age");
+    if (!in_file.age) {
+      const std::string bad = unusable("AGE");
+      throw LoadError(file, "", bad.empty() ? "says no age (no SUBJECTS:AGE or PROCESSING:Age): give --age"
+                                            : "has no usable age (" + bad + "): give --age");
+    }
     person.age = *in_file.age, c.age_from = source("AGE");
   }
   if (!(person.age >= L::kAgeMin && person.age <= L::kAgeMax))
@@ -62,7 +75,8 @@ TrialComparison compare_trial_with_model(const TrialInfo& trial, TrialPerson per
     if (!(g.thigh_top_height_m > 0)) throw LoadError(file, "", "says no height: give --height (the markers hold no thigh top and heel)");
     person.height = g.thigh_top_height_m / 0.530;
     c.height_from_markers = true;
-    c.height_from = "the markers";
+    const std::string bad = unusable("HEIGHT");
+    c.height_from = "the markers" + (bad.empty() ? std::string() : "; not used: " + bad);
   }
   if (!(person.height >= L::kHeightMin && person.height <= L::kHeightMax))
     throw LoadError(c.height_from_markers ? file : "--height", "", "gives a height of " + format_number("%.2f", person.height) +

@@ -12,7 +12,10 @@ namespace agewalk {
 inline void clear_upper_vector_state() {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
   static const bool avx = __builtin_cpu_supports("avx");
-  if (avx) __asm__ volatile("vzeroupper" ::: "memory");
+  // The vector registers are declared clobbered: code built with AVX must not keep values across it.
+  if (avx)
+    __asm__ volatile("vzeroupper" ::: "memory", "xmm0", "xmm1", "xmm2", "xmm3", "xmm4", "xmm5", "xmm6", "xmm7", "xmm8",
+                     "xmm9", "xmm10", "xmm11", "xmm12", "xmm13", "xmm14", "xmm15");
 #endif
 }
 

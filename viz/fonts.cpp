@@ -1,12 +1,12 @@
 #include "viz/fonts.h"
 
 #include "analysis/study.h"
+#include "engine/atomic_file.h"
 
 #include <vtkTextProperty.h>
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
-#include <unistd.h>
 
 #include <cstdint>
 #include <cstdio>
@@ -98,20 +98,16 @@ std::string with_full_unicode_map_first(const std::string& path) {
   dir /= "agewalk";
   std::filesystem::create_directories(dir, ec);
   const std::filesystem::path out = dir / (std::filesystem::path(path).stem().string() + "-full-unicode-map-first.ttf");
-  // A copy made from this font (as large, and newer than the font: a font updated since is copied again).
-  if (std::filesystem::exists(out, ec) && std::filesystem::file_size(out, ec) == copy.size() &&
-      std::filesystem::last_write_time(out, ec) >= std::filesystem::last_write_time(path, ec) && !ec)
-    return out.string();
-  const std::filesystem::path tmp = out.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream o(tmp, std::ios::binary);
-    o.write(copy.data(), static_cast<std::streamsize>(copy.size()));
-    if (!o) return path;
+  // A copy already there is used when it holds exactly these bytes (a font updated since is copied again).
+  if (std::filesystem::exists(out, ec) && std::filesystem::file_size(out, ec) == copy.size()) {
+    std::ifstream cached(out, std::ios::binary);
+    const std::string there((std::istreambuf_iterator<char>(cached)), std::istreambuf_iterator<char>());
+    if (there == copy) return out.string();
   }
-  std::filesystem::rename(tmp, out, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    return path;
+  try {
+    write_file_atomic(out.string(), copy);
+  } catch (const WriteError&) {
+    return path;  // (its emoji then stay blank in VTK's text, as before)
   }
   return out.string();
 }
@@ -129,7 +125,10 @@ struct Faces {
       if (!std::filesystem::exists(p)) continue;
       const std::string file = with_full_unicode_map_first(p);
       FT_Face f = nullptr;
-      if (FT_New_Face(library, file.c_str(), 0, &f) == 0) faces.emplace_back(file, f);
+      if (FT_New_Face(library, file.c_str(), 0, &f) != 0) continue;
+      // Coverage as VTK will see it: through the face's first character map (the one VTK reads).
+      if (f->num_charmaps > 0) FT_Set_Charmap(f, f->charmaps[0]);
+      faces.emplace_back(file, f);
     }
   }
   ~Faces() {

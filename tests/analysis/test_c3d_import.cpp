@@ -511,4 +511,20 @@ TEST(C3dImport, ThePersonComesFromTheFilesSubjectsAndProcessingParameters) {
   EXPECT_NE(trial_comparison_table(c).find("(from SUBJECTS:AGE)"), std::string::npos) << trial_comparison_table(c);
   EXPECT_NE(trial_info_table(t).find("71 years, female, 1.62 m, 64.0 kg"), std::string::npos) << trial_info_table(t);
   EXPECT_EQ(nlohmann::json::parse(trial_info_json(t))["person"]["mass_kg"], 64);
+  // A value in the file that no person has: named where it would have been used.
+  TrialInfo odd = describe_trial(sample("Qualisys.c3d"));
+  odd.file.parameters.insert(bad.parameters.begin(), bad.parameters.end());
+  odd.person = person_in_file(odd.file);
+  try {
+    compare_trial_with_model(odd, TrialPerson{});
+    ADD_FAILURE() << "an unusable age was taken";
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("SUBJECTS:AGE -3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--age"), std::string::npos) << e.what();
+  }
+  TrialPerson aged;
+  aged.age = 50;
+  const TrialComparison h = compare_trial_with_model(odd, aged);
+  EXPECT_TRUE(h.height_from_markers);
+  EXPECT_NE(h.height_from.find("PROCESSING:Height 17"), std::string::npos) << h.height_from;
 }

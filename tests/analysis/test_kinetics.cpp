@@ -242,3 +242,27 @@ TEST(Kinetics, InMidStanceTheHipAbductorsCarryWhatTheGroundForceTurnsAboutTheHip
   const auto& left = k.curve[index(Kinetic::HipAbductorMomentL)].mean;
   for (std::size_t i = 0; i <= 100; ++i) EXPECT_NEAR(right[i], left[i], 0.1) << i << " % of the cycle";
 }
+
+// A leg held still: one frame gives the moments that two identical frames give (no motion, only the
+// segments' weights and the ground's force), and the hip carries the whole leg's weight moment by hand.
+TEST(Kinetics, ALegHeldStillForOneFrameCarriesItsWeights) {
+  LegMotion one;
+  one.rate = 100;
+  one.hip = {{0.0, 0.9}};
+  one.knee = {{0.3, 0.6}};
+  one.ankle = {{0.3, 0.2}};
+  one.toe = {{0.45, 0.15}};
+  const std::array<LegSegment, 3> seg = {LegSegment{7.0, 0.15, 0.43}, LegSegment{3.0, 0.05, 0.43}, LegSegment{1.0, 0.01, 0.5}};
+  LegMotion two = one;
+  for (auto* v : {&two.hip, &two.knee, &two.ankle, &two.toe}) v->push_back(v->front());
+  const LegDynamics a = leg_inverse_dynamics(one, seg, 9.81), b = leg_inverse_dynamics(two, seg, 9.81);
+  ASSERT_EQ(a.hip.size(), 1u);
+  EXPECT_NEAR(a.hip[0], b.hip[0], 1e-12);
+  EXPECT_NEAR(a.knee[0], b.knee[0], 1e-12);
+  EXPECT_NEAR(a.ankle[0], b.ankle[0], 1e-12);
+  // By hand, about the hip (counter-clockwise +): each segment's weight at its centre's x.
+  const double thigh_x = 0.43 * 0.3, shank_x = 0.3, foot_x = 0.3 + 0.5 * 0.15;
+  const double by_hand = 9.81 * (7.0 * thigh_x + 3.0 * shank_x + 1.0 * foot_x);
+  EXPECT_NEAR(a.hip[0], by_hand, 1e-9);
+  EXPECT_GT(std::fabs(a.hip[0]), 10.0);
+}
