@@ -1,6 +1,5 @@
 #include "analysis/trial_compare.h"
 
-#include <cctype>
 
 #include "analysis/format.h"
 #include "analysis/normative_fit.h"
@@ -29,53 +28,30 @@ TrialComparison compare_trial_with_model(const TrialInfo& trial, TrialPerson per
   TrialComparison c;
   c.trial = trial;
   const FilePerson& in_file = trial.person;
-  // Which of the file's parameters gave a value (the first source naming the key).
-  auto source = [&](const char* what) {
-    for (const std::string& f : in_file.sources) {
-      std::string u = f;
-      for (char& ch : u) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-      if (u.find(what) != std::string::npos) return f;
-    }
-    return std::string("the file");
-  };
-  // The file's value of a kind that could not be used, as its problem says (naming the parameter and why).
-  auto unusable = [&](const char* what) {
-    for (const std::string& q : in_file.problems) {
-      std::string u = q.substr(0, q.find(' '));
-      for (char& ch : u) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-      if (u.find(what) != std::string::npos) return q;
-    }
-    return std::string();
-  };
   c.age_from = "given";
   if (person.age <= 0) {
     if (!in_file.age) {
-      const std::string bad = unusable("AGE");
+      const std::string& bad = in_file.age_problem;
       throw LoadError(file, "", bad.empty() ? "says no age (no SUBJECTS:AGE or PROCESSING:Age): give --age"
                                             : "has no usable age (" + bad + "): give --age");
     }
-    person.age = *in_file.age, c.age_from = source("AGE");
+    person.age = *in_file.age, c.age_from = in_file.age_from;
   }
   if (!(person.age >= L::kAgeMin && person.age <= L::kAgeMax))
     throw LoadError("--age", "", "must be in [" + format_number("%g", L::kAgeMin) + ", " + format_number("%g", L::kAgeMax) + "] years, got " + format_number("%g", person.age));
   c.sex_from = "given";
   if (!person.sex) {
-    if (in_file.sex) {
-      person.sex = *in_file.sex;
-      c.sex_from = source("SEX");
-      if (c.sex_from == "the file") c.sex_from = source("GENDER");
-    } else {
-      person.sex = Sex::Female, c.sex_from = "not said";
-    }
+    if (in_file.sex) person.sex = *in_file.sex, c.sex_from = in_file.sex_from;
+    else person.sex = Sex::Female, c.sex_from = "not said";
   }
   c.height_from = "given";
-  if (person.height <= 0 && in_file.height_m) person.height = *in_file.height_m, c.height_from = source("HEIGHT");
+  if (person.height <= 0 && in_file.height_m) person.height = *in_file.height_m, c.height_from = in_file.height_from;
   if (person.height <= 0) {
     // The thigh's top (the trochanter) above the floor as 0.530 of the height (the model's leg).
     if (!(g.thigh_top_height_m > 0)) throw LoadError(file, "", "says no height: give --height (the markers hold no thigh top and heel)");
     person.height = g.thigh_top_height_m / 0.530;
     c.height_from_markers = true;
-    const std::string bad = unusable("HEIGHT");
+    const std::string& bad = in_file.height_problem;
     c.height_from = "the markers" + (bad.empty() ? std::string() : "; not used: " + bad);
   }
   if (!(person.height >= L::kHeightMin && person.height <= L::kHeightMax))

@@ -54,50 +54,36 @@ FilePerson person_in_file(const C3dFile& file) {
         if (upper(key) == n) return {key, &param};
     return {"", nullptr};
   };
-  auto number = [&](std::initializer_list<const char*> names, auto use) {
+  auto found = [&](const std::string& key, std::string& from) { from = key, p.sources.push_back(key); };
+  auto refused = [&](const std::string& why, std::string& problem) { problem = why, p.problems.push_back(why); };
+  // A number of one of `names`, read by `value` (NaN when it is none) and kept when within [lo, hi] `unit`.
+  auto number = [&](std::initializer_list<const char*> names, auto value, double lo, double hi, const char* unit,
+                    std::optional<double>& out, std::string& from, std::string& problem) {
     const auto [key, param] = find(names);
     if (!param) return;
-    if (param->numbers.empty() || !std::isfinite(param->numbers.front())) {
-      p.problems.push_back(key + ": not a number");
-      return;
-    }
-    if (use(param->numbers.front(), key)) p.sources.push_back(key);
+    if (param->numbers.empty() || !std::isfinite(param->numbers.front())) return refused(key + ": not a number", problem);
+    const double raw = param->numbers.front(), v = value(raw);
+    if (!(v >= lo && v <= hi))
+      return refused(key + " " + format_number("%g", raw) + ": outside the model's " + format_number("%g", lo) + "-" +
+                         format_number("%g", hi) + " " + unit, problem);
+    out = v;
+    found(key, from);
   };
-  number({"SUBJECTS:AGE", "SUBJECT:AGE", "PROCESSING:AGE"}, [&](double v, const std::string& key) {
-    if (v < L::kAgeMin || v > L::kAgeMax) {
-      p.problems.push_back(key + " " + format_number("%g", v) + ": outside the model's " + format_number("%g", L::kAgeMin) + "-" +
-                           format_number("%g", L::kAgeMax) + " years");
-      return false;
-    }
-    p.age = v;
-    return true;
-  });
-  number({"SUBJECTS:HEIGHT", "SUBJECT:HEIGHT", "PROCESSING:HEIGHT"}, [&](double v, const std::string& key) {
-    const double m = v <= 3 ? v : v >= 100 && v <= 300 ? v / 100 : v >= 1000 ? v / 1000 : -1;
-    if (!(m >= L::kHeightMin && m <= L::kHeightMax)) {
-      p.problems.push_back(key + " " + format_number("%g", v) + ": not a height of " + format_number("%g", L::kHeightMin) + "-" +
-                           format_number("%g", L::kHeightMax) + " m (in m, cm or mm)");
-      return false;
-    }
-    p.height_m = m;
-    return true;
-  });
-  number({"SUBJECTS:MASS", "SUBJECTS:WEIGHT", "SUBJECT:MASS", "SUBJECT:WEIGHT", "PROCESSING:BODYMASS", "PROCESSING:MASS"},
-         [&](double v, const std::string& key) {
-           if (v < L::kMassMin || v > L::kMassMax) {
-             p.problems.push_back(key + " " + format_number("%g", v) + ": outside the model's " + format_number("%g", L::kMassMin) + "-" +
-                                  format_number("%g", L::kMassMax) + " kg");
-             return false;
-           }
-           p.mass_kg = v;
-           return true;
-         });
+  auto as_is = [](double v) { return v; };
+  number({"SUBJECTS:AGE", "SUBJECT:AGE", "PROCESSING:AGE"}, as_is, L::kAgeMin, L::kAgeMax, "years", p.age, p.age_from,
+         p.age_problem);
+  // In m, cm or mm.
+  number({"SUBJECTS:HEIGHT", "SUBJECT:HEIGHT", "PROCESSING:HEIGHT"},
+         [](double v) { return v <= 3 ? v : v >= 100 && v <= 300 ? v / 100 : v >= 1000 ? v / 1000 : -1; }, L::kHeightMin,
+         L::kHeightMax, "m (in m, cm or mm)", p.height_m, p.height_from, p.height_problem);
+  number({"SUBJECTS:MASS", "SUBJECTS:WEIGHT", "SUBJECT:MASS", "SUBJECT:WEIGHT", "PROCESSING:BODYMASS", "PROCESSING:MASS"}, as_is,
+         L::kMassMin, L::kMassMax, "kg", p.mass_kg, p.mass_from, p.mass_problem);
   const auto [key, param] = find({"SUBJECTS:SEX", "SUBJECTS:GENDER", "SUBJECT:SEX", "SUBJECT:GENDER", "PROCESSING:SEX", "PROCESSING:GENDER"});
   if (param) {
     const std::string v = param->strings.empty() ? "" : upper(param->strings.front());
-    if (v == "F" || v == "FEMALE" || v == "W" || v == "WOMAN") p.sex = Sex::Female, p.sources.push_back(key);
-    else if (v == "M" || v == "MALE" || v == "MAN") p.sex = Sex::Male, p.sources.push_back(key);
-    else p.problems.push_back(key + " '" + (param->strings.empty() ? "" : param->strings.front()) + "': not female or male");
+    if (v == "F" || v == "FEMALE" || v == "W" || v == "WOMAN") p.sex = Sex::Female, found(key, p.sex_from);
+    else if (v == "M" || v == "MALE" || v == "MAN") p.sex = Sex::Male, found(key, p.sex_from);
+    else refused(key + " '" + (param->strings.empty() ? "" : param->strings.front()) + "': not female or male", p.sex_problem);
   }
   return p;
 }

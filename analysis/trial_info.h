@@ -28,6 +28,9 @@ struct FilePerson {
   std::optional<Sex> sex;
   std::vector<std::string> sources;   // the parameters the values came from, e.g. "PROCESSING:Height"
   std::vector<std::string> problems;  // values found but not usable, each naming its parameter
+  // Per value: the parameter it came from, or (empty when it did) why the file's was not used.
+  std::string age_from, sex_from, height_from, mass_from;
+  std::string age_problem, sex_problem, height_problem, mass_problem;
   bool empty() const { return !age && !height_m && !mass_kg && !sex; }
 };
 FilePerson person_in_file(const C3dFile& file);
