@@ -1,6 +1,5 @@
 #include "analysis/trial_compare.h"
 
-
 #include "analysis/format.h"
 #include "analysis/normative_fit.h"
 #include "engine/error.h"
