@@ -107,17 +107,20 @@ std::string c3d(const SubjectResult& s) {
   const Kinetics& k = s.kinetics;
   const bool kinetic = k.cop[0].size() == t.frames() && k.frame[index(Kinetic::GrfVerticalR)].size() == t.frames();
   constexpr int kChannels = 12;
-  double x_lo = 0, x_hi = 1;
+  // (On a path, the plates cover the floor the walk crosses.)
+  double x_lo = 0, x_hi = 1, z_lo = 0, z_hi = 0;
   for (std::size_t f = 0; f < t.frames(); ++f) {
-    x_lo = std::min(x_lo, t.joints[f][0].x), x_hi = std::max(x_hi, t.joints[f][0].x);
+    const glm::dvec3& r = t.joints[f][0];
+    x_lo = std::min(x_lo, r.x), x_hi = std::max(x_hi, r.x), z_lo = std::min(z_lo, r.z), z_hi = std::max(z_hi, r.z);
   }
   x_lo = std::floor(x_lo - 1.0), x_hi = std::ceil(x_hi + 1.0);
-  const double z_half = 0.6;
+  const double z_mid = 0.5 * (z_lo + z_hi), z_half = 0.6 + 0.5 * (z_hi - z_lo);
   const double weight = body_mass(s.subject.subject) * kGravity;  // N per body weight
-  const glm::dvec3 plate_centre(0.5 * (x_lo + x_hi), 0.0, 0.0);
+  const glm::dvec3 plate_centre(0.5 * (x_lo + x_hi), 0.0, z_mid);
   std::vector<float> corners;
   for (int p = 0; p < 2; ++p)
-    for (const glm::dvec2 c : {glm::dvec2(x_hi, z_half), glm::dvec2(x_lo, z_half), glm::dvec2(x_lo, -z_half), glm::dvec2(x_hi, -z_half)}) {
+    for (const glm::dvec2 c : {glm::dvec2(x_hi, z_mid + z_half), glm::dvec2(x_lo, z_mid + z_half),
+                               glm::dvec2(x_lo, z_mid - z_half), glm::dvec2(x_hi, z_mid - z_half)}) {
       corners.push_back(static_cast<float>(1000 * c.x));
       corners.push_back(0.0f);
       corners.push_back(static_cast<float>(1000 * c.y));
@@ -125,9 +128,8 @@ std::string c3d(const SubjectResult& s) {
   auto plate_channels = [&](std::size_t f, std::size_t side, float* out) {
     for (int c = 0; c < 6; ++c) out[c] = 0.0f;
     if (!kinetic) return;
-    const double up = weight * k.frame[index(Kinetic::GrfVerticalR) + side][f];
-    const double fwd = weight * k.frame[index(Kinetic::GrfApR) + side][f];
-    const double right = weight * k.frame[index(Kinetic::GrfMlR) + side][f];
+    const glm::dvec3 force = weight * world_force(k, side, f);
+    const double up = force.y, fwd = force.x, right = force.z;
     if (up <= 0) return;
     const double F[3] = {fwd, right, -up};  // the plate's axes
     const glm::dvec3 cop = k.cop[side][f];

@@ -82,10 +82,9 @@ std::string grf_mot(const SubjectResult& s) {
   for (std::size_t f = 0; f < t.frames(); ++f) {
     out += format_number("%.6f", t.time[f]);
     for (std::size_t side = 0; side < 2; ++side) {
-      auto bw = [&](Kinetic q) { return has ? k.frame[index(q) + side][f] : 0.0; };
       const glm::dvec3 p = has ? k.cop[side][f] : glm::dvec3(0);
-      const double v[] = {weight * bw(Kinetic::GrfApR), weight * bw(Kinetic::GrfVerticalR), weight * bw(Kinetic::GrfMlR),
-                          p.x, p.y, p.z, 0.0, 0.0, 0.0};
+      const glm::dvec3 force = has ? weight * world_force(k, side, f) : glm::dvec3(0);
+      const double v[] = {force.x, force.y, force.z, p.x, p.y, p.z, 0.0, 0.0, 0.0};
       for (double x : v) out += "\t" + format_number("%.6f", x);
     }
     out += "\n";

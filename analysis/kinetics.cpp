@@ -465,6 +465,39 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
   return k;
 }
 
+glm::dvec3 world_force(const Kinetics& k, std::size_t side, std::size_t f) {
+  const double ap = k.frame[index(Kinetic::GrfApR) + side][f], ml = k.frame[index(Kinetic::GrfMlR) + side][f];
+  const double v = k.frame[index(Kinetic::GrfVerticalR) + side][f];
+  if (f >= k.heading.size()) return {ap, v, ml};
+  const double c = std::cos(k.heading[f]), s = std::sin(k.heading[f]);
+  return {ap * c + ml * s, v, -ap * s + ml * c};
+}
+
+Kinetics compute_kinetics(const Trial& trial, const WalkPath& path, const SegmentMass& mass, const KineticsOptions& options) {
+  if (path.points().empty()) return compute_kinetics(trial, mass, options);
+  Trial straight = trial;
+  auto straighten = [&](glm::dvec3& p) {
+    const glm::dvec2 c = path.coordinates({p.x, p.z});
+    p = {c.x, p.y, c.y};
+  };
+  for (auto& frame : straight.joints)
+    for (glm::dvec3& p : frame) straighten(p);
+  for (auto& frame : straight.sites)
+    for (glm::dvec3& p : frame) straighten(p);
+  for (glm::dvec3& p : straight.com) straighten(p);
+  Kinetics k = compute_kinetics(straight, mass, options);
+  k.heading.resize(trial.frames());
+  for (std::size_t f = 0; f < trial.frames(); ++f) {
+    k.heading[f] = path.heading(straight.joints[f][index(Joint::HumanoidRoot)].x);
+    for (auto& cop : k.cop)
+      if (f < cop.size() && cop[f] != glm::dvec3(0.0)) {
+        const glm::dvec2 w = path.at(cop[f].x, cop[f].z);
+        cop[f] = {w.x, cop[f].y, w.y};
+      }
+  }
+  return k;
+}
+
 namespace {
 
 // The largest value of a curve between two cycle percentages (inclusive), and where.

@@ -14,6 +14,7 @@
 
 #include "analysis/metrics.h"
 #include "engine/body.h"
+#include "engine/path.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -79,7 +80,13 @@ struct Kinetics {
   // Per side (0 right, 1 left) and frame: where the foot's force acts, on the floor (world m; the origin
   // while the foot is off the ground).
   std::array<std::vector<glm::dvec3>, 2> cop;
+  // Per frame, the walking direction the fore-aft and mediolateral forces are taken along (rad about the
+  // vertical, 0 = +x, positive to the left, as WalkPath::heading); empty: +x throughout.
+  std::vector<double> heading;
 };
+
+// A foot's force in the world (body weights; x, up, z), from its fore-aft and mediolateral components.
+glm::dvec3 world_force(const Kinetics& k, std::size_t side, std::size_t frame);
 
 // Positions are low-pass filtered before they are differentiated, as a gait lab filters its marker data
 // (Winter 2009, section 3.4.4: a fourth-order zero-lag Butterworth at about 6 Hz for walking); 0 = not at all.
@@ -89,6 +96,12 @@ struct KineticsOptions {
 
 // The kinetics of a recorded trial, with the segment fractions of `mass` (the walker's own by default).
 Kinetics compute_kinetics(const Trial& trial, const SegmentMass& mass = {}, const KineticsOptions& options = {});
+// The kinetics of a walk along a path: solved on the walk straightened by the path's coordinates (so that
+// the sagittal and frontal planes are the walk's own; a planted foot keeps still in them), the forces taken
+// along and across the path, and the centres of pressure put back on the floor. Left out: the sideways force
+// that turns the body, m v^2 / r (about 0.1 body weights at 1.3 m/s on a 1.5 m turn).
+Kinetics compute_kinetics(const Trial& trial, const WalkPath& path, const SegmentMass& mass = {},
+                          const KineticsOptions& options = {});
 
 // A fourth-order zero-lag low-pass (second-order Butterworth run forward and back, its cutoff corrected for
 // the double pass); the series is returned unchanged for cutoff_hz <= 0 or at or above half the rate.

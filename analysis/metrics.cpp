@@ -9,6 +9,38 @@ namespace agewalk {
 
 namespace {
 
+// The centre of mass in the walk's own frame, per frame: x along the walking direction and z across it (+ to
+// the right). Along +x that is the world's; along a straight path, the world turned; on a path that turns,
+// forward and across are taken about the centre of mass's track (its mean over a stride), so x is then the
+// forward offset from the track, not a position.
+std::vector<glm::dvec3> com_in_walk_frame(const Trial& tr, double stride_time_s, bool& about_track) {
+  const std::size_t n = tr.com.size();
+  about_track = false;
+  if (tr.heading.size() != n || n == 0) return tr.com;
+  const auto [lo, hi] = std::minmax_element(tr.heading.begin(), tr.heading.end());
+  std::vector<glm::dvec3> out(n);
+  if (*hi - *lo < 1e-12) {
+    const double c = std::cos(*lo), s = std::sin(*lo);
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::dvec3& p = tr.com[i];
+      out[i] = {p.x * c - p.z * s, p.y, p.x * s + p.z * c};
+    }
+    return out;
+  }
+  about_track = true;
+  const auto half = static_cast<std::size_t>(std::max(1.0, 0.5 * stride_time_s * tr.rate));
+  std::vector<glm::dvec2> prefix(n + 1, glm::dvec2(0.0));
+  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + glm::dvec2(tr.com[i].x, tr.com[i].z);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t w = std::min({half, i, n - 1 - i});
+    const glm::dvec2 avg = (prefix[i + w + 1] - prefix[i - w]) / static_cast<double>(2 * w + 1);
+    const glm::dvec2 d(tr.com[i].x - avg.x, tr.com[i].z - avg.y);
+    const double c = std::cos(tr.heading[i]), s = std::sin(tr.heading[i]);
+    out[i] = {d.x * c - d.y * s, tr.com[i].y, d.x * s + d.y * c};
+  }
+  return out;
+}
+
 std::vector<int> frames_of(const std::vector<GaitEventRecord>& ev, Side side, bool hs) {
   std::vector<int> out;
   for (const auto& e : ev)
@@ -142,21 +174,45 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
   std::vector<GaitEventRecord> strikes;
   for (const auto& e : tr.events)
     if (e.heel_strike) strikes.push_back(e);
-  // Step width: the same pairs, across the walking direction (the walkers walk along +x).
+  // Step width: the same pairs, across the walking direction: +x, or a walker's path heading halfway
+  // through the step.
+  auto progression = [&](std::size_t k) {
+    const auto mid = static_cast<std::size_t>(strikes[k].frame + strikes[k + 1].frame) / 2;
+    if (mid >= tr.heading.size()) return glm::dvec2(1, 0);
+    return glm::dvec2(std::cos(tr.heading[mid]), -std::sin(tr.heading[mid]));
+  };
   for (std::size_t k = 0; k + 1 < strikes.size(); ++k)
     if (strikes[k].side != strikes[k + 1].side) {
       const glm::dvec3 a = contact(tr, strikes[k].frame, strikes[k].side), b = contact(tr, strikes[k + 1].frame, strikes[k + 1].side);
-      steps.push_back(b.x - a.x);
-      widths.push_back(std::fabs(b.z - a.z));
+      const glm::dvec2 ahead = progression(k);
+      steps.push_back((b.x - a.x) * ahead.x + (b.z - a.z) * ahead.y);
+      widths.push_back(std::fabs((b.z - a.z) * ahead.x - (b.x - a.x) * ahead.y));
     }
 
   m.strides = static_cast<int>(stride_times.size());
   if (hs_r.size() >= 2) {
-    const glm::dvec3 p0 = contact(tr, hs_r.front(), Side::Right), p1 = contact(tr, hs_r.back(), Side::Right);
-    const double dist = std::hypot(p1.x - p0.x, p1.z - p0.z);
-    const double time = T(hs_r.back()) - T(hs_r.front());
-    m.speed_mps = dist / time;
-    m.stride_length_m = dist / static_cast<double>(hs_r.size() - 1);
+    // Stride by stride, so that a walk along a path that turns measures the way walked, not the chord; and
+    // with both feet, whose strides on a turn are shorter inside it and longer outside.
+    auto walked = [&](const std::vector<int>& hs, Side side, double& dist, double& time) {
+      dist = 0, time = 0;
+      if (hs.size() < 2) return false;
+      for (std::size_t k = 0; k + 1 < hs.size(); ++k) {
+        const glm::dvec3 p0 = contact(tr, hs[k], side), p1 = contact(tr, hs[k + 1], side);
+        dist += std::hypot(p1.x - p0.x, p1.z - p0.z);
+      }
+      time = T(hs.back()) - T(hs.front());
+      return std::isfinite(dist) && time > 0;
+    };
+    double dr, tr_time, dl, tl_time;
+    walked(hs_r, Side::Right, dr, tr_time);
+    const double right_stride = dr / static_cast<double>(hs_r.size() - 1);
+    if (walked(hs_l, Side::Left, dl, tl_time)) {
+      m.speed_mps = 0.5 * (dr / tr_time + dl / tl_time);
+      m.stride_length_m = 0.5 * (right_stride + dl / static_cast<double>(hs_l.size() - 1));
+    } else {
+      m.speed_mps = dr / tr_time;
+      m.stride_length_m = right_stride;
+    }
     m.stride_time_s = mean(stride_times);
     m.cadence_spm = 120.0 / m.stride_time_s;
     m.stride_time_cv_pct = 100.0 * sd(stride_times) / m.stride_time_s;
@@ -193,12 +249,14 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
   m.ankle_dorsiflexion_max = *std::max_element(ankle.begin(), ankle.end());
   m.ankle_plantarflexion_max = -*std::min_element(ankle.begin(), ankle.end());
 
-  // Centre of mass: mean over strides of the within-stride excursion.
+  // Centre of mass: mean over strides of the within-stride excursion (sideways: across the walking direction).
   std::vector<double> vert, lat;
+  bool about_track = false;
+  const std::vector<glm::dvec3> com = com_in_walk_frame(tr, m.stride_time_s > 0 ? m.stride_time_s : 1.0, about_track);
   for (std::size_t k = 0; k + 1 < hs_r.size(); ++k) {
     double ylo = 1e9, yhi = -1e9, zlo = 1e9, zhi = -1e9;
     for (int f = hs_r[k]; f <= hs_r[k + 1]; ++f) {
-      const glm::dvec3& p = tr.com[static_cast<std::size_t>(f)];
+      const glm::dvec3& p = com[static_cast<std::size_t>(f)];
       ylo = std::min(ylo, p.y), yhi = std::max(yhi, p.y), zlo = std::min(zlo, p.z), zhi = std::max(zhi, p.z);
     }
     vert.push_back(yhi - ylo);
@@ -312,20 +370,23 @@ ComPath com_path(const Trial& trial, double stride_time_s) {
   p.forward.resize(n);
   p.lateral.resize(n);
   p.vertical.resize(n);
+  bool about_track = false;
+  const std::vector<glm::dvec3> com = com_in_walk_frame(trial, stride_time_s, about_track);
   double my = 0, mz = 0;
-  for (const glm::dvec3& c : trial.com) my += c.y, mz += c.z;
+  for (const glm::dvec3& c : com) my += c.y, mz += c.z;
   my /= static_cast<double>(n);
   mz /= static_cast<double>(n);
+  if (about_track) mz = 0;  // already about the track
   // Centred moving average of the forward position over one stride (a prefix sum), shrinking at the ends.
   const auto half = static_cast<std::size_t>(std::max(1.0, 0.5 * stride_time_s * trial.rate));
   std::vector<double> prefix(n + 1, 0.0);
-  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + trial.com[i].x;
+  for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + com[i].x;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t w = std::min({half, i, n - 1 - i});
-    const double avg = (prefix[i + w + 1] - prefix[i - w]) / static_cast<double>(2 * w + 1);
-    p.forward[i] = trial.com[i].x - avg;
-    p.lateral[i] = trial.com[i].z - mz;
-    p.vertical[i] = trial.com[i].y - my;
+    const double avg = about_track ? 0.0 : (prefix[i + w + 1] - prefix[i - w]) / static_cast<double>(2 * w + 1);
+    p.forward[i] = com[i].x - avg;
+    p.lateral[i] = com[i].z - mz;
+    p.vertical[i] = com[i].y - my;
   }
   return p;
 }

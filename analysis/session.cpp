@@ -11,7 +11,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <cstdio>
 #include <sstream>
+#include <stdexcept>
+#include <utility>
 
 namespace agewalk {
 
@@ -119,7 +122,8 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
   subjects.expect_array(1, SubjectLimits::kSubjectsMax);
   for (std::size_t i = 0; i < subjects.size(); ++i) {
     const JsonReader q = subjects.at(i);
-    q.allow_only({"label", "age", "sex", "height", "leg_length", "mass", "speed", "gait", "pattern", "trial", "match"});
+    q.allow_only({"label", "age", "sex", "height", "leg_length", "mass", "speed", "gait", "pattern", "trial", "match",
+                  "path", "turn_radius", "steps"});
     Subject sub;
     sub.label = q.string_or("label", "subject " + std::to_string(i + 1));
     const std::string where = "subjects[" + std::to_string(i) + "]";
@@ -130,7 +134,7 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
     if (!sub.trial.empty() && !sub.match.empty())
       throw LoadError(file, where, "is either a recorded trial (\"trial\") or a model matched to one (\"match\"), not both");
     // A recorded subject walked as the file shows: no simulation keys. A matched model takes the person's.
-    for (const char* key : {"speed", "gait", "pattern", "leg_length"})
+    for (const char* key : {"speed", "gait", "pattern", "leg_length", "path", "turn_radius", "steps"})
       if (!sub.trial.empty() && q.has(key))
         throw LoadError(file, where + "." + key, "does not apply to a recorded trial (\"trial\"), which walks as it was measured");
     for (const char* key : {"age", "sex", "height", "speed"})
@@ -167,6 +171,36 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
     }
     sub.gait = q.string_or("gait", "");
     sub.pattern = q.string_or("pattern", "");
+    if (q.has("turn_radius") && !q.has("path")) q.at("turn_radius").fail("needs a \"path\" to turn on");
+    if (q.has("path")) {
+      const JsonReader pa = q.at("path");
+      pa.expect_array(2, PathLimits::kPointsMax);
+      std::vector<glm::dvec2> points;
+      for (std::size_t k = 0; k < pa.size(); ++k) {
+        const JsonReader pt = pa.at(k);
+        pt.expect_array(2, 2);
+        points.push_back({pt.at(std::size_t{0}).number(-PathLimits::kCoordinateMax, PathLimits::kCoordinateMax),
+                          pt.at(std::size_t{1}).number(-PathLimits::kCoordinateMax, PathLimits::kCoordinateMax)});
+      }
+      const double radius = q.number_or("turn_radius", PathLimits::kTurnRadiusDefault, PathLimits::kTurnRadiusMin,
+                                        PathLimits::kTurnRadiusMax);
+      try {
+        sub.path = WalkPath::through(points, radius);
+      } catch (const std::invalid_argument& e) {
+        pa.fail(e.what());
+      }
+    }
+    if (q.has("steps")) {
+      const JsonReader st = q.at("steps");
+      st.expect_array(0, PathLimits::kStepsMax);
+      for (std::size_t k = 0; k < st.size(); ++k) {
+        const JsonReader o = st.at(k);
+        o.allow_only({"index", "length_scale"});
+        sub.steps.push_back({o.integer("index", 1, PathLimits::kStepIndexMax),
+                             o.number("length_scale", PathLimits::kStepScaleMin, PathLimits::kStepScaleMax)});
+      }
+      if (const std::string problem = steps_problem(sub.steps); !problem.empty()) st.fail(problem);
+    }
     s.subjects.push_back(sub);
   }
   check_matches(s.subjects, file);
@@ -219,6 +253,23 @@ Session Session::load(const std::string& path) {
   return s;
 }
 
+namespace {
+
+// A subject's path and step overrides, when it has them.
+void write_walk(nlohmann::ordered_json& q, const Subject& s) {
+  if (!s.path.points().empty()) {
+    q["path"] = nlohmann::ordered_json::array();
+    for (const glm::dvec2& p : s.path.points()) q["path"].push_back({p.x, p.y});
+    q["turn_radius"] = s.path.turn_radius();
+  }
+  if (!s.steps.empty()) {
+    q["steps"] = nlohmann::ordered_json::array();
+    for (const StepOverride& o : s.steps) q["steps"].push_back({{"index", o.index}, {"length_scale", o.length_scale}});
+  }
+}
+
+}  // namespace
+
 std::string Session::to_json_text() const {
   nlohmann::ordered_json j;
   j["format"] = kFormat;
@@ -238,6 +289,7 @@ std::string Session::to_json_text() const {
       if (s.mass > 0) q["mass"] = s.mass;
       if (!s.gait.empty()) q["gait"] = s.gait;
       if (!s.pattern.empty()) q["pattern"] = s.pattern;
+      write_walk(q, s);
       j["subjects"].push_back(q);
       continue;
     }
@@ -260,6 +312,7 @@ std::string Session::to_json_text() const {
     }
     if (!s.gait.empty()) q["gait"] = s.gait;
     if (!s.pattern.empty()) q["pattern"] = s.pattern;
+    write_walk(q, s);
     j["subjects"].push_back(q);
   }
   j["video"] = {{"width", video.width}, {"height", video.height}, {"fps", video.fps}, {"layout", video.layout},
@@ -284,6 +337,69 @@ void Session::save(const std::string& path) const {
     relative(sub.trial);
   }
   write_file_atomic(path, out.to_json_text());
+}
+
+
+namespace {
+
+// "a:b/c:d/...": pairs of numbers.
+std::vector<std::pair<double, double>> parse_pairs(const std::string& text, const char* form) {
+  std::vector<std::pair<double, double>> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, '/')) {
+    const auto colon = item.find(':');
+    const std::string a = colon == std::string::npos ? item : item.substr(0, colon);
+    const std::string b = colon == std::string::npos ? "" : item.substr(colon + 1);
+    char* e1 = nullptr;
+    char* e2 = nullptr;
+    const double x = std::strtod(a.c_str(), &e1), y = std::strtod(b.c_str(), &e2);
+    if (a.empty() || b.empty() || *e1 != '\0' || *e2 != '\0' || !std::isfinite(x) || !std::isfinite(y))
+      throw std::invalid_argument(std::string("must be written ") + form + ", got '" + text + "'");
+    out.emplace_back(x, y);
+  }
+  return out;
+}
+
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+}  // namespace
+
+WalkPath parse_path_text(const std::string& text, double turn_radius) {
+  if (text.find_first_not_of(" ") == std::string::npos) return WalkPath();
+  std::vector<glm::dvec2> points;
+  for (const auto& [x, z] : parse_pairs(text, "X:Z/X:Z/... (m, at least two points)")) points.push_back({x, z});
+  return WalkPath::through(points, turn_radius);
+}
+
+std::vector<StepOverride> parse_steps_text(const std::string& text) {
+  std::vector<StepOverride> steps;
+  if (text.find_first_not_of(" ") == std::string::npos) return steps;
+  for (const auto& [index, scale] : parse_pairs(text, "INDEX:SCALE/INDEX:SCALE/... (e.g. 7:1.3)")) {
+    if (index != std::floor(index) || index < 1 || index > PathLimits::kStepIndexMax)
+      throw std::invalid_argument("a step index is a whole number in [1, " + std::to_string(PathLimits::kStepIndexMax) +
+                                  "], got " + number_text(index));
+    steps.push_back({static_cast<int>(index), scale});
+  }
+  if (const std::string problem = steps_problem(steps); !problem.empty()) throw std::invalid_argument(problem);
+  return steps;
+}
+
+std::string path_text(const WalkPath& path) {
+  std::string out;
+  for (const glm::dvec2& p : path.points()) out += (out.empty() ? "" : "/") + number_text(p.x) + ":" + number_text(p.y);
+  return out;
+}
+
+std::string steps_text(const std::vector<StepOverride>& steps) {
+  std::string out;
+  for (const StepOverride& s : steps)
+    out += (out.empty() ? "" : "/") + std::to_string(s.index) + ":" + number_text(s.length_scale);
+  return out;
 }
 
 }  // namespace agewalk

@@ -70,4 +70,12 @@ void check_matches(const std::vector<Subject>& subjects, const std::string& file
 // Parses the value of a subject's "speed": "preferred", a number in m/s, or "ramp:FROM:TO:SECONDS".
 SpeedSpec parse_speed_spec(const std::string& text, const std::string& file, const std::string& key);
 
+// A path and step overrides written as on the command line and in the app: "X:Z/X:Z/..." (floor points, m) and
+// "INDEX:SCALE/..."; empty text is no path, no overrides. Throw std::invalid_argument saying what is wrong and
+// what is allowed; the _text functions write them back.
+WalkPath parse_path_text(const std::string& text, double turn_radius = PathLimits::kTurnRadiusDefault);
+std::vector<StepOverride> parse_steps_text(const std::string& text);
+std::string path_text(const WalkPath& path);
+std::string steps_text(const std::vector<StepOverride>& steps);
+
 }  // namespace agewalk

@@ -79,7 +79,7 @@ SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& 
   r.pattern = own.name();
   r.curves = normalise(r.trial);
   r.metrics = compute_metrics(r.trial, r.curves);
-  r.kinetics = compute_kinetics(r.trial, r.subject.body.mass());
+  r.kinetics = compute_kinetics(r.trial, r.subject.subject.path, r.subject.body.mass());
   kinetic_metrics(r.trial, r.kinetics, r.metrics);
   r.com = com_path(r.trial, r.metrics.stride_time_s > 0 ? r.metrics.stride_time_s : 1.0);
   return r;

@@ -30,7 +30,10 @@ int angle_side(Angle a) {
 }
 
 Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const RecordOptions& o) {
-  Walker w(subject.body, pattern, subject.profile, WalkerOptions{o.seed});
+  WalkerOptions walk(o.seed);
+  walk.path = subject.subject.path;
+  walk.steps = subject.subject.steps;
+  Walker w(subject.body, pattern, subject.profile, walk);
   Trial tr;
   tr.label = subject.subject.label;
   tr.rate = o.rate;
@@ -94,6 +97,7 @@ Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const
     a[index(Angle::ElbowFlexionR)].push_back(p.dof[0][index(Dof::ElbowFlexion)]);
     a[index(Angle::ElbowFlexionL)].push_back(p.dof[1][index(Dof::ElbowFlexion)]);
     tr.com.push_back(p.com);
+    tr.heading.push_back(w.heading());
     tr.joints.push_back(p.joint_position);
     tr.sites.push_back(p.site_position);
     tr.local_rotation.push_back(p.local_rotation);

@@ -48,6 +48,9 @@ struct Trial {
   std::vector<double> time, phase, speed;
   std::array<std::vector<double>, kAngleCount> angle;
   std::vector<glm::dvec3> com;
+  // The walking direction per frame (rad about the vertical, 0 = +x, positive to the left): a walker's path
+  // heading; empty for a recorded trial, which walks along +x.
+  std::vector<double> heading;
   // Joint and site positions per frame (frame-major), and the root transform, for exports.
   std::vector<std::array<glm::dvec3, kJointCount>> joints;
   std::vector<std::array<glm::dvec3, kSiteCount>> sites;

@@ -91,6 +91,14 @@ void check_writable_folder(const std::string& path) {
 
 
 
+namespace {
+
+bool given_key(const std::vector<std::string>& keys, const char* k) {
+  return std::find(keys.begin(), keys.end(), k) != keys.end();
+}
+
+}  // namespace
+
 Subject parse_subject(const std::string& spec, int n) {
   using L = SubjectLimits;
   Subject s;
@@ -98,6 +106,8 @@ Subject parse_subject(const std::string& spec, int n) {
   std::stringstream ss(spec);
   std::string item;
   std::vector<std::string> keys;
+  std::string path_spec;
+  double turn_radius = PathLimits::kTurnRadiusDefault;
   while (std::getline(ss, item, ',')) {
     const auto eq = item.find('=');
     if (eq == std::string::npos) throw LoadError("--subject " + spec, item, "must be written key=value");
@@ -118,15 +128,34 @@ Subject parse_subject(const std::string& spec, int n) {
     else if (k == "gait") s.gait = v;
     else if (k == "trial") s.trial = v;
     else if (k == "match") s.match = v;
-    else
+    else if (k == "path") path_spec = v;
+    else if (k == "turn_radius") turn_radius = parse_number(spec, k, v, PathLimits::kTurnRadiusMin, PathLimits::kTurnRadiusMax);
+    else if (k == "steps") {
+      try {
+        s.steps = parse_steps_text(v);
+      } catch (const std::invalid_argument& e) {
+        throw LoadError("--subject " + spec, k, e.what());
+      }
+    } else
       throw LoadError("--subject " + spec, k,
-                      "is not a known subject key; allowed: label, age, sex, height, leg_length, mass, speed, gait, trial, match");
+                      "is not a known subject key; allowed: label, age, sex, height, leg_length, mass, speed, gait, trial, "
+                      "match, path, turn_radius, steps");
+  }
+  if (given_key(keys, "turn_radius") && !given_key(keys, "path"))
+    throw LoadError("--subject " + spec, "turn_radius", "needs a path (path=X:Z/X:Z/...) to turn on");
+  if (given_key(keys, "path")) {
+    try {
+      s.path = parse_path_text(path_spec, turn_radius);
+      if (s.path.points().empty()) throw std::invalid_argument("must be written X:Z/X:Z/... (m, at least two points), got ''");
+    } catch (const std::invalid_argument& e) {
+      throw LoadError("--subject " + spec, "path", e.what());
+    }
   }
   // As in a session: a recorded trial walks as measured, a matched model as the person it is matched to.
   auto given = [&](const char* k) { return std::find(keys.begin(), keys.end(), k) != keys.end(); };
   if (!s.trial.empty() && !s.match.empty())
     throw LoadError("--subject " + spec, "trial", "a subject is either a recorded trial or a model matched to one (match=), not both");
-  for (const char* k : {"speed", "gait", "leg_length"})
+  for (const char* k : {"speed", "gait", "leg_length", "path", "turn_radius", "steps"})
     if (!s.trial.empty() && given(k))
       throw LoadError("--subject " + spec, k, "does not apply to a recorded trial (trial=), which walks as it was measured");
   for (const char* k : {"age", "sex", "height", "speed"})
@@ -149,7 +178,10 @@ void add_common(CLI::App* c, CommonArgs& o) {
                 "speed=M/S|preferred|ramp:FROM:TO:S,gait=FILE|identity|young|stage1|stage2|stage3 (mass: for forces "
                 "in newtons; a body mass index of 22 without it); or a recorded walk, label=NAME,trial=FILE.c3d[,age=Y,"
                 "sex=..,height=M] (what is not given comes from the file), and the model of the same person, "
-                "label=NAME,match=THAT_LABEL. The model is "
+                "label=NAME,match=THAT_LABEL. A model may follow a path, path=X:Z/X:Z/...[,turn_radius=M] (floor points in "
+                "m; without one it walks along +x), and take single steps longer or shorter, steps=INDEX:SCALE/... (step 1 "
+                "is the first, with the left foot; scales " + format_number(PathLimits::kStepScaleMin) + "-" +
+                format_number(PathLimits::kStepScaleMax) + "). The model is "
                 "valid for adults: age " + format_number(L::kAgeMin) + "-" + format_number(L::kAgeMax) + " years, height " +
                     format_number(L::kHeightMin) + "-" + format_number(L::kHeightMax) + " m, leg length " +
                     format_number(L::kLegMin) + "-" + format_number(L::kLegMax) + " m, walking speeds " +

@@ -3,10 +3,12 @@
 #pragma once
 
 #include "engine/body.h"
+#include "engine/path.h"
 #include "engine/profile.h"
 #include "engine/speed_law.h"
 
 #include <string>
+#include <vector>
 
 namespace agewalk {
 
@@ -33,6 +35,9 @@ struct Subject {
   // The label of a recorded subject of the same session: this model walks with that person's age, sex,
   // height and measured speed (the age-matched model).
   std::string match;
+  // Where the walk goes (no points: straight along +x) and the steps made longer or shorter on it.
+  WalkPath path;
+  std::vector<StepOverride> steps;
 };
 
 // The ranges the model is valid for (used by every loader, the CLI and the app, and shown in their

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace agewalk {
 
@@ -25,8 +26,11 @@ Footprint* FootprintTrail::last(Side s) {
 }
 
 Walker::Walker(const Body& body, const Pattern& pattern, const Profile& profile, WalkerOptions options)
-    : body_(body), pattern_(pattern), profile_(profile), options_(options), rng_(options.seed) {
-  pose_.root_position = {options.start_x, 0.0, options.start_z};
+    : body_(body), pattern_(pattern), profile_(profile), options_(std::move(options)), rng_(options_.seed) {
+  if (options_.path.points().empty()) options_.path = WalkPath::straight(options_.start_x, options_.start_z);
+  const glm::dvec2 start = options_.path.point(0.0);
+  heading_ = options_.path.heading(0.0);
+  pose_.root_position = {start.x, 0.0, start.y};
   for (auto& q : pose_.local_rotation) q = glm::dquat(1, 0, 0, 0);
   for (auto& q : pose_.world_rotation) q = glm::dquat(1, 0, 0, 0);
 }
@@ -158,43 +162,10 @@ void Walker::update_gait(double speed) {
   hip_mean_ = 0;
   for (int i = 0; i < 32; ++i) hip_mean_ += pers_.apply(Dof::HipFlexion, traj_[index(Dof::HipFlexion)](i / 32.0));
   hip_mean_ /= 32.0;
-  const double want = 0.5 * gait_.stride_length * stride_trim_;
-  double g0 = 1.0, g1 = 1.1;
-  double r0 = step_travel(g0, hip_mean_) - want, r1 = step_travel(g1, hip_mean_) - want;
-  for (int it = 0; it < 8 && std::fabs(r1) > 1e-7 && r1 != r0; ++it) {
-    const double g2 = std::clamp(g1 - r1 * (g1 - g0) / (r1 - r0), 0.1, 3.0);
-    g0 = g1;
-    r0 = r1;
-    g1 = g2;
-    r1 = step_travel(g1, hip_mean_) - want;
-  }
-  gait_.hip_gain = speed > 0 ? g1 : 1.0;
-  // The root's height at heel strike, with the pattern's pose there: where the body must be let down to
-  // for the landing foot to meet the floor. The pattern pose of phase 0 is built in place and the frame's
-  // pose put back.
-  {
-    const Pose saved = pose_;
-    const auto foot = pattern_foot_, hip = pattern_hip_, knee = pattern_knee_, ankle = pattern_ankle_rot_;
-    const auto leg = pattern_leg_;
-    const double vertical = pattern_vertical_;
-    pose_.phase = 0.0;
-    pose_.root_position = glm::dvec3(0.0);
-    evaluate_dofs();
-    pattern_kinematics();
-    landing_root_height_ = -foot_lowest(pose_.joint_position[kAnkle[0]], pattern_foot_[0], 0.0);
-    // The leg lands with its knee bent at least kLandingKnee (a straighter pattern knee lands that much
-    // lower): at full extension the leg cannot shorten smoothly as the body rolls over the heel, and
-    // people land with the knee a few degrees flexed. The landing approach's smoothing keeps half a
-    // millimetre above its target.
-    const glm::dvec3 leg_vector = pose_.joint_position[kAnkle[0]] - pose_.joint_position[kHip[0]];
-    const double l1 = body_.dims().thigh, l2 = body_.dims().shank, leg_length = glm::length(leg_vector);
-    const double bent = std::sqrt(l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kLandingKnee * kDeg));
-    if (leg_length > bent) landing_root_height_ -= (leg_length - bent) * (-leg_vector.y / leg_length);
-    landing_root_height_ -= 0.0005;
-    pose_ = saved;
-    pattern_foot_ = foot, pattern_hip_ = hip, pattern_knee_ = knee, pattern_ankle_rot_ = ankle, pattern_leg_ = leg;
-    pattern_vertical_ = vertical;
-  }
+  gait_.hip_gain = speed > 0 ? hip_gain_for(0.5 * gait_.stride_length * stride_trim_) : 1.0;
+  landing_root_height_ = landing_height(gait_.hip_gain);
+  gains_for_step_ = -1;
+  update_step_gains();
 
   Pose& P = pose_;
   P.hip_gain = gait_.hip_gain;
@@ -205,6 +176,91 @@ void Walker::update_gait(double speed) {
   P.stance_fraction = gait_.stance_fraction;
   P.stride_length = gait_.stride_length;
   P.speed_saturated = gait_.saturated;
+}
+
+double Walker::hip_gain_for(double want) const {
+  double g0 = 1.0, g1 = 1.1;
+  double r0 = step_travel(g0, hip_mean_) - want, r1 = step_travel(g1, hip_mean_) - want;
+  for (int it = 0; it < 8 && std::fabs(r1) > 1e-7 && r1 != r0; ++it) {
+    const double g2 = std::clamp(g1 - r1 * (g1 - g0) / (r1 - r0), 0.1, 3.0);
+    g0 = g1;
+    r0 = r1;
+    g1 = g2;
+    r1 = step_travel(g1, hip_mean_) - want;
+  }
+  return g1;
+}
+
+// The root's height at heel strike, with the pattern's pose there: where the body must be let down to
+// for the landing foot to meet the floor. The pattern pose of phase 0 is built in place and the frame's
+// pose put back.
+double Walker::landing_height(double gain) {
+  const Pose saved = pose_;
+  const auto foot = pattern_foot_, hip = pattern_hip_, knee = pattern_knee_, ankle = pattern_ankle_rot_;
+  const auto leg = pattern_leg_;
+  const double vertical = pattern_vertical_, gain_now = hip_gain_;
+  pose_.phase = 0.0;
+  hip_gain_ = gain;
+  evaluate_dofs();
+  pattern_kinematics();
+  double height = -foot_lowest(pose_.joint_position[kAnkle[0]], pattern_foot_[0], 0.0);
+  // The leg lands with its knee bent at least kLandingKnee (a straighter pattern knee lands that much
+  // lower): at full extension the leg cannot shorten smoothly as the body rolls over the heel, and
+  // people land with the knee a few degrees flexed. The landing approach's smoothing keeps half a
+  // millimetre above its target.
+  const glm::dvec3 leg_vector = pose_.joint_position[kAnkle[0]] - pose_.joint_position[kHip[0]];
+  const double l1 = body_.dims().thigh, l2 = body_.dims().shank, leg_length = glm::length(leg_vector);
+  const double bent = std::sqrt(l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kLandingKnee * kDeg));
+  if (leg_length > bent) height -= (leg_length - bent) * (-leg_vector.y / leg_length);
+  height -= 0.0005;
+  pose_ = saved;
+  hip_gain_ = gain_now;
+  pattern_foot_ = foot, pattern_hip_ = hip, pattern_knee_ = knee, pattern_ankle_rot_ = ankle, pattern_leg_ = leg;
+  pattern_vertical_ = vertical;
+  return height;
+}
+
+void Walker::step_gait(int k, double& gain, double& landing) {
+  gain = gait_.hip_gain;
+  landing = landing_root_height_;
+  if (gait_speed_ <= 0) return;
+  for (const StepOverride& o : options_.steps)
+    if (o.index == k) {
+      gain = hip_gain_for(0.5 * gait_.stride_length * stride_trim_ * o.length_scale);
+      landing = landing_height(gain);
+      return;
+    }
+}
+
+// The gains of the previous and the current step, solved once per step (and again when the gait is).
+void Walker::update_step_gains() {
+  if (gains_for_step_ == step_index_) return;
+  if (options_.steps.empty()) {
+    gain_prev_ = gain_cur_ = gait_.hip_gain;
+    landing_prev_ = landing_cur_ = landing_root_height_;
+  } else if (gains_for_step_ >= 0 && gains_for_step_ + 1 == step_index_) {
+    gain_prev_ = gain_cur_;
+    landing_prev_ = landing_cur_;
+    step_gait(step_index_, gain_cur_, landing_cur_);
+  } else {
+    step_gait(step_index_ - 1, gain_prev_, landing_prev_);
+    step_gait(step_index_, gain_cur_, landing_cur_);
+  }
+  gains_for_step_ = step_index_;
+}
+
+// This frame's step: which it is, and the hip gain and landing height blended from the previous step's to
+// its own over the double support that begins it, so that a longer or shorter step never jumps an angle.
+void Walker::blend_step() {
+  const double phase = pose_.phase;
+  step_index_ = 2 * cycles_ + (phase >= 0.5 ? 1 : 0) + 1;
+  update_step_gains();
+  const double u = (phase >= 0.5 ? phase - 0.5 : phase) / 0.5;
+  const double w = smoothstep(0.0, std::max(2.0 * gait_.stance_fraction - 1.0, 1e-3), u);
+  hip_gain_ = gain_prev_ + (gain_cur_ - gain_prev_) * w;
+  landing_now_ = landing_prev_ + (landing_cur_ - landing_prev_) * w;
+  if (hip_gain_ != gait_.hip_gain) override_in_stride_ = true;
+  pose_.hip_gain = hip_gain_;
 }
 
 void Walker::evaluate_dofs() {
@@ -236,8 +292,11 @@ void Walker::pattern_kinematics() {
   // negative when the right side is forward, and the list is negative when the right side is up.
   // Forward position: set by the stance foot afterwards (forward_kinematics); the pattern's forward
   // oscillation is what that produces, so it is not added again.
-  P.root_position = {P.root_position.x, 0.0, options_.start_z - v(R, Dof::BodyLateral)};
-  P.root_rotation = rot_y(-v(R, Dof::PelvisRotation)) * rot_x(v(R, Dof::PelvisObliquity)) *
+  // The body faces the path's heading, and sways across it.
+  const glm::dvec2 base = options_.path.point(s_);
+  const glm::dquat facing = rot_y(heading_ / kDeg);
+  P.root_position = glm::dvec3(base.x, 0.0, base.y) + facing * glm::dvec3(0.0, 0.0, -v(R, Dof::BodyLateral));
+  P.root_rotation = facing * rot_y(-v(R, Dof::PelvisRotation)) * rot_x(v(R, Dof::PelvisObliquity)) *
                     rot_z(-v(R, Dof::PelvisTilt));
   auto& lr = P.local_rotation;
   lr[index(Joint::HumanoidRoot)] = P.root_rotation;
@@ -250,7 +309,7 @@ void Walker::pattern_kinematics() {
     // The pattern's hip flexion is the thigh's angle from the vertical (as Winter's and Murray's markers
     // measure it), so the pelvis's tilt does not swing the thighs: relative to the pelvis the hip is that plus
     // the tilt.
-    const double hip = hip_mean_ + gait_.hip_gain * (v(a, Dof::HipFlexion) - hip_mean_) + v(R, Dof::PelvisTilt);
+    const double hip = hip_mean_ + hip_gain_ * (v(a, Dof::HipFlexion) - hip_mean_) + v(R, Dof::PelvisTilt);
     P.asked[s] = {hip, v(a, Dof::KneeFlexion), v(a, Dof::AnkleFlexion)};
     lr[kHip[s]] = rot_z(hip);
     lr[kKnee[s]] = rot_z(-v(a, Dof::KneeFlexion));
@@ -267,7 +326,7 @@ void Walker::pattern_kinematics() {
   lr[index(Joint::Vl5)] = glm::inverse(tilt) * rot_x(-v(R, Dof::PelvisObliquity)) * tilt *
                           rot_y(-v(R, Dof::TrunkRotation)) * rot_z(-v(R, Dof::TrunkFlexion));
   // The head is kept level and facing the walking direction (the 1990 model has no head trajectory).
-  lr[index(Joint::Skullbase)] = glm::inverse(P.root_rotation * lr[index(Joint::Vl5)]);
+  lr[index(Joint::Skullbase)] = glm::inverse(P.root_rotation * lr[index(Joint::Vl5)]) * facing;
 
   P.world_rotation[0] = P.root_rotation;
   P.joint_position[0] = P.root_position;
@@ -322,6 +381,7 @@ void Walker::step(double dt, double speed) {
     started_ = true;
     P.phase = 0.0;
     P.stance = {true, wrap01(0.5) < rds};
+    blend_step();
     evaluate_dofs();
     plant_feet();
     forward_kinematics(none, none);
@@ -367,6 +427,7 @@ void Walker::advance(double dt, double boundary) {
   if (boundary >= 0) phase = boundary == 0.0 ? 1.0 : boundary;  // land exactly on the event
   const bool wrapped = phase >= 1.0;
   phase = wrap01(phase);
+  if (wrapped) ++cycles_;
   P.time += dt;
   last_dt_ = dt;
   P.phase = phase;
@@ -390,6 +451,7 @@ void Walker::advance(double dt, double boundary) {
   const std::array<bool, 2> struck = {now[0] && !was[0], now[1] && !was[1]};
   const std::array<bool, 2> lifted = {!now[0] && was[0], !now[1] && was[1]};
   P.stance = now;
+  blend_step();
   evaluate_dofs();
   forward_kinematics(struck, lifted);
   if (struck[0]) {
@@ -401,7 +463,8 @@ void Walker::advance(double dt, double boundary) {
       // Averaged over two strides (heel strike falls between frames), and only errors above 0.3 % of the
       // stride are trimmed: below that the gait is left as it is and not re-solved.
       // Strides walked while the trim is still moving are not measured.
-      if (stride_trim_ != stride_trim_target_) {
+      if (stride_trim_ != stride_trim_target_ || override_in_stride_ ||
+          options_.path.curved_between(last_right_s_, s_)) {
         have_ratio_ = false;
       } else if (realised > 0.2 * gait_.stride_length) {
         const double ratio = gait_.stride_length / realised;
@@ -417,6 +480,8 @@ void Walker::advance(double dt, double boundary) {
     }
     last_right_pivot_ = pivot;
     have_right_pivot_ = true;
+    last_right_s_ = s_;
+    override_in_stride_ = hip_gain_ != gait_.hip_gain;
   }
   for (int s = 0; s < 2; ++s) {
     const Side side = static_cast<Side>(s);

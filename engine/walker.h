@@ -21,6 +21,7 @@
 
 #include "engine/body.h"
 #include "engine/dof.h"
+#include "engine/path.h"
 #include "engine/pattern.h"
 #include "engine/profile.h"
 
@@ -31,6 +32,7 @@
 #include <array>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 namespace agewalk {
 
@@ -108,8 +110,13 @@ struct GaitSolution {
 };
 
 struct WalkerOptions {
+  WalkerOptions() = default;
+  explicit WalkerOptions(std::uint32_t walk_seed) : seed(walk_seed) {}
   std::uint32_t seed = 1;      // for the stride-time variability (arrhythmia)
-  double start_x = 0, start_z = 0;
+  double start_x = 0, start_z = 0;  // where a walk without a path starts (it goes along +x)
+  // A path to follow (its first point is the start), and single steps made longer or shorter.
+  WalkPath path;
+  std::vector<StepOverride> steps;
 };
 
 class Walker {
@@ -133,6 +140,13 @@ class Walker {
   // The velocity control loop for a speed, without stepping.
   GaitSolution solve(double speed) const;
 
+  // Distance walked along the path (m), and the path's heading there (rad, 0 = +x, positive to the left).
+  double progress() const { return s_; }
+  double heading() const { return heading_; }
+  const WalkPath& path() const { return options_.path; }
+  // The step being taken: 1 from the start to the first heel strike (left), then one more at each heel strike.
+  int step_index() const { return step_index_; }
+
  private:
   // The stance foot: it lands on its heel (or forefoot), rolls on the heel to flat, then on the forefoot
   // with the toes flat on the floor (see ankle_over_floor). Rolling, not sliding: the ankle's place is a
@@ -153,6 +167,7 @@ class Walker {
     bool solved = false;             // stance_foot ran this frame
     double carry_offset = 0;         // root disagreement with the trailing foot when this one took over
     bool carry_offset_set = false;
+    double path_heading = 0;         // the path's heading when the foot landed, rad
   };
 
   void update_gait(double speed);
@@ -166,7 +181,10 @@ class Walker {
   void swing_leg(int side, double tau);
   void land(int side);
   // max_length > 0: the hip-to-ankle distance the leg reaches at most (else kReach of its length).
-  void solve_leg(int side, const glm::dvec3& ankle, const glm::dquat& foot, double softness, double max_length = 0);
+  // twist (rad): the leg turned about its hip-to-ankle line, so that a stance leg's knee follows its foot
+  // when the body has turned since it landed.
+  void solve_leg(int side, const glm::dvec3& ankle, const glm::dquat& foot, double softness, double max_length = 0,
+                 double twist = 0);
   void leg_chain(int side);
   void plant(int side, const glm::dvec3& ankle, const glm::dquat& foot);
   void place_stance_foot(int side, double pitch);
@@ -177,6 +195,15 @@ class Walker {
   void compute_sites();
   void compute_com();
   double step_travel(double gain, double mean) const;
+  // The hip gain with which the stance foot carries the root `want` m over one step.
+  double hip_gain_for(double want) const;
+  // The root's height at heel strike with the pattern's pose at a hip gain (see update_gait).
+  double landing_height(double gain);
+  // The hip gain and landing height of step k: the gait's own, or those of its override.
+  void step_gait(int k, double& gain, double& landing);
+  void update_step_gains();
+  void blend_step();
+  glm::dvec3 forward_dir() const { return {std::cos(heading_), 0.0, -std::sin(heading_)}; }
   double excursion(const CompiledTrajectory& hip, const CompiledTrajectory& knee, const Personification* p,
                    double rds) const;
 
@@ -192,6 +219,17 @@ class Walker {
   Personification pers_;
   std::array<CompiledTrajectory, kDofCount> traj_{};
   double hip_mean_ = 0;  // mean personified hip flexion over the cycle, deg
+  double hip_gain_ = 1;  // this frame's: the gait's, or blended towards a step override's
+
+  // The path: distance walked along it and its heading there.
+  double s_ = 0, heading_ = 0;
+  double last_right_s_ = 0;
+  // Step overrides: the step being taken, cycles completed, and the gains and landing heights of the
+  // previous and the current step (blended over the double support between them).
+  int step_index_ = 1, cycles_ = 0;
+  int gains_for_step_ = -1;
+  double gain_prev_ = 1, gain_cur_ = 1, landing_prev_ = 0, landing_cur_ = 0;
+  bool override_in_stride_ = false;
 
   bool started_ = false;
   double last_dt_ = 0;
@@ -213,6 +251,7 @@ class Walker {
   double exit_offset_ = 0;                     // root height below the leading leg's at the end of double support
   int exit_lead_ = -1;                         // which leg led that double support
   double landing_root_height_ = 0;             // root height at heel strike with the pattern's pose, m
+  double landing_now_ = 0;                     // that, for this frame's step (see blend_step)
   double pattern_vertical_ = 0;                // the pattern's own vertical translation, this frame
   std::array<glm::dquat, 2> pattern_foot_{};   // foot orientation the pattern gives, this frame
   std::array<double, 2> pattern_leg_{};        // hip-to-ankle distance the pattern gives, this frame

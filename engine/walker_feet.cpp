@@ -257,13 +257,15 @@ void Walker::plant(int s, const glm::dvec3& ankle, const glm::dquat& foot) {
   L.toe_bend = L.ball ? -L.landing_pitch : 0.0;
   L.solved = false;
   L.carry_offset_set = false;
+  L.path_heading = heading_;
 }
 
 // Two-bone hip/knee correction aiming the ankle at `ankle`, then the ankle turned so that the foot has
 // orientation `foot` in the world. Soft: close to full extension the reach is compressed smoothly towards
 // the leg length, so the knee never snaps straight (the singularity of two-bone IK); stance targets are
 // kept within reach by the foot roll instead, and solved exactly.
-void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, double softness, double max_length) {
+void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, double softness, double max_length,
+                       double twist) {
   Pose& P = pose_;
   const double l1 = body_.dims().thigh, l2 = body_.dims().shank;
   const glm::dvec3 hip = P.joint_position[kHip[s]];
@@ -280,7 +282,8 @@ void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, d
   const glm::dquat thigh = P.world_rotation[kHip[s]];
   const glm::dquat shank = thigh * knee;
   const glm::dvec3 a1 = hip + thigh * glm::dvec3(0, -l1, 0) + shank * glm::dvec3(0, -l2, 0);
-  const glm::dquat q = rotation_between(glm::normalize(a1 - hip), glm::normalize(d));
+  glm::dquat q = rotation_between(glm::normalize(a1 - hip), glm::normalize(d));
+  if (twist != 0.0) q = glm::angleAxis(twist, glm::normalize(-d)) * q;
   const glm::dquat pelvis = P.world_rotation[index(Joint::Sacroiliac)];
   const glm::dquat new_thigh = q * thigh, new_shank = q * shank;
   P.local_rotation[kHip[s]] = glm::inverse(pelvis) * new_thigh;
@@ -315,15 +318,17 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
   // puts it relative to the root; across double support it passes smoothly from the trailing foot to the
   // leading one. Its speed therefore varies within the cycle as in real gait.
   {
+    // Along the path: x is the distance walked, measured along the body's heading.
+    const glm::dvec3 ahead = forward_dir();
     std::array<double, 2> x_from{};
     std::array<bool, 2> carries{};
     for (int s = 0; s < 2; ++s) {
       carries[s] = P.stance[s] && !struck[s];
       if (!carries[s]) continue;
       stance_foot(s);
-      x_from[s] = lock_[s].ankle.x - (P.joint_position[kAnkle[s]].x - P.root_position.x);
+      x_from[s] = s_ + glm::dot(lock_[s].ankle - P.joint_position[kAnkle[s]], ahead);
     }
-    double x = P.root_position.x + P.speed * last_dt_;
+    double x = s_ + P.speed * last_dt_;
     // Height: the root is as high as the stance leg, keeping the pattern's hip-to-ankle distance, holds
     // it over the planted foot, wherever the pelvis has swayed to sideways (the pattern has no hip
     // abduction, so its leg hangs under the hip; the planted foot stays where it landed).
@@ -331,7 +336,7 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
     // pattern's own, before the landing approach, so that the landing leg still reaches the floor.
     const double vertical_personification = P.dof[0][index(Dof::BodyVertical)] - pattern_vertical_;
     auto height_over = [&](int s, double root_x, const glm::dvec3& ankle) {
-      const glm::dvec3 hip = P.joint_position[kHip[s]] + glm::dvec3(root_x - P.root_position.x, 0, 0);
+      const glm::dvec3 hip = P.joint_position[kHip[s]] + (root_x - s_) * ahead;
       const glm::dvec3 leg = P.joint_position[kAnkle[s]] - P.joint_position[kHip[s]];
       const double dx = ankle.x - hip.x, dz = ankle.z - hip.z;
       const double vertical = std::sqrt(std::max(glm::dot(leg, leg) - dx * dx - dz * dz, 0.25 * leg.y * leg.y));
@@ -364,7 +369,7 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       const int lead = phase_of[0] < phase_of[1] ? 0 : 1;
       const double wy = smoothstep(0.0, kHeightHandover, phase_of[lead] / std::max(P.stance_fraction - 0.5, 1e-6));
       const double trail = height_from(1 - lead, x);
-      const double landed = trail - smooth_positive(trail - landing_root_height_);
+      const double landed = trail - smooth_positive(trail - landing_now_);
       const double lead_height = height_from(lead, x);
       y_legs = (1.0 - wy) * landed + wy * lead_height;
       // Above what the trailing leg reaches with its heel raised as far as reach() lets the ankle go, the
@@ -390,12 +395,14 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       // swing, so that the height passes to it without a dip.
       const double phase_sw = sw == 0 ? P.phase : wrap01(P.phase + 0.5);
       const double c = struck[sw] ? 1.0 : smoothstep(1.0 - kLandingApproach, 1.0, phase_sw);
-      if (c > 0) y_legs -= c * smooth_positive(y_legs - landing_root_height_);
+      if (c > 0) y_legs -= c * smooth_positive(y_legs - landing_now_);
     }
     legs_height_ = y_legs;
-    const double dx = x - P.root_position.x;
-    P.root_position.x = x;
-    for (auto& p : P.joint_position) p.x += dx;
+    const glm::dvec2 from = options_.path.point(s_), to = options_.path.point(x);
+    const glm::dvec3 shift(to.x - from.x, 0.0, to.y - from.y);
+    s_ = x;
+    P.root_position += shift;
+    for (auto& p : P.joint_position) p += shift;
   }
   // The legs' height (moved by a personified vertical translation, if the profile has one), but never
   // higher than the stance legs can reach with the foot pose the pattern gives them; the landing leg is
@@ -428,7 +435,10 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       stance_foot(s);
       reach(s);
       P.local_rotation[kMid[s]] = rot_z(L.toe_bend);
-      solve_leg(s, L.ankle, L.foot, 0.0);
+      // Turning, the hip turns the leg so that its knee keeps pointing over the foot as it landed.
+      double twist = L.path_heading - heading_;
+      twist -= 2 * kPi * std::floor((twist + kPi) / (2 * kPi));
+      solve_leg(s, L.ankle, L.foot, 0.0, 0.0, twist);
     }
     if (lifted[s]) {
       L.lift_hip = P.local_rotation[kHip[s]] * glm::inverse(pattern_hip_[s]);
@@ -442,6 +452,7 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
     }
   }
   compute_sites();
+  heading_ = options_.path.heading(s_);
 }
 
 }  // namespace agewalk

@@ -60,6 +60,12 @@ struct SceneView::Impl {
     double lane_z = 0;
     bool ghost = false;
     std::vector<double> progression;  // the COM's forward position smoothed over a stride, per frame
+    // A walker on a path: its root's floor point smoothed over a stride, and the heading of that track, per
+    // frame (cameras follow both); the path drawn on the floor.
+    bool on_path = false;
+    std::vector<glm::dvec2> track;
+    std::vector<double> track_heading;
+    vtkSmartPointer<vtkActor> path_actor;
     std::unique_ptr<SkeletonFigure> figure;  // the skeleton, unless only the body is drawn
     std::unique_ptr<BodyFigure> body;        // the solid body, when it is drawn
     vtkSmartPointer<vtkPolyData> prints, trail, trail_shadow;
@@ -118,7 +124,11 @@ struct SceneView::Impl {
       make_walker(w, views[w.view].renderer);
       walkers.push_back(std::move(w));
     }
-    for (View& v : views) make_ground(v, reach);
+    std::array<double, 4> box{};
+    if (path_floor(*study, box))
+      for (View& v : views) make_path_ground(v, box);
+    else
+      for (View& v : views) make_ground(v, reach);
     built_reach = reach;
     make_labels();
   }
@@ -128,6 +138,22 @@ struct SceneView::Impl {
     for (const SubjectResult& s : st.subjects)
       if (!s.trial.joints.empty()) reach = std::max(reach, s.trial.joints.back()[0].x + 15);
     return reach;
+  }
+
+  // The floor a study's walks on paths cross (x0, z0, x1, z1), or none when every walk goes along +x.
+  static bool path_floor(const StudyResult& st, std::array<double, 4>& box) {
+    bool any = false;
+    box = {-5, -1.5, 10, 1.5};
+    for (const SubjectResult& s : st.subjects) {
+      if (s.subject.subject.path.points().empty()) continue;
+      any = true;
+      for (const auto& frame : s.trial.joints) {
+        const glm::dvec3& r = frame[0];
+        if (!std::isfinite(r.x + r.z)) continue;
+        box = {std::min(box[0], r.x - 3), std::min(box[1], r.z - 3), std::max(box[2], r.x + 3), std::max(box[3], r.z + 3)};
+      }
+    }
+    return any;
   }
 
   // A new study with the same subjects' count: new data in the pipelines that exist (an age slider
@@ -150,6 +176,29 @@ struct SceneView::Impl {
     const Trial& tr = s.trial;
     w.progression.resize(tr.frames());
     for (std::size_t k = 0; k < tr.frames() && k < s.com.forward.size(); ++k) w.progression[k] = tr.com[k].x - s.com.forward[k];
+    w.on_path = !s.subject.subject.path.points().empty() && tr.frames() > 1 && tr.joints.size() == tr.frames();
+    w.track.clear();
+    w.track_heading.clear();
+    if (!w.on_path) return;
+    // The root's floor point averaged over a stride (sway and the stride's surges cancel), and its heading
+    // over half a second either way.
+    const std::size_t n = tr.frames();
+    const double stride = s.metrics.stride_time_s > 0 ? s.metrics.stride_time_s : 1.0;
+    const std::ptrdiff_t half = std::max<std::ptrdiff_t>(1, std::lround(0.5 * stride * tr.rate));
+    std::vector<glm::dvec2> sum(n + 1, glm::dvec2(0.0));
+    for (std::size_t k = 0; k < n; ++k) sum[k + 1] = sum[k] + glm::dvec2(tr.joints[k][0].x, tr.joints[k][0].z);
+    w.track.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto lo = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, static_cast<std::ptrdiff_t>(k) - half));
+      const auto hi = std::min(n, k + static_cast<std::size_t>(half) + 1);
+      w.track[k] = (sum[hi] - sum[lo]) / static_cast<double>(hi - lo);
+    }
+    w.track_heading.resize(n);
+    const std::size_t reach = static_cast<std::size_t>(std::lround(0.5 * tr.rate));
+    for (std::size_t k = 0; k < n; ++k) {
+      const glm::dvec2 d = w.track[std::min(n - 1, k + reach)] - w.track[k >= reach ? k - reach : 0];
+      w.track_heading[k] = glm::dot(d, d) > 1e-8 ? std::atan2(-d.y, d.x) : (k ? w.track_heading[k - 1] : s.subject.subject.path.heading(0));
+    }
   }
 
   void set_viewports() {
@@ -202,6 +251,72 @@ struct SceneView::Impl {
     ga->GetProperty()->SetLighting(false);
     v.renderer->AddActor(ga);
   }
+  // The floor under walks on paths: the box they cross, with metre lines both ways.
+  void make_path_ground(View& v, const std::array<double, 4>& box) {
+    const double x0 = std::floor(box[0]), z0 = std::floor(box[1]) - v.lanes_half_width, x1 = std::ceil(box[2]),
+                 z1 = std::ceil(box[3]) + v.lanes_half_width;
+    vtkNew<vtkPlaneSource> plane;
+    plane->SetOrigin(x0, 0, z0);
+    plane->SetPoint1(x1, 0, z0);
+    plane->SetPoint2(x0, 0, z1);
+    vtkNew<vtkPolyDataMapper> pm;
+    pm->SetInputConnection(plane->GetOutputPort());
+    vtkNew<vtkActor> ground;
+    ground->SetMapper(pm);
+    ground->GetProperty()->SetColor(kGroundRgb[0], kGroundRgb[1], kGroundRgb[2]);
+    ground->GetProperty()->SetLighting(false);
+    v.renderer->AddActor(ground);
+    vtkNew<vtkPoints> gp;
+    vtkNew<vtkCellArray> gl;
+    auto line = [&](double ax, double az, double bx, double bz) {
+      const vtkIdType a = gp->InsertNextPoint(ax, 0.001, az), b = gp->InsertNextPoint(bx, 0.001, bz);
+      gl->InsertNextCell(2);
+      gl->InsertCellPoint(a);
+      gl->InsertCellPoint(b);
+    };
+    for (double x = x0; x <= x1; x += 1) line(x, z0, x, z1);
+    for (double z = z0; z <= z1; z += 1) line(x0, z, x1, z);
+    vtkNew<vtkPolyData> grid;
+    grid->SetPoints(gp);
+    grid->SetLines(gl);
+    vtkNew<vtkPolyDataMapper> gm;
+    gm->SetInputData(grid);
+    vtkNew<vtkActor> ga;
+    ga->SetMapper(gm);
+    ga->GetProperty()->SetColor(0.72, 0.72, 0.70);
+    ga->GetProperty()->SetLighting(false);
+    v.renderer->AddActor(ga);
+  }
+
+  // A walker's path on the floor, in its colour, a little lighter than its trail.
+  void make_path_line(Walker& w, vtkRenderer* ren, const Colour& sc) {
+    const WalkPath& path = study->subjects[w.subject].subject.subject.path;
+    if (path.points().empty()) return;
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkCellArray> cells;
+    const double length = path.length();
+    const int n = std::max(2, static_cast<int>(std::ceil(length / 0.05)) + 1);
+    std::vector<vtkIdType> ids;
+    for (int i = 0; i < n; ++i) {
+      const glm::dvec2 p = path.point(length * i / (n - 1));
+      ids.push_back(pts->InsertNextPoint(p.x, 0.0015, p.y));
+    }
+    cells->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    vtkNew<vtkPolyData> pd;
+    pd->SetPoints(pts);
+    pd->SetLines(cells);
+    vtkNew<vtkPolyDataMapper> m;
+    m->SetInputData(pd);
+    w.path_actor = vtkSmartPointer<vtkActor>::New();
+    w.path_actor->SetMapper(m);
+    w.path_actor->GetProperty()->SetLighting(false);
+    w.path_actor->GetProperty()->SetColor(0.35 + 0.5 * sc.r / 255.0, 0.35 + 0.5 * sc.g / 255.0, 0.35 + 0.5 * sc.b / 255.0);
+    w.path_actor->GetProperty()->SetLineWidth(2);
+    w.path_actor->SetPosition(0, 0, w.lane_z);
+    w.path_actor->SetVisibility(!w.ghost);
+    ren->AddActor(w.path_actor);
+  }
+
   double walkers_z(std::size_t i) const {
     for (const Walker& w : walkers)
       if (w.subject == i) return w.lane_z;
@@ -241,6 +356,7 @@ struct SceneView::Impl {
       return a;
     };
     const Colour sc = style.subjects[w.subject % style.subjects.size()];
+    make_path_line(w, ren, sc);
     w.prints_actor = overlay(w.prints, 0, 0, 0, 0);
     w.trail_actor = overlay(w.trail, sc.r / 255.0, sc.g / 255.0, sc.b / 255.0, 3);
     w.shadow_actor = overlay(w.trail_shadow, 0.45 + 0.4 * sc.r / 255.0, 0.45 + 0.4 * sc.g / 255.0,
@@ -279,13 +395,11 @@ struct SceneView::Impl {
     for (std::size_t side = 0; side < 2; ++side) {
       if (!w.arrow[side]) continue;
       const auto& fv = k.frame[index(Kinetic::GrfVerticalR) + side];
-      const auto& fa = k.frame[index(Kinetic::GrfApR) + side];
-      const auto& fm = k.frame[index(Kinetic::GrfMlR) + side];
       vtkNew<vtkPoints> ap, bp;
       vtkNew<vtkCellArray> al, bl;
       const bool has = fv.size() == tr.frames() && k.cop[side].size() == tr.frames() && frame < tr.frames();
       auto vector = [&](std::size_t f) {
-        return glm::dvec3(fa[f], fv[f], fm[f]) * kForceMetresPerBw;
+        return world_force(k, side, f) * kForceMetresPerBw;
       };
       constexpr double kOn = 0.02;  // BW: a foot carrying less is off the ground
       if (has && fv[frame] > kOn) {
@@ -515,7 +629,36 @@ struct SceneView::Impl {
       ++k;
     }
     x /= static_cast<double>(std::max<std::size_t>(1, k));
-    const double zc = 0, wide = v.lanes_half_width;
+    double zc = 0;
+    const double wide = v.lanes_half_width;
+    // Walks on paths: the camera follows the walkers' mean track across the floor, and the first one's heading,
+    // as if the walk went along +x.
+    double heading = 0;
+    {
+      glm::dvec2 c(0.0);
+      std::size_t m = 0;
+      bool first = true;
+      for (std::size_t i : v.walkers) {
+        const Walker& w = walkers[i];
+        if (w.ghost || !w.on_path) continue;
+        const std::size_t f = frame_at(study->subjects[i].trial, t);
+        if (f >= w.track.size()) continue;
+        c += w.track[f];
+        ++m;
+        if (first) heading = w.track_heading[f], first = false;
+      }
+      if (m > 0) {
+        // Walkers not on a path are taken at their progression along +x.
+        for (std::size_t i : v.walkers) {
+          const Walker& w = walkers[i];
+          if (w.ghost || w.on_path || w.progression.empty()) continue;
+          c += glm::dvec2(w.progression[frame_at(study->subjects[i].trial, t)], 0.0);
+          ++m;
+        }
+        c /= static_cast<double>(m);
+        x = c.x, zc = c.y;
+      }
+    }
     vtkCamera* cam = v.renderer->GetActiveCamera();
     cam->SetViewUp(0, 1, 0);
     cam->SetViewAngle(32);
@@ -540,11 +683,38 @@ struct SceneView::Impl {
         break;
       case Camera::Follow: {  // behind and above the first walker, looking where it goes
         const Walker& w = walkers[v.walkers.front()];
-        const double fx = w.progression.empty() ? x : w.progression[frame_at(study->subjects[w.subject].trial, t)];
+        const double fx = w.on_path || w.progression.empty() ? x : w.progression[frame_at(study->subjects[w.subject].trial, t)];
         cam->SetFocalPoint(fx + 0.9 * h, 0.4 * h, zc);
         cam->SetPosition(fx - 2.4 * h, 1.45 * h, zc + 0.5 * h + 0.5 * wide);
         break;
       }
+    }
+    if (heading != 0 && camera != Camera::Top) {
+      // The preset placed as for a walk along +x, turned about the focal point to the heading (from above the
+      // floor stays as it is, so that the path's turns show).
+      const double c = std::cos(heading), sn = std::sin(heading);
+      auto turn = [&](double* p, const double* about) {
+        const double dx = p[0] - about[0], dz = p[2] - about[2];
+        p[0] = about[0] + dx * c + dz * sn, p[2] = about[2] - dx * sn + dz * c;
+      };
+      double focal[3], pos[3], up[3];
+      cam->GetFocalPoint(focal);
+      cam->GetPosition(pos);
+      cam->GetViewUp(up);
+      const double origin[3] = {0, 0, 0};
+      double fx_[3] = {focal[0], focal[1], focal[2]};
+      if (camera == Camera::Follow) {
+        // The focal point itself is ahead of the walker: turn it about the track point.
+        const double at[3] = {x, 0, zc};
+        turn(fx_, at);
+        turn(pos, at);
+      } else {
+        turn(pos, focal);
+      }
+      turn(up, origin);
+      cam->SetFocalPoint(fx_);
+      cam->SetPosition(pos);
+      cam->SetViewUp(up);
     }
     // The labels stand at the top of the view: a preset that would put a head under them (a raised camera
     // sees the heads high in the view) is turned down until the tallest walker's head stands below the

@@ -1,6 +1,8 @@
 // The realised walker, measured as a gait lab measures a person (events from the foot kinematics, after
 // the foot lock), against the published ranges for healthy adults (docs/VALIDATION.md, section 6).
+#include "analysis/kinetics.h"
 #include "analysis/metric_table.h"
+#include "analysis/session.h"
 #include "analysis/spatiotemporal.h"
 #include "analysis/study.h"
 #include "analysis/validation.h"
@@ -8,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 using namespace agewalk;
@@ -128,4 +131,41 @@ TEST(RealisedGait, WalkRatioHoldsAcrossSpeedsAndFallsWithAge) {
   const double slow = wr->value(walk(25, 1.1)), fast = wr->value(walk(25, 1.6));
   EXPECT_NEAR(fast / slow, 1.0, 0.05);
   EXPECT_LT(wr->value(walk(80, 1.3)), 0.95 * young);
+}
+
+// A walk along a path is measured in its own frame: along a straight path any way round it is the walk
+// along +x (every metric the same), and round two corners the steps, the centre of mass and the estimated
+// forces stay those of walking straight, with no foot sliding on the floor.
+TEST(RealisedGait, AWalkAlongAPathIsMeasuredAlongIt) {
+  Session s = Session::from_json_text(R"({"format": "agewalk-session/1", "duration_s": 16, "subjects": [
+      {"label": "straight", "age": 25, "speed": 1.3},
+      {"label": "along z", "age": 25, "speed": 1.3, "path": [[3, -2], [3, 30]]},
+      {"label": "corners", "age": 25, "speed": 1.3, "path": [[0, 0], [6, 0], [6, 6], [0, 6]], "turn_radius": 1.5}]})", "test");
+  StudyOptions o;
+  o.strides = 12;
+  const StudyResult st = run_study(s, o);
+  const GaitMetrics &a = st.subjects[0].metrics, &z = st.subjects[1].metrics, &c = st.subjects[2].metrics;
+  for (const MetricInfo& d : metric_table()) {
+    const double va = d.value(a), vz = d.value(z);
+    if (std::isfinite(va)) EXPECT_NEAR(vz, va, 1e-6 * std::max(1.0, std::fabs(va))) << d.csv;
+  }
+  EXPECT_NEAR(c.step_length_m, a.step_length_m, 0.01);
+  EXPECT_NEAR(c.step_width_m, a.step_width_m, 0.01);
+  EXPECT_NEAR(c.speed_mps, 1.3, 0.03);
+  EXPECT_NEAR(c.com_vertical_excursion_m, a.com_vertical_excursion_m, 0.003);
+  expect_between("COM lateral on the corners (m)", c.com_lateral_excursion_m, a.com_lateral_excursion_m - 0.005,
+                 a.com_lateral_excursion_m + 0.015);
+  EXPECT_LT(c.foot_drag_m, 0.001);
+  EXPECT_LT(c.foot_slip_m, 0.005);
+  EXPECT_NEAR(c.grf_vertical_peak1_bw, a.grf_vertical_peak1_bw, 0.05);
+  EXPECT_NEAR(c.grf_vertical_mean_bw, 1.0, 0.01);
+  // The forces act where the feet are: each centre of pressure under its foot on the floor.
+  const SubjectResult& r = st.subjects[2];
+  for (std::size_t f = 0; f < r.trial.frames(); f += 7)
+    for (std::size_t side = 0; side < 2; ++side) {
+      if (r.kinetics.frame[index(Kinetic::GrfVerticalR) + side][f] < 0.05) continue;
+      const glm::dvec3 cop = r.kinetics.cop[side][f];
+      const glm::dvec3 heel = r.trial.sites[f][index(side == 0 ? Site::RHeel : Site::LHeel)];
+      EXPECT_LT(std::hypot(cop.x - heel.x, cop.z - heel.z), 0.3) << "frame " << f << " side " << side;
+    }
 }

@@ -168,6 +168,27 @@ TEST(BadInput, EachIsRefusedWithOneClearMessage) {
        "render " + std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json --duration 2 --strides 3 --output " +
            dir() + "/v.mp4",
        {"--duration, --strides", "give one"}},
+      // Paths and step overrides.
+      {"path of one point", session(R"({"age": 30, "path": [[0, 0]]})"), "", {"subjects[0].path", "2 to 256"}},
+      {"path point not a pair", session(R"({"age": 30, "path": [[0, 0], [1, 2, 3]]})"), "", {"subjects[0].path[1]"}},
+      {"path turning back", session(R"({"age": 30, "path": [[0, 0], [5, 0], [0, 0.2]]})"), "",
+       {"subjects[0].path", "the turn at point 2 is 178 deg", "at most 135"}},
+      {"path too tight", session(R"({"age": 30, "path": [[0, 0], [5, 0], [5, 0.3], [9, 0.3]]})"), "",
+       {"subjects[0].path", "point 2 is too close"}},
+      {"turn radius without a path", session(R"({"age": 30, "turn_radius": 2})"), "", {"subjects[0].turn_radius", "path"}},
+      {"turn radius 0.1", session(R"({"age": 30, "path": [[0, 0], [5, 0]], "turn_radius": 0.1})"), "",
+       {"subjects[0].turn_radius", "[0.5, 20]"}},
+      {"step 0", session(R"({"age": 30, "steps": [{"index": 0, "length_scale": 1.2}]})"), "", {"subjects[0].steps[0].index", "[1, 100000]"}},
+      {"step scale 3", session(R"({"age": 30, "steps": [{"index": 4, "length_scale": 3}]})"), "",
+       {"subjects[0].steps[0].length_scale", "[0.6, 1.5]"}},
+      {"step given twice", session(R"({"age": 30, "steps": [{"index": 4, "length_scale": 1.2}, {"index": 4, "length_scale": 0.8}]})"), "",
+       {"subjects[0].steps", "step 4 is given twice"}},
+      {"path on a recorded trial", session(R"({"trial": "x.c3d", "path": [[0, 0], [5, 0]]})"), "",
+       {"subjects[0].path", "recorded trial"}},
+      {"--subject path of letters", "", "metrics --subject age=30,path=0:0/a:b", {"path", "X:Z/X:Z"}},
+      {"--subject path turning back", "", "metrics --subject age=30,path=0:0/5:0/0:0.2", {"path", "the turn at point 2"}},
+      {"--subject step 2.5", "", "metrics --subject age=30,steps=2.5:1.2", {"steps", "whole number"}},
+      {"--subject step scale 2", "", "metrics --subject age=30,steps=3:2", {"steps", "0.6-1.5"}},
       // Renders: the output's folder and name are checked before anything is drawn.
       {"render into a missing folder", "",
        "render " + std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json --duration 1 --output " +
