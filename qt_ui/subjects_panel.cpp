@@ -151,6 +151,19 @@ void SubjectsPanel::add_row(std::size_t i) {
   browse->setText("...");
   gait_row->addWidget(gait);
   gait_row->addWidget(browse);
+  // Where the walk goes and single steps changed, written as on the command line.
+  auto* path = new QLineEdit(QString::fromStdString(path_text(sub.path)));
+  path->setPlaceholderText("straight along +x");
+  path->setToolTip(QString("A path across the floor: points X:Z/X:Z/... in metres (e.g. 0:0/6:0/9:4/15:4); corners are "
+                           "rounded with a %1 m turn radius, at most %2 deg at one point. Empty: straight along +x.")
+                       .arg(PathLimits::kTurnRadiusDefault)
+                       .arg(PathLimits::kTurnMax));
+  auto* steps = new QLineEdit(QString::fromStdString(steps_text(sub.steps)));
+  steps->setPlaceholderText("the gait's own");
+  steps->setToolTip(QString("Single steps made longer or shorter: INDEX:SCALE/... (e.g. 9:1.35 to step over a kerb). Step "
+                            "1 is the first, with the left foot; scales %1-%2.")
+                        .arg(PathLimits::kStepScaleMin)
+                        .arg(PathLimits::kStepScaleMax));
   f->addRow("Label", label);
   if (from_trial) {
     const Subject& own = s.subjects[i];
@@ -177,6 +190,7 @@ void SubjectsPanel::add_row(std::size_t i) {
       });
     }
     for (QWidget* w : std::initializer_list<QWidget*>{slider, age, sex, height, preferred, speed, gait, browse}) w->setEnabled(false);
+    if (!own.trial.empty()) path->setEnabled(false), steps->setEnabled(false);
     preferred->setChecked(false);
     if (result) speed->setValue(result->metrics.speed_mps);
   }
@@ -185,6 +199,8 @@ void SubjectsPanel::add_row(std::size_t i) {
   f->addRow("Height", height);
   f->addRow("Speed", speed_row);
   f->addRow("Gait file", gait_row);
+  f->addRow("Path", path);
+  f->addRow("Steps", steps);
   rows_->addWidget(box);
   age_boxes_.push_back(age);
   speed_boxes_.push_back(speed);
@@ -235,6 +251,42 @@ void SubjectsPanel::add_row(std::size_t i) {
     }
   };
   connect(gait, &QLineEdit::editingFinished, this, gait_edit);
+  // A path or steps that do not parse are refused with the reason, and the field shows the subject's again.
+  connect(path, &QLineEdit::editingFinished, this, [this, i, path, edited] {
+    Subject& walker = doc_.subject(i);
+    if (updating_ || path->text().toStdString() == path_text(walker.path)) return;
+    try {
+      const WalkPath parsed = parse_path_text(path->text().toStdString(), walker.path.turn_radius());
+      const WalkPath old = walker.path;
+      walker.path = parsed;
+      try {
+        edited();
+      } catch (...) {
+        walker.path = old;
+        throw;
+      }
+    } catch (const std::exception& e) {
+      path->setText(QString::fromStdString(path_text(walker.path)));
+      hooks_.show_error("Path", e.what());
+    }
+  });
+  connect(steps, &QLineEdit::editingFinished, this, [this, i, steps, edited] {
+    Subject& walker = doc_.subject(i);
+    if (updating_ || steps->text().toStdString() == steps_text(walker.steps)) return;
+    try {
+      const std::vector<StepOverride> parsed = parse_steps_text(steps->text().toStdString()), old = walker.steps;
+      walker.steps = parsed;
+      try {
+        edited();
+      } catch (...) {
+        walker.steps = old;
+        throw;
+      }
+    } catch (const std::exception& e) {
+      steps->setText(QString::fromStdString(steps_text(walker.steps)));
+      hooks_.show_error("Steps", e.what());
+    }
+  });
   connect(browse, &QToolButton::clicked, this, [this, gait, gait_edit] {
     const QString file = hooks_.ask_path(false, "Gait file", "Gait files (*.gait.json);;All files (*)", nullptr);
     if (file.isEmpty()) return;

@@ -147,7 +147,9 @@ TEST(RealisedGait, AWalkAlongAPathIsMeasuredAlongIt) {
   const GaitMetrics &a = st.subjects[0].metrics, &z = st.subjects[1].metrics, &c = st.subjects[2].metrics;
   for (const MetricInfo& d : metric_table()) {
     const double va = d.value(a), vz = d.value(z);
-    if (std::isfinite(va)) EXPECT_NEAR(vz, va, 1e-6 * std::max(1.0, std::fabs(va))) << d.csv;
+    if (std::isfinite(va)) {
+      EXPECT_NEAR(vz, va, 1e-6 * std::max(1.0, std::fabs(va))) << d.csv;
+    }
   }
   EXPECT_NEAR(c.step_length_m, a.step_length_m, 0.01);
   EXPECT_NEAR(c.step_width_m, a.step_width_m, 0.01);

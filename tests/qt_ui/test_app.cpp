@@ -39,6 +39,8 @@
 #include <QStatusBar>
 #include <QTextBrowser>
 #include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QMessageBox>
 #include <QAbstractButton>
 #include <cmath>
 #include <cstdio>
@@ -764,4 +766,55 @@ TEST(App, TheWindowAtItsThreeSizesMatchesItsBaselines) {
     std::printf("%s: thresholded error %.4f\n", name.c_str(), e);
     EXPECT_LT(e, 10.0) << name << ": see " << png;
   }
+}
+
+// A subject's card takes a path and single steps as the command line writes them: the walk turns, a step
+// lengthens, and what does not parse is refused with its reason while the subject keeps its walk.
+TEST(App, ASubjectWalksAPathAndTakesALongerStepFromItsCard) {
+  App app;
+  QLineEdit* path = nullptr;
+  QLineEdit* steps = nullptr;
+  for (QLineEdit* e : app.w.subjects()->findChildren<QLineEdit*>()) {
+    if (e->placeholderText() == "straight along +x" && !path) path = e;
+    if (e->placeholderText() == "the gait's own" && !steps) steps = e;
+  }
+  ASSERT_NE(path, nullptr);
+  ASSERT_NE(steps, nullptr);
+  auto enter = [](QLineEdit* e, const QString& text) {
+    e->setFocus();
+    e->selectAll();
+    QTest::keyClicks(e, text);
+    QTest::keyClick(e, Qt::Key_Return);
+  };
+  enter(path, "0:0/5:0/5:20");
+  ASSERT_TRUE(wait_for([&] { return !app.w.document().session().subjects[0].path.points().empty(); }, 5000));
+  ASSERT_TRUE(wait_for([&] {
+    const Trial& t = app.w.document().study().subjects[0].trial;
+    return !t.heading.empty() && std::fabs(t.heading.back() + 0.5 * M_PI) < 1e-9;
+  }, 10000));
+  const Trial& turned = app.w.document().study().subjects[0].trial;
+  EXPECT_GT(turned.joints.back()[0].z, 2.0);  // walked round the corner towards +z
+  // A path that turns back on itself: refused, named, and the field shows the subject's path again.
+  enter(path, "0:0/5:0/0:0.2");
+  EXPECT_TRUE(wait_for([&] { return app.w.last_error().contains("turn at point 2"); }, 3000)) << app.w.last_error().toStdString();
+  EXPECT_EQ(path->text(), "0:0/5:0/5:20");
+  EXPECT_EQ(app.w.document().session().subjects[0].path.points().size(), 3u);
+  auto dismiss = [&] {
+    for (QMessageBox* box : app.w.findChildren<QMessageBox*>()) box->close();
+    QTest::qWait(50);
+  };
+  dismiss();
+  enter(steps, "5:1.4");
+  ASSERT_TRUE(wait_for([&] { return app.w.document().session().subjects[0].steps.size() == 1; }, 5000));
+  enter(steps, "5:9");
+  EXPECT_TRUE(wait_for([&] { return app.w.last_error().contains("0.6-1.5"); }, 3000)) << app.w.last_error().toStdString();
+  EXPECT_EQ(steps->text(), "5:1.4");
+  dismiss();
+  // Saved and read back, the session keeps both.
+  const std::string saved = temp("path.agewalk.json");
+  app.w.document().session().save(saved);
+  const Session back = Session::load(saved);
+  EXPECT_EQ(path_text(back.subjects[0].path), "0:0/5:0/5:20");
+  EXPECT_EQ(steps_text(back.subjects[0].steps), "5:1.4");
+  std::filesystem::remove(saved);
 }
