@@ -9,16 +9,6 @@
 
 namespace agewalk {
 
-double flexion_down(const glm::dquat& local) {
-  const glm::dvec3 d = local * glm::dvec3(0, -1, 0);
-  return std::atan2(d.x, -d.y) * 57.29577951308232;
-}
-
-double foot_angle(const glm::dquat& local) {
-  const glm::dvec3 f = local * glm::dvec3(1, 0, 0);
-  return std::atan2(f.y, f.x) * 57.29577951308232;
-}
-
 int angle_side(Angle a) {
   switch (a) {
     case Angle::HipFlexionR: case Angle::KneeFlexionR: case Angle::AnkleFlexionR:

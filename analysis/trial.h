@@ -3,6 +3,7 @@
 // kinematics, and the engine's own contact state for checking.
 #pragma once
 
+#include "engine/joint_angles.h"
 #include "engine/subject.h"
 #include "engine/walker.h"
 
@@ -29,11 +30,6 @@ constexpr std::size_t index(Angle a) { return static_cast<std::size_t>(a); }
 // Side of an angle: 0 right, 1 left, -1 none.
 int angle_side(Angle a);
 
-// Sagittal angles from a joint's local rotation (degrees, clinical signs): the flexion of a child segment
-// pointing down its -Y axis in the parent's frame (hip; the knee is its negative), and the foot's forward
-// axis in the shank frame (dorsiflexion +).
-double flexion_down(const glm::dquat& local);
-double foot_angle(const glm::dquat& local);
 
 struct GaitEventRecord {
   Side side;

@@ -19,6 +19,7 @@ add_library(agewalk_engine STATIC
   age_model.cpp
   spline.cpp
   path.cpp
+  walk_cycle.cpp
   walker.cpp walker_feet.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp)
 target_include_directories(agewalk_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -447,7 +447,11 @@ void Walker::advance(double dt, double boundary) {
   }
 
   const std::array<bool, 2> was = P.stance;
-  const std::array<bool, 2> now = {phase < rds, wrap01(phase + 0.5) < rds};
+  // The left foot is down from its heel strike at 0.5 to its toe off at wrap01(rds + 0.5), the very boundary
+  // step() lands on: compared with it (not through the left's own phase, which rounds), so that the foot
+  // lifts in the frame that ends on its toe off, whatever the frame rate.
+  const double left_off = wrap01(rds + 0.5);
+  const std::array<bool, 2> now = {phase < rds, phase >= 0.5 || phase < left_off};
   const std::array<bool, 2> struck = {now[0] && !was[0], now[1] && !was[1]};
   const std::array<bool, 2> lifted = {!now[0] && was[0], !now[1] && was[1]};
   P.stance = now;

@@ -322,8 +322,10 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
     const glm::dvec3 ahead = forward_dir();
     std::array<double, 2> x_from{};
     std::array<bool, 2> carries{};
+    // A foot lifting this frame still carries in it: the frame is double support's last, at the exact toe
+    // off, so what double support hands on to single support does not depend on the frame rate.
     for (int s = 0; s < 2; ++s) {
-      carries[s] = P.stance[s] && !struck[s];
+      carries[s] = (P.stance[s] || lifted[s]) && !struck[s];
       if (!carries[s]) continue;
       stance_foot(s);
       x_from[s] = s_ + glm::dot(lock_[s].ankle - P.joint_position[kAnkle[s]], ahead);
@@ -428,9 +430,17 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
   P.root_position.y = y;
   for (auto& p : P.joint_position) p.y += y;
 
+  const glm::dvec3 ahead = forward_dir();
   for (int s = 0; s < 2; ++s) {
     FootLock& L = lock_[s];
-    if (struck[s]) land(s);
+    if (struck[s]) {
+      // Where the landing foot disagrees with the trailing one on the root, taken at the exact heel strike
+      // (the pattern's ankle against where the foot landed), to be handed over with the carry.
+      const glm::dvec3 pattern_ankle = P.joint_position[kAnkle[s]];
+      land(s);
+      L.carry_offset = glm::dot(P.joint_position[kAnkle[s]] - pattern_ankle, ahead);
+      L.carry_offset_set = true;
+    }
     if (P.stance[s] || lifted[s]) {
       stance_foot(s);
       reach(s);

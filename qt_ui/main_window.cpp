@@ -117,7 +117,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   restoreState(settings.value("window/state").toByteArray(), kDockLayoutVersion);
 }
 
-MainWindow::~MainWindow() { exports_->cancel(); }
+MainWindow::~MainWindow() {
+  exports_->cancel();
+  // A line edit with the focus reports its edit when it loses it: now, while the document it edits is alive,
+  // not while the window's members are being destroyed under it.
+  if (QWidget* focus = QApplication::focusWidget(); focus && isAncestorOf(focus)) focus->clearFocus();
+}
 
 QDockWidget* MainWindow::add_dock(const QString& title, QWidget* w, Qt::DockWidgetArea area, const char* name) {
   auto* d = new QDockWidget(title, this);
