@@ -2,6 +2,7 @@
 
 #include "analysis/lab_subject.h"
 #include "engine/cpu_state.h"
+#include "engine/fast_math.h"
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
 
 namespace agewalk {
 
@@ -155,6 +157,98 @@ std::string speed_description(const SubjectResult& s, const StudyResult& study) 
     std::snprintf(b, sizeof b, "%.2f m/s", v.value);
   }
   return b;
+}
+
+
+void resample(SubjectResult& s, double rate) {
+  Trial& tr = s.trial;
+  const std::size_t n = tr.frames();
+  if (n < 2 || !(rate > 0) || std::fabs(rate - tr.rate) < 1e-9) return;
+  const double t0 = tr.time.front(), t1 = tr.time.back();
+  const std::size_t m = static_cast<std::size_t>(std::floor((t1 - t0) * rate + 1e-9)) + 1;
+  // Each new frame: the old frame at or before it and the weight of the next.
+  std::vector<std::size_t> at(m);
+  std::vector<double> w(m);
+  for (std::size_t k = 0, i = 0; k < m; ++k) {
+    const double t = t0 + static_cast<double>(k) / rate;
+    while (i + 2 < n && tr.time[i + 1] <= t) ++i;
+    at[k] = i;
+    w[k] = std::clamp((t - tr.time[i]) / (tr.time[i + 1] - tr.time[i]), 0.0, 1.0);
+  }
+  auto nearest = [&](std::size_t k) { return w[k] < 0.5 ? at[k] : at[k] + 1; };
+  auto lerp = [&](auto& v) {
+    using V = std::decay_t<decltype(v)>;
+    if (v.size() != n) return;
+    V out(m);
+    for (std::size_t k = 0; k < m; ++k) out[k] = v[at[k]] + (v[at[k] + 1] - v[at[k]]) * w[k];
+    v = std::move(out);
+  };
+  auto lerp_frames = [&](auto& v) {  // arrays of points per frame
+    using V = std::decay_t<decltype(v)>;
+    if (v.size() != n) return;
+    V out(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      out[k] = v[at[k]];
+      for (std::size_t j = 0; j < out[k].size(); ++j) out[k][j] = v[at[k]][j] + (v[at[k] + 1][j] - v[at[k]][j]) * w[k];
+    }
+    v = std::move(out);
+  };
+  std::vector<double> time(m);
+  for (std::size_t k = 0; k < m; ++k) time[k] = t0 + static_cast<double>(k) / rate;
+  if (tr.phase.size() == n) {
+    std::vector<double> phase(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      const double a = tr.phase[at[k]], b = tr.phase[at[k] + 1];
+      double d = b - a;
+      if (d < -0.5) d += 1.0;
+      if (d > 0.5) d -= 1.0;
+      phase[k] = a + d * w[k];
+      phase[k] -= std::floor(phase[k]);
+    }
+    tr.phase = std::move(phase);
+  }
+  lerp(tr.speed);
+  for (auto& a : tr.angle) lerp(a);
+  lerp(tr.com);
+  lerp(tr.heading);
+  lerp_frames(tr.joints);
+  lerp_frames(tr.sites);
+  lerp_frames(tr.markers);
+  if (tr.local_rotation.size() == n) {
+    std::vector<std::array<glm::dquat, kJointCount>> out(m);
+    for (std::size_t k = 0; k < m; ++k)
+      for (std::size_t j = 0; j < kJointCount; ++j) out[k][j] = nlerp(tr.local_rotation[at[k]][j], tr.local_rotation[at[k] + 1][j], w[k]);
+    tr.local_rotation = std::move(out);
+  }
+  if (tr.engine_stance.size() == n) {
+    std::vector<std::array<bool, 2>> out(m);
+    for (std::size_t k = 0; k < m; ++k) out[k] = tr.engine_stance[nearest(k)];
+    tr.engine_stance = std::move(out);
+  }
+  for (auto* events : {&tr.events, &tr.engine_events})
+    for (GaitEventRecord& e : *events)
+      e.frame = static_cast<int>(std::min<double>(static_cast<double>(m - 1), std::max(0.0, std::round((e.time - t0) * rate))));
+  Kinetics& k = s.kinetics;
+  for (auto& f : k.frame) lerp(f);
+  lerp(k.total_vertical);
+  lerp(k.total_ap);
+  lerp(k.total_ml);
+  // A centre of pressure is the origin while its foot is off the ground: it jumps there, not through.
+  for (auto& c : k.cop) {
+    if (c.size() != n) continue;
+    std::vector<glm::dvec3> out(m);
+    for (std::size_t q = 0; q < m; ++q) {
+      const glm::dvec3 &a = c[at[q]], &b = c[at[q] + 1];
+      out[q] = a == glm::dvec3(0.0) || b == glm::dvec3(0.0) ? c[nearest(q)] : a + (b - a) * w[q];
+    }
+    c = std::move(out);
+  }
+  lerp(k.heading);
+  lerp(s.com.forward);
+  lerp(s.com.lateral);
+  lerp(s.com.vertical);
+  tr.time = std::move(time);
+  tr.rate = rate;
 }
 
 }  // namespace agewalk

@@ -76,6 +76,11 @@ StudyResult run_study_for_clock(const Session& session, StudyOptions options, do
 double study_duration(const StudyResult& study);
 std::size_t frame_at(const Trial& trial, double t);
 
+// A subject's per-frame data at another frame rate (Hz), linearly interpolated (rotations normalised, the
+// phase across its wrap, contact states and events to the nearest frame): for a recorded trial, which comes at
+// its own rate, exported at the rate asked. The cycle curves and metrics stay as they are.
+void resample(SubjectResult& s, double rate);
+
 // One subject of a session (index i), optionally with a profile that replaces the one its age or gait
 // file gives (an edited profile): what a desktop app re-runs when one subject changes.
 SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& pattern, const SpeedLaw& law,

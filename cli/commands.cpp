@@ -119,7 +119,11 @@ int curves_command(const CurvesArgs& a, std::ostream& out) {
 
 int export_command(const ExportArgs& a, std::ostream& out) {
   check_writable_folder(a.output);
-  const StudyResult r = run(a.common, a.to == "json" ? 100.0 : a.fps);
+  const double rate = a.to == "json" ? 100.0 : a.fps;
+  StudyResult r = run(a.common, rate);
+  // A recorded trial comes at its own rate: written at the one asked, as the simulated subjects are.
+  for (SubjectResult& s : r.subjects)
+    if (s.trial.recorded) resample(s, rate);
   for (const ExportedFile& f : export_study(r, a.to, a.output)) {
     if (!f.note.empty()) print(out, "%s\n", f.note.c_str());
     else if (f.frames > 0) print(out, "wrote %s (%zu frames)\n", f.path.c_str(), f.frames);

@@ -164,6 +164,10 @@ void MainWindow::build_views() {
   metrics_ = new QTableWidget(this);
   metrics_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   metrics_->verticalHeader()->setVisible(false);
+  // The numbers keep their width; the metric's name takes what is left of the dock, shortened with an
+  // ellipsis when the dock is narrow (its tooltip has it whole), so the last column is never cut off.
+  metrics_->setTextElideMode(Qt::ElideRight);
+  metrics_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   auto* a = add_dock("Joint angles over the gait cycle", angles_, Qt::BottomDockWidgetArea, "angles");
   auto* g = add_dock("Gait diagram", diagram_, Qt::BottomDockWidgetArea, "diagram");
   auto* c = add_dock("Centre of mass", com_, Qt::BottomDockWidgetArea, "com");
@@ -434,7 +438,8 @@ void MainWindow::refresh_metrics() {
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const MetricDifference& m = rows[r];
     const MetricInfo* info = find_metric(m.name);
-    const QString tip = info ? QString::fromUtf8(info->description) : QString();
+    const QString tip = QString::fromStdString(m.name + " (" + m.unit + ")") +
+                        (info ? QString(": ") + QString::fromUtf8(info->description) : QString());
     auto set = [&](int c, const QString& text) {
       auto* item = new QTableWidgetItem(text);
       item->setToolTip(tip);
@@ -450,7 +455,10 @@ void MainWindow::refresh_metrics() {
     set(3, number(m.difference, true));
     set(4, std::isnan(m.percent) ? QString("-") : QString::number(m.percent, 'f', 1));
   }
-  metrics_->resizeColumnsToContents();
+  QHeaderView* header = metrics_->horizontalHeader();
+  header->setMinimumSectionSize(40);
+  header->setSectionResizeMode(0, QHeaderView::Stretch);
+  for (int c = 1; c < 5; ++c) header->setSectionResizeMode(c, QHeaderView::ResizeToContents);
 }
 
 std::vector<VtkPanel*> MainWindow::panels() const {

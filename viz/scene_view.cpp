@@ -523,9 +523,14 @@ struct SceneView::Impl {
         if (ch == '\n') run = 0, ++lines;
         else if ((ch & 0xC0) != 0x80) longest = std::max(longest, ++run);  // characters, not UTF-8 bytes
       }
-      // As wide as its share of the view, and no taller than a fifth of it, above the walkers' heads.
-      const double fit = std::min(0.94 * share * size[0] / (0.56 * static_cast<double>(longest)),
-                                  0.2 * size[1] / (1.25 * static_cast<double>(lines)));
+      // As wide as its share of the view, and no taller than a fifth of it, above the walkers' heads. A low,
+      // wide view of one walker (stacked views) has room beside the walker, who stands in the middle: there
+      // the label may take the left third of the width and two fifths of the height.
+      const bool beside = k == 1 && size[0] >= 2.2 * size[1];
+      const double fit = beside ? std::min(0.94 * 0.34 * size[0] / (0.56 * static_cast<double>(longest)),
+                                           0.4 * size[1] / (1.25 * static_cast<double>(lines)))
+                                : std::min(0.94 * share * size[0] / (0.56 * static_cast<double>(longest)),
+                                           0.2 * size[1] / (1.25 * static_cast<double>(lines)));
       w.label->GetTextProperty()->SetFontSize(std::max(8, std::min(base, static_cast<int>(fit))));
     }
   }

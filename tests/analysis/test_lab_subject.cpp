@@ -440,3 +440,39 @@ TEST(LabSubject, MutatedCoordinatesAndTimeSeriesLoadOrAreRefusedWithALoadError) 
   EXPECT_GT(refused, 10);
   EXPECT_GT(read, 5);
 }
+
+// Exported at another frame rate, a recorded trial is resampled: its frames at the new rate, each value the
+// interpolation of the two recorded frames around it, its events at the frames nearest their times.
+TEST(LabSubject, ARecordedTrialIsResampledToTheRateAsked) {
+  Subject lab;
+  lab.label = "lab";
+  lab.trial = sample("Qualisys.c3d");
+  lab.age = 30;
+  lab.height = 0;
+  lab.sex_given = false;
+  SubjectResult s = record_lab_subject(lab, SpeedLaw::named_or_file("bohannon-andrews-2011"), "subjects[0]");
+  ASSERT_TRUE(s.trial.recorded);
+  const Trial before = s.trial;
+  ASSERT_NEAR(before.rate, 200, 1e-9);
+  resample(s, 50);
+  const Trial& t = s.trial;
+  EXPECT_EQ(t.rate, 50);
+  EXPECT_EQ(t.frames(), static_cast<std::size_t>(std::floor((before.time.back() - before.time.front()) * 50 + 1e-9)) + 1);
+  for (std::size_t k = 1; k < t.frames(); ++k) ASSERT_NEAR(t.time[k] - t.time[k - 1], 0.02, 1e-12);
+  // Every fourth recorded frame is a new one: the same values there.
+  for (std::size_t k = 0; k < t.frames(); k += 7) {
+    const std::size_t old = 4 * k;
+    ASSERT_LT(old, before.frames());
+    const double a = before.angle[index(Angle::KneeFlexionR)][old], b = t.angle[index(Angle::KneeFlexionR)][k];
+    if (std::isfinite(a)) EXPECT_NEAR(b, a, 1e-9) << k;
+    EXPECT_NEAR(t.joints[k][index(Joint::RAnkle)].x, before.joints[old][index(Joint::RAnkle)].x, 1e-9);
+  }
+  ASSERT_EQ(t.events.size(), before.events.size());
+  for (const GaitEventRecord& e : t.events) {
+    ASSERT_GE(e.frame, 0);
+    ASSERT_LT(static_cast<std::size_t>(e.frame), t.frames());
+    EXPECT_NEAR(t.time[static_cast<std::size_t>(e.frame)], e.time, 0.0101);
+  }
+  EXPECT_EQ(s.kinetics.frame[index(Kinetic::GrfVerticalR)].size(), t.frames());
+  EXPECT_EQ(s.com.vertical.size(), t.frames());
+}
