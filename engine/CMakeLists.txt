@@ -11,6 +11,7 @@ add_library(agewalk_engine STATIC
   atomic_file.cpp
   body.cpp
   builtin.cpp
+  jobs.cpp
   json_reader.cpp
   pattern.cpp
   profile.cpp

@@ -1,5 +1,6 @@
 #include "engine/walker.h"
 
+#include "engine/jobs.h"
 #include "engine/walker_internal.h"
 
 #include <algorithm>
@@ -40,20 +41,6 @@ void Walker::set_profile(const Profile& p) {
   gait_valid_ = false;
 }
 
-double Walker::excursion(const CompiledTrajectory& hip, const CompiledTrajectory& knee, const Personification* p,
-                         double rds) const {
-  const double l1 = body_.dims().thigh, l2 = body_.dims().shank;
-  auto x = [&](double t) {
-    double h = hip(t), k = knee(t);
-    if (p) {
-      h = p->apply(Dof::HipFlexion, h);
-      k = p->apply(Dof::KneeFlexion, k);
-    }
-    return l1 * std::sin(h * kDeg) + l2 * std::sin((h - k) * kDeg);
-  };
-  return x(0.0) - x(rds);
-}
-
 // Forward travel of the root over one step (right heel strike to left heel strike) when it is carried by
 // the right foot, which rolls on its heel until the pattern lifts the heel, then on the tip of its toes
 // (as the walker's foot lock does); sagittal leg kinematics plus the pelvic rotation's shift of the hip.
@@ -86,63 +73,8 @@ double Walker::step_travel(double gain, double mean) const {
 }
 
 GaitSolution Walker::solve(double speed) const {
-  const GlobalLaws& laws = pattern_.laws();
-  const double ht = body_.leg_length();
-  const double v = std::max(speed, 0.0);
   GaitSolution g;
-  g.rv = std::clamp(v / ht, kRvFloor, laws.rv_max);
-  Personification p;
-  profile_.at(g.rv, p);
-  auto rds_of = [&](double rv) { return laws.relative_support(laws.cycle_duration(rv)); };
-  CompiledTrajectory knee;
-  pattern_.compile(Dof::KneeFlexion, g.rv, rds_of(g.rv), knee);
-  auto ratio = [&](double x) {
-    const double rds = rds_of(x);
-    CompiledTrajectory hip;
-    pattern_.compile(Dof::HipFlexion, x, rds, hip);
-    const double e = excursion(hip, knee, nullptr, rds);
-    const double ep = excursion(hip, knee, &p, rds);
-    return e > 1e-9 ? ep / e : 1.0;
-  };
-  // Solve RV_t * r(RV_t) = RV, i.e. L'(RV_t) f(RV_t) = V. The identity profile gives r = 1 at once.
-  auto residual = [&](double x) { return x * ratio(x) - g.rv; };
-  double x = g.rv;
-  double fx = residual(x);
-  if (std::fabs(fx) > 1e-12 * g.rv) {
-    double lo = kRvFloor * 0.1, hi = laws.rv_max;
-    double flo = residual(lo), fhi = residual(hi);
-    if (fhi < 0) {
-      x = hi;
-      g.saturated = true;
-    } else if (flo > 0) {
-      x = lo;
-    } else {
-      // Illinois regula falsi: bracketed and superlinear.
-      int side = 0;
-      for (int it = 0; it < 100; ++it) {
-        x = (lo * fhi - hi * flo) / (fhi - flo);
-        fx = residual(x);
-        if (std::fabs(fx) < 1e-13 * g.rv || hi - lo < 1e-14) break;
-        if (fx * fhi > 0) {
-          hi = x;
-          fhi = fx;
-          if (side == -1) flo *= 0.5;
-          side = -1;
-        } else {
-          lo = x;
-          flo = fx;
-          if (side == 1) fhi *= 0.5;
-          side = 1;
-        }
-      }
-    }
-  }
-  g.rv_theory = x;
-  g.excursion_ratio = ratio(x);
-  g.stride_length = laws.relative_stride(x) * ht * g.excursion_ratio;
-  g.frequency = v > 0 ? v / g.stride_length : 0.0;
-  const double dc = g.frequency > 0 ? 1.0 / g.frequency : laws.cycle_duration(g.rv);
-  g.stance_fraction = std::clamp(laws.relative_support(dc) + p.stance_offset, 0.505, 0.95);
+  GaitSolveJob{&body_, &pattern_, &profile_, speed, &g}.run();
   return g;
 }
 
@@ -266,17 +198,7 @@ void Walker::blend_step() {
 void Walker::evaluate_dofs() {
   Pose& P = pose_;
   pattern_vertical_ = traj_[index(Dof::BodyVertical)](P.phase);
-  for (int s = 0; s < 2; ++s) {
-    const double t = s == 0 ? P.phase : wrap01(P.phase + 0.5);
-    for (std::size_t d = 0; d < kDofCount; ++d) {
-      const Dof dof = static_cast<Dof>(d);
-      if (s == 1 && !is_sided(dof)) {
-        P.dof[1][d] = P.dof[0][d];
-        continue;
-      }
-      P.dof[s][d] = pers_.apply(dof, traj_[d](t));
-    }
-  }
+  SamplePatternJob{&traj_, &pers_, {&P.phase, 1}, {&P.dof, 1}}.run();
 }
 
 
@@ -328,13 +250,7 @@ void Walker::pattern_kinematics() {
   // The head is kept level and facing the walking direction (the 1990 model has no head trajectory).
   lr[index(Joint::Skullbase)] = glm::inverse(P.root_rotation * lr[index(Joint::Vl5)]) * facing;
 
-  P.world_rotation[0] = P.root_rotation;
-  P.joint_position[0] = P.root_position;
-  for (std::size_t j = 1; j < kJointCount; ++j) {
-    const auto pi = static_cast<std::size_t>(kJointParent[j]);
-    P.world_rotation[j] = P.world_rotation[pi] * P.local_rotation[j];
-    P.joint_position[j] = P.joint_position[pi] + P.world_rotation[pi] * body_.offset(static_cast<Joint>(j));
-  }
+  ForwardKinematicsJob{&body_, {&P.root_position, 1}, {&P.local_rotation, 1}, {&P.world_rotation, 1}, {&P.joint_position, 1}}.run();
   for (int s = 0; s < 2; ++s) {
     pattern_leg_[s] = glm::length(P.joint_position[kAnkle[s]] - P.joint_position[kHip[s]]);
     pattern_foot_[s] = P.world_rotation[kAnkle[s]];
@@ -346,22 +262,7 @@ void Walker::pattern_kinematics() {
 
 void Walker::compute_com() {
   Pose& P = pose_;
-  const SegmentMass& m = body_.mass();
-  auto along = [](const glm::dvec3& a, const glm::dvec3& b, double f) { return a + f * (b - a); };
-  glm::dvec3 c(0.0);
-  for (int s = 0; s < 2; ++s) {
-    const auto J = [&](Joint r, Joint l) { return P.joint(s == 0 ? r : l); };
-    c += m.thigh * along(J(Joint::RHip, Joint::LHip), J(Joint::RKnee, Joint::LKnee), m.thigh_com);
-    c += m.shank * along(J(Joint::RKnee, Joint::LKnee), J(Joint::RAnkle, Joint::LAnkle), m.shank_com);
-    c += m.foot * along(J(Joint::RAnkle, Joint::LAnkle), J(Joint::RMidtarsal, Joint::LMidtarsal), m.foot_com);
-    c += m.upper_arm * along(J(Joint::RShoulder, Joint::LShoulder), J(Joint::RElbow, Joint::LElbow), m.upper_arm_com);
-    c += m.forearm * along(J(Joint::RElbow, Joint::LElbow), J(Joint::RWrist, Joint::LWrist), m.forearm_com);
-    c += m.hand * along(J(Joint::RWrist, Joint::LWrist), P.site(s == 0 ? Site::RHand : Site::LHand), m.hand_com);
-  }
-  c += m.head_neck * along(P.joint(Joint::Skullbase), P.site(Site::HeadTop), 0.25);
-  const glm::dvec3 mid_shoulder = 0.5 * (P.joint(Joint::RShoulder) + P.joint(Joint::LShoulder));
-  c += m.trunk * along(P.joint(Joint::HumanoidRoot), mid_shoulder, m.trunk_com);
-  P.com = c;  // the fractions sum to 1
+  ComJob{&body_, {&P.joint_position, 1}, {&P.site_position, 1}, {&P.com, 1}}.run();
 }
 
 void Walker::step(double dt, double speed) {

@@ -204,8 +204,6 @@ class Walker {
   void update_step_gains();
   void blend_step();
   glm::dvec3 forward_dir() const { return {std::cos(heading_), 0.0, -std::sin(heading_)}; }
-  double excursion(const CompiledTrajectory& hip, const CompiledTrajectory& knee, const Personification* p,
-                   double rds) const;
 
   Body body_;
   Pattern pattern_;

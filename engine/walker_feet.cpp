@@ -3,6 +3,7 @@
 // floor and lands (see walker.h).
 #include "engine/walker.h"
 
+#include "engine/jobs.h"
 #include "engine/walker_internal.h"
 
 #include <algorithm>
@@ -294,10 +295,7 @@ void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, d
 
 void Walker::compute_sites() {
   Pose& P = pose_;
-  for (std::size_t i = 0; i < kSiteCount; ++i) {
-    const auto parent = index(body_.site_parent(static_cast<Site>(i)));
-    P.site_position[i] = P.joint_position[parent] + P.world_rotation[parent] * body_.site_offset(static_cast<Site>(i));
-  }
+  SitesJob{&body_, {&P.world_rotation, 1}, {&P.joint_position, 1}, {&P.site_position, 1}}.run();
 }
 
 // Plants both feet where the pattern puts them, for the first frame.

@@ -18,7 +18,7 @@ endfunction()
 agewalk_test(engine_tests
   SOURCES engine/test_body.cpp engine/test_laws.cpp engine/test_pattern.cpp engine/test_profile.cpp
           engine/test_speed_law.cpp engine/test_walker.cpp engine/test_layers.cpp engine/test_path.cpp
-          engine/test_walk_cycle.cpp
+          engine/test_walk_cycle.cpp engine/test_jobs.cpp
   LIBS agewalk_engine)
 
 agewalk_test(analysis_tests

@@ -464,7 +464,9 @@ TEST(LabSubject, ARecordedTrialIsResampledToTheRateAsked) {
     const std::size_t old = 4 * k;
     ASSERT_LT(old, before.frames());
     const double a = before.angle[index(Angle::KneeFlexionR)][old], b = t.angle[index(Angle::KneeFlexionR)][k];
-    if (std::isfinite(a)) EXPECT_NEAR(b, a, 1e-9) << k;
+    if (std::isfinite(a)) {
+      EXPECT_NEAR(b, a, 1e-9) << k;
+    }
     EXPECT_NEAR(t.joints[k][index(Joint::RAnkle)].x, before.joints[old][index(Joint::RAnkle)].x, 1e-9);
   }
   ASSERT_EQ(t.events.size(), before.events.size());
