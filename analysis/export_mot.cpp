@@ -30,7 +30,9 @@ std::string mot(const SubjectResult& s) {
     const glm::dvec3 root = t.joints[f][0];
     // gait2392 signs: pelvis_tilt positive backwards (anterior tilt negative), pelvis_list positive with the
     // right side down, knee flexion negative.
-    const double v[] = {t.time[f], -A(Angle::PelvisTilt, f), -A(Angle::PelvisObliquity, f), A(Angle::PelvisRotation, f),
+    // On a path the pelvis turns with the walk's heading (about the vertical, left +, as pelvis_rotation).
+    const double heading = f < t.heading.size() ? t.heading[f] * 57.29577951308232 : 0.0;
+    const double v[] = {t.time[f], -A(Angle::PelvisTilt, f), -A(Angle::PelvisObliquity, f), A(Angle::PelvisRotation, f) + heading,
                         root.x, root.y, root.z, A(Angle::HipFlexionR, f), -A(Angle::KneeFlexionR, f),
                         A(Angle::AnkleFlexionR, f), A(Angle::HipFlexionL, f), -A(Angle::KneeFlexionL, f),
                         A(Angle::AnkleFlexionL, f), -A(Angle::TrunkFlexion, f), A(Angle::TrunkRotation, f),

@@ -1,5 +1,7 @@
 #include "analysis/trial.h"
 
+#include "engine/jobs.h"
+
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
@@ -20,9 +22,20 @@ int angle_side(Angle a) {
 }
 
 Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const RecordOptions& o) {
+  // The trial is what follows the warm-up: a session's step 1 is the first step recorded, and a walk along a
+  // path starts its warm-up that far before the path's first point, so that the recorded walk starts on it.
+  const int warm = o.duration > 0 ? 0 : o.warmup_strides;
   WalkerOptions walk(o.seed);
   walk.path = subject.subject.path;
-  walk.steps = subject.subject.steps;
+  for (StepOverride s : subject.subject.steps) {
+    s.index += 2 * warm;
+    walk.steps.push_back(s);
+  }
+  if (!walk.path.points().empty() && warm > 0) {
+    GaitSolution g;
+    GaitSolveJob{&subject.body, &pattern, &subject.profile, subject.speed_at(0.0), &g}.run();
+    walk.start_progress = -warm * g.stride_length;
+  }
   Walker w(subject.body, pattern, subject.profile, walk);
   Trial tr;
   tr.label = subject.subject.label;

@@ -112,6 +112,7 @@ Subject parse_subject(const std::string& spec, int n) {
     const auto eq = item.find('=');
     if (eq == std::string::npos) throw LoadError("--subject " + spec, item, "must be written key=value");
     const std::string k = item.substr(0, eq), v = item.substr(eq + 1);
+    if (given_key(keys, k.c_str())) throw LoadError("--subject " + spec, k, "is given twice");
     keys.push_back(k);
     if (k == "label") {
       if (const std::string problem = label_problem(v); !problem.empty()) throw LoadError("--subject " + spec, k, problem);
@@ -141,6 +142,10 @@ Subject parse_subject(const std::string& spec, int n) {
                       "is not a known subject key; allowed: label, age, sex, height, leg_length, mass, speed, gait, trial, "
                       "match, path, turn_radius, steps");
   }
+  if (!s.trial.empty())
+    for (const char* k : {"path", "turn_radius", "steps"})
+      if (given_key(keys, k))
+        throw LoadError("--subject " + spec, k, "does not apply to a recorded trial (trial=), which walks as it was measured");
   if (given_key(keys, "turn_radius") && !given_key(keys, "path"))
     throw LoadError("--subject " + spec, "turn_radius", "needs a path (path=X:Z/X:Z/...) to turn on");
   if (given_key(keys, "path")) {
@@ -178,10 +183,14 @@ void add_common(CLI::App* c, CommonArgs& o) {
                 "speed=M/S|preferred|ramp:FROM:TO:S,gait=FILE|identity|young|stage1|stage2|stage3 (mass: for forces "
                 "in newtons; a body mass index of 22 without it); or a recorded walk, label=NAME,trial=FILE.c3d[,age=Y,"
                 "sex=..,height=M] (what is not given comes from the file), and the model of the same person, "
-                "label=NAME,match=THAT_LABEL. A model may follow a path, path=X:Z/X:Z/...[,turn_radius=M] (floor points in "
-                "m; without one it walks along +x), and take single steps longer or shorter, steps=INDEX:SCALE/... (step 1 "
-                "is the first, with the left foot; scales " + format_number(PathLimits::kStepScaleMin) + "-" +
-                format_number(PathLimits::kStepScaleMax) + "). The model is "
+                "label=NAME,match=THAT_LABEL. A model may follow a path, path=X:Z/X:Z/...[,turn_radius=M] (2-" +
+                std::to_string(PathLimits::kPointsMax) + " floor points in m, within " + format_number(PathLimits::kCoordinateMax) +
+                " m of the origin and at least 0.1 m apart, turning at most " + format_number(PathLimits::kTurnMax) +
+                " deg at one point; turn radius " + format_number(PathLimits::kTurnRadiusMin) + "-" +
+                format_number(PathLimits::kTurnRadiusMax) + " m, " + format_number(PathLimits::kTurnRadiusDefault) +
+                " by default; without a path it walks along +x), and take single steps longer or shorter, "
+                "steps=INDEX:SCALE/... (step 1 is the first step recorded, with the left foot; scales " +
+                format_number(PathLimits::kStepScaleMin) + "-" + format_number(PathLimits::kStepScaleMax) + "). The model is "
                 "valid for adults: age " + format_number(L::kAgeMin) + "-" + format_number(L::kAgeMax) + " years, height " +
                     format_number(L::kHeightMin) + "-" + format_number(L::kHeightMax) + " m, leg length " +
                     format_number(L::kLegMin) + "-" + format_number(L::kLegMax) + " m, walking speeds " +

@@ -365,7 +365,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   curves->add_option("--format", ca.format, "Output format")->check(CLI::IsMember({"csv", "json"}))->capture_default_str();
 
   ExportArgs ea;
-  CLI::App* exp = app.add_subcommand("export", "Export trials as CSV, JSON, BVH, OpenSim .mot or C3D");
+  CLI::App* exp = app.add_subcommand("export", "Export trials as CSV, JSON, BVH, OpenSim .mot (motion, or external loads with --to grf) or C3D");
   add_common(exp, ea.common);
   exp->add_option("--to", ea.to, "Export format")->required()->check(CLI::IsMember(export_formats()));
   exp->add_option("--output", ea.output, "Output file (one per subject, named after it, when there are several)")->required();

@@ -42,7 +42,8 @@ WalkPath WalkPath::through(const std::vector<glm::dvec2>& pts, double turn_radiu
     fail(b);
   }
   if (pts.size() < 2 || pts.size() > PathLimits::kPointsMax) {
-    std::snprintf(b, sizeof b, "%zu points; a path has 2-%zu points [x, z] (m)", pts.size(), PathLimits::kPointsMax);
+    std::snprintf(b, sizeof b, "%zu point%s; a path has 2-%zu points [x, z] (m)", pts.size(), pts.size() == 1 ? "" : "s",
+                  PathLimits::kPointsMax);
     fail(b);
   }
   const std::size_t n = pts.size();
@@ -58,7 +59,7 @@ WalkPath WalkPath::through(const std::vector<glm::dvec2>& pts, double turn_radiu
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const glm::dvec2 d = pts[i + 1] - pts[i];
     len[i] = std::hypot(d.x, d.y);
-    if (len[i] < 0.1) {
+    if (len[i] < 0.1 - 1e-9) {
       std::snprintf(b, sizeof b, "points %zu and %zu are %.3f m apart; successive points are at least 0.1 m apart", i + 1,
                     i + 2, len[i]);
       fail(b);

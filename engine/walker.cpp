@@ -29,8 +29,9 @@ Footprint* FootprintTrail::last(Side s) {
 Walker::Walker(const Body& body, const Pattern& pattern, const Profile& profile, WalkerOptions options)
     : body_(body), pattern_(pattern), profile_(profile), options_(std::move(options)), rng_(options_.seed) {
   if (options_.path.points().empty()) options_.path = WalkPath::straight(options_.start_x, options_.start_z);
-  const glm::dvec2 start = options_.path.point(0.0);
-  heading_ = options_.path.heading(0.0);
+  s_ = options_.start_progress;
+  const glm::dvec2 start = options_.path.point(s_);
+  heading_ = options_.path.heading(s_);
   pose_.root_position = {start.x, 0.0, start.y};
   for (auto& q : pose_.local_rotation) q = glm::dquat(1, 0, 0, 0);
   for (auto& q : pose_.world_rotation) q = glm::dquat(1, 0, 0, 0);

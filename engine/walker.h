@@ -114,9 +114,12 @@ struct WalkerOptions {
   explicit WalkerOptions(std::uint32_t walk_seed) : seed(walk_seed) {}
   std::uint32_t seed = 1;      // for the stride-time variability (arrhythmia)
   double start_x = 0, start_z = 0;  // where a walk without a path starts (it goes along +x)
-  // A path to follow (its first point is the start), and single steps made longer or shorter.
+  // A path to follow, and single steps made longer or shorter (numbered from the walker's first step).
   WalkPath path;
   std::vector<StepOverride> steps;
+  // Where on the path the walk starts (m along it; below 0 it starts that far before the first point, on
+  // the first segment's line).
+  double start_progress = 0;
 };
 
 class Walker {

@@ -154,10 +154,21 @@ void SubjectsPanel::add_row(std::size_t i) {
   // Where the walk goes and single steps changed, written as on the command line.
   auto* path = new QLineEdit(QString::fromStdString(path_text(sub.path)));
   path->setPlaceholderText("straight along +x");
-  path->setToolTip(QString("A path across the floor: points X:Z/X:Z/... in metres (e.g. 0:0/6:0/9:4/15:4); corners are "
-                           "rounded with a %1 m turn radius, at most %2 deg at one point. Empty: straight along +x.")
-                       .arg(PathLimits::kTurnRadiusDefault)
+  path->setToolTip(QString("A path across the floor: points X:Z/X:Z/... in metres (e.g. 0:0/6:0/9:4/15:4), 2-%1 of them "
+                           "at least 0.1 m apart; corners are rounded with the turn radius beside (less where the points are "
+                           "closer), at most %2 deg at one point. Empty: straight along +x.")
+                       .arg(PathLimits::kPointsMax)
                        .arg(PathLimits::kTurnMax));
+  auto* path_row = new QHBoxLayout;
+  auto* radius = new QDoubleSpinBox;
+  radius->setRange(PathLimits::kTurnRadiusMin, PathLimits::kTurnRadiusMax);
+  radius->setSingleStep(0.1);
+  radius->setDecimals(1);
+  radius->setSuffix(" m");
+  radius->setValue(sub.path.turn_radius());
+  radius->setToolTip(QString("Turn radius of the path's corners (%1-%2 m)").arg(PathLimits::kTurnRadiusMin).arg(PathLimits::kTurnRadiusMax));
+  path_row->addWidget(path, 1);
+  path_row->addWidget(radius);
   auto* steps = new QLineEdit(QString::fromStdString(steps_text(sub.steps)));
   steps->setPlaceholderText("the gait's own");
   steps->setToolTip(QString("Single steps made longer or shorter: INDEX:SCALE/... (e.g. 9:1.35 to step over a kerb). Step "
@@ -190,7 +201,7 @@ void SubjectsPanel::add_row(std::size_t i) {
       });
     }
     for (QWidget* w : std::initializer_list<QWidget*>{slider, age, sex, height, preferred, speed, gait, browse}) w->setEnabled(false);
-    if (!own.trial.empty()) path->setEnabled(false), steps->setEnabled(false);
+    if (!own.trial.empty()) path->setEnabled(false), steps->setEnabled(false), radius->setEnabled(false);
     preferred->setChecked(false);
     if (result) speed->setValue(result->metrics.speed_mps);
   }
@@ -199,7 +210,7 @@ void SubjectsPanel::add_row(std::size_t i) {
   f->addRow("Height", height);
   f->addRow("Speed", speed_row);
   f->addRow("Gait file", gait_row);
-  f->addRow("Path", path);
+  f->addRow("Path", path_row);
   f->addRow("Steps", steps);
   rows_->addWidget(box);
   age_boxes_.push_back(age);
@@ -252,11 +263,11 @@ void SubjectsPanel::add_row(std::size_t i) {
   };
   connect(gait, &QLineEdit::editingFinished, this, gait_edit);
   // A path or steps that do not parse are refused with the reason, and the field shows the subject's again.
-  connect(path, &QLineEdit::editingFinished, this, [this, i, path, edited] {
+  connect(path, &QLineEdit::editingFinished, this, [this, i, path, radius, edited] {
     Subject& walker = doc_.subject(i);
     if (updating_ || path->text().toStdString() == path_text(walker.path)) return;
     try {
-      const WalkPath parsed = parse_path_text(path->text().toStdString(), walker.path.turn_radius());
+      const WalkPath parsed = parse_path_text(path->text().toStdString(), radius->value());
       const WalkPath old = walker.path;
       walker.path = parsed;
       try {
@@ -268,6 +279,22 @@ void SubjectsPanel::add_row(std::size_t i) {
     } catch (const std::exception& e) {
       path->setText(QString::fromStdString(path_text(walker.path)));
       hooks_.show_error("Path", e.what());
+    }
+  });
+  connect(radius, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, i, edited](double r) {
+    Subject& walker = doc_.subject(i);
+    if (updating_ || walker.path.points().empty() || r == walker.path.turn_radius()) return;
+    try {
+      const WalkPath old = walker.path;
+      walker.path = WalkPath::through(old.points(), r);
+      try {
+        edited();
+      } catch (...) {
+        walker.path = old;
+        throw;
+      }
+    } catch (const std::exception& e) {
+      hooks_.show_error("Turn radius", e.what());
     }
   });
   connect(steps, &QLineEdit::editingFinished, this, [this, i, steps, edited] {

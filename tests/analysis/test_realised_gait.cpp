@@ -161,6 +161,9 @@ TEST(RealisedGait, AWalkAlongAPathIsMeasuredAlongIt) {
   EXPECT_LT(c.foot_slip_m, 0.005);
   EXPECT_NEAR(c.grf_vertical_peak1_bw, a.grf_vertical_peak1_bw, 0.05);
   EXPECT_NEAR(c.grf_vertical_mean_bw, 1.0, 0.01);
+  // The recorded walk starts on the path's first point (its warm-up walked before it).
+  const glm::dvec3 start = st.subjects[2].trial.joints.front()[index(Joint::HumanoidRoot)];
+  EXPECT_LT(std::hypot(start.x, start.z), 0.1);
   // The forces act where the feet are: each centre of pressure under its foot on the floor.
   const SubjectResult& r = st.subjects[2];
   for (std::size_t f = 0; f < r.trial.frames(); f += 7)
@@ -170,4 +173,23 @@ TEST(RealisedGait, AWalkAlongAPathIsMeasuredAlongIt) {
       const glm::dvec3 heel = r.trial.sites[f][index(side == 0 ? Site::RHeel : Site::LHeel)];
       EXPECT_LT(std::hypot(cop.x - heel.x, cop.z - heel.z), 0.3) << "frame " << f << " side " << side;
     }
+}
+
+// A session's steps are numbered from the first step recorded: step 1 (the left foot's) is the trial's
+// first step, made 1.4 times as long; the steps after it are the gait's own again.
+TEST(RealisedGait, StepOneIsTheFirstStepOfTheRecordedWalk) {
+  Session s = Session::from_json_text(R"({"format": "agewalk-session/1", "subjects": [
+      {"label": "kerb", "age": 25, "speed": 1.3, "steps": [{"index": 1, "length_scale": 1.4}]}]})", "test");
+  const StudyResult st = run_study(s, StudyOptions{});
+  const Trial& t = st.subjects[0].trial;
+  std::vector<double> heel_x;
+  for (const GaitEventRecord& e : t.engine_events)
+    if (e.heel_strike) heel_x.push_back(t.joints[static_cast<std::size_t>(e.frame)][index(e.side == Side::Right ? Joint::RAnkle : Joint::LAnkle)].x);
+  ASSERT_GE(heel_x.size(), 6u);
+  // The trial starts at a right heel strike: the first strike recorded ends step 1, which began at the
+  // right foot planted at the start.
+  const double right_start = t.joints.front()[index(Joint::RAnkle)].x;
+  const double own = heel_x[4] - heel_x[3];
+  EXPECT_NEAR((heel_x[0] - right_start) / own, 1.4, 0.05);
+  EXPECT_NEAR((heel_x[2] - heel_x[1]) / own, 1.0, 0.02);
 }
