@@ -262,57 +262,39 @@ void SubjectsPanel::add_row(std::size_t i) {
     }
   };
   connect(gait, &QLineEdit::editingFinished, this, gait_edit);
-  // A path or steps that do not parse are refused with the reason, and the field shows the subject's again.
-  connect(path, &QLineEdit::editingFinished, this, [this, i, path, radius, edited] {
+  // A change to where the subject walks is kept only if it parses and the walk runs: else the subject keeps its
+  // walk, the reason is shown, and the field shows the subject's value again.
+  auto walk_edit = [this, i, edited](const char* what, auto&& change) {
     Subject& walker = doc_.subject(i);
-    if (updating_ || path->text().toStdString() == path_text(walker.path)) return;
+    const WalkPath old_path = walker.path;
+    const std::vector<StepOverride> old_steps = walker.steps;
     try {
-      const WalkPath parsed = parse_path_text(path->text().toStdString(), radius->value());
-      const WalkPath old = walker.path;
-      walker.path = parsed;
-      try {
-        edited();
-      } catch (...) {
-        walker.path = old;
-        throw;
-      }
+      change(walker);
+      edited();
+      return true;
     } catch (const std::exception& e) {
-      path->setText(QString::fromStdString(path_text(walker.path)));
-      hooks_.show_error("Path", e.what());
+      walker.path = old_path;
+      walker.steps = old_steps;
+      hooks_.show_error(what, e.what());
+      return false;
     }
+  };
+  connect(path, &QLineEdit::editingFinished, this, [this, i, path, radius, walk_edit] {
+    const std::string text = path->text().toStdString();
+    if (updating_ || text == path_text(doc_.subject(i).path)) return;
+    if (!walk_edit("Path", [&](Subject& w) { w.path = parse_path_text(text, radius->value()); }))
+      path->setText(QString::fromStdString(path_text(doc_.subject(i).path)));
   });
-  connect(radius, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, i, edited](double r) {
-    Subject& walker = doc_.subject(i);
-    if (updating_ || walker.path.points().empty() || r == walker.path.turn_radius()) return;
-    try {
-      const WalkPath old = walker.path;
-      walker.path = WalkPath::through(old.points(), r);
-      try {
-        edited();
-      } catch (...) {
-        walker.path = old;
-        throw;
-      }
-    } catch (const std::exception& e) {
-      hooks_.show_error("Turn radius", e.what());
-    }
+  connect(radius, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, i, walk_edit](double r) {
+    const WalkPath& now = doc_.subject(i).path;
+    if (updating_ || now.points().empty() || r == now.turn_radius()) return;
+    walk_edit("Turn radius", [&](Subject& w) { w.path = WalkPath::through(w.path.points(), r); });
   });
-  connect(steps, &QLineEdit::editingFinished, this, [this, i, steps, edited] {
-    Subject& walker = doc_.subject(i);
-    if (updating_ || steps->text().toStdString() == steps_text(walker.steps)) return;
-    try {
-      const std::vector<StepOverride> parsed = parse_steps_text(steps->text().toStdString()), old = walker.steps;
-      walker.steps = parsed;
-      try {
-        edited();
-      } catch (...) {
-        walker.steps = old;
-        throw;
-      }
-    } catch (const std::exception& e) {
-      steps->setText(QString::fromStdString(steps_text(walker.steps)));
-      hooks_.show_error("Steps", e.what());
-    }
+  connect(steps, &QLineEdit::editingFinished, this, [this, i, steps, walk_edit] {
+    const std::string text = steps->text().toStdString();
+    if (updating_ || text == steps_text(doc_.subject(i).steps)) return;
+    if (!walk_edit("Steps", [&](Subject& w) { w.steps = parse_steps_text(text); }))
+      steps->setText(QString::fromStdString(steps_text(doc_.subject(i).steps)));
   });
   connect(browse, &QToolButton::clicked, this, [this, gait, gait_edit] {
     const QString file = hooks_.ask_path(false, "Gait file", "Gait files (*.gait.json);;All files (*)", nullptr);

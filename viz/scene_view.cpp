@@ -214,12 +214,12 @@ struct SceneView::Impl {
     }
   }
 
-  void make_ground(View& v, double reach) {
-    const double half = 1.5 + v.lanes_half_width;
+  // A floor from (x0, z0) to (x1, z1) with lines on it (x0, z0, x1, z1 each).
+  static void add_floor(View& v, double x0, double z0, double x1, double z1, const std::vector<std::array<double, 4>>& lines) {
     vtkNew<vtkPlaneSource> plane;
-    plane->SetOrigin(-5, 0, -half);
-    plane->SetPoint1(reach, 0, -half);
-    plane->SetPoint2(-5, 0, half);
+    plane->SetOrigin(x0, 0, z0);
+    plane->SetPoint1(x1, 0, z0);
+    plane->SetPoint2(x0, 0, z1);
     vtkNew<vtkPolyDataMapper> pm;
     pm->SetInputConnection(plane->GetOutputPort());
     vtkNew<vtkActor> ground;
@@ -227,19 +227,14 @@ struct SceneView::Impl {
     ground->GetProperty()->SetColor(kGroundRgb[0], kGroundRgb[1], kGroundRgb[2]);
     ground->GetProperty()->SetLighting(false);  // flat: the headlight grazes it, and unlit is cheaper to fill
     v.renderer->AddActor(ground);
-    // Metre lines across the walkway, and the lane edges.
     vtkNew<vtkPoints> gp;
     vtkNew<vtkCellArray> gl;
-    auto line = [&](double x0, double z0, double x1, double z1) {
-      const vtkIdType a = gp->InsertNextPoint(x0, 0.001, z0), b = gp->InsertNextPoint(x1, 0.001, z1);
+    for (const auto& l : lines) {
+      const vtkIdType a = gp->InsertNextPoint(l[0], 0.001, l[1]), b = gp->InsertNextPoint(l[2], 0.001, l[3]);
       gl->InsertNextCell(2);
       gl->InsertCellPoint(a);
       gl->InsertCellPoint(b);
-    };
-    for (int x = -5; x <= static_cast<int>(reach); ++x) line(x, -half, x, half);
-    for (std::size_t i : v.walkers)
-      if (layout == Layout::Lanes)
-        for (double e : {-0.5, 0.5}) line(-5, walkers_z(i) + e * kLaneWidth, reach, walkers_z(i) + e * kLaneWidth);
+    }
     vtkNew<vtkPolyData> grid;
     grid->SetPoints(gp);
     grid->SetLines(gl);
@@ -251,41 +246,26 @@ struct SceneView::Impl {
     ga->GetProperty()->SetLighting(false);
     v.renderer->AddActor(ga);
   }
+
+  // The walkway along +x: metre lines across it, and the lane edges.
+  void make_ground(View& v, double reach) {
+    const double half = 1.5 + v.lanes_half_width;
+    std::vector<std::array<double, 4>> lines;
+    for (int x = -5; x <= static_cast<int>(reach); ++x) lines.push_back({double(x), -half, double(x), half});
+    for (std::size_t i : v.walkers)
+      if (layout == Layout::Lanes)
+        for (double e : {-0.5, 0.5}) lines.push_back({-5, walkers_z(i) + e * kLaneWidth, reach, walkers_z(i) + e * kLaneWidth});
+    add_floor(v, -5, -half, reach, half, lines);
+  }
+
   // The floor under walks on paths: the box they cross, with metre lines both ways.
   void make_path_ground(View& v, const std::array<double, 4>& box) {
     const double x0 = std::floor(box[0]), z0 = std::floor(box[1]) - v.lanes_half_width, x1 = std::ceil(box[2]),
                  z1 = std::ceil(box[3]) + v.lanes_half_width;
-    vtkNew<vtkPlaneSource> plane;
-    plane->SetOrigin(x0, 0, z0);
-    plane->SetPoint1(x1, 0, z0);
-    plane->SetPoint2(x0, 0, z1);
-    vtkNew<vtkPolyDataMapper> pm;
-    pm->SetInputConnection(plane->GetOutputPort());
-    vtkNew<vtkActor> ground;
-    ground->SetMapper(pm);
-    ground->GetProperty()->SetColor(kGroundRgb[0], kGroundRgb[1], kGroundRgb[2]);
-    ground->GetProperty()->SetLighting(false);
-    v.renderer->AddActor(ground);
-    vtkNew<vtkPoints> gp;
-    vtkNew<vtkCellArray> gl;
-    auto line = [&](double ax, double az, double bx, double bz) {
-      const vtkIdType a = gp->InsertNextPoint(ax, 0.001, az), b = gp->InsertNextPoint(bx, 0.001, bz);
-      gl->InsertNextCell(2);
-      gl->InsertCellPoint(a);
-      gl->InsertCellPoint(b);
-    };
-    for (double x = x0; x <= x1; x += 1) line(x, z0, x, z1);
-    for (double z = z0; z <= z1; z += 1) line(x0, z, x1, z);
-    vtkNew<vtkPolyData> grid;
-    grid->SetPoints(gp);
-    grid->SetLines(gl);
-    vtkNew<vtkPolyDataMapper> gm;
-    gm->SetInputData(grid);
-    vtkNew<vtkActor> ga;
-    ga->SetMapper(gm);
-    ga->GetProperty()->SetColor(0.72, 0.72, 0.70);
-    ga->GetProperty()->SetLighting(false);
-    v.renderer->AddActor(ga);
+    std::vector<std::array<double, 4>> lines;
+    for (double x = x0; x <= x1; x += 1) lines.push_back({x, z0, x, z1});
+    for (double z = z0; z <= z1; z += 1) lines.push_back({x0, z, x1, z});
+    add_floor(v, x0, z0, x1, z1, lines);
   }
 
   // A walker's path on the floor, in its colour, a little lighter than its trail.

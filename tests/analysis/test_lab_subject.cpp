@@ -42,6 +42,17 @@ std::string load_error(const std::string& subjects) {
   return "";
 }
 
+// The Qualisys sample walk as a recorded subject of 30 years, its height and sex the file's.
+SubjectResult qualisys_subject() {
+  Subject lab;
+  lab.label = "lab";
+  lab.trial = sample("Qualisys.c3d");
+  lab.age = 30;
+  lab.height = 0;
+  lab.sex_given = false;
+  return record_lab_subject(lab, SpeedLaw::named_or_file("bohannon-andrews-2011"), "subjects[0]");
+}
+
 // A 30-year-old woman of 1.70 m walking 10 strides at 1.3 m/s: what the round trips export and read back.
 StudyResult young_walker() {
   Session s;
@@ -95,13 +106,7 @@ TEST(LabSubject, AMatchOrATrialWithKeysThatDoNotApplyIsOneErrorNamingTheKey) {
 }
 
 TEST(LabSubject, TheQualisysWalkIsASubjectWithTheMarkerAnalysisValues) {
-  Subject lab;
-  lab.label = "lab";
-  lab.trial = sample("Qualisys.c3d");
-  lab.age = 30;
-  lab.height = 0;
-  lab.sex_given = false;
-  const SubjectResult r = record_lab_subject(lab, SpeedLaw::named_or_file("bohannon-andrews-2011"), "subjects[0]");
+  const SubjectResult r = qualisys_subject();
   const TrialInfo info = describe_trial(sample("Qualisys.c3d"));
   const MarkerGait& g = *info.gait;
   const Trial& t = r.trial;
@@ -444,13 +449,7 @@ TEST(LabSubject, MutatedCoordinatesAndTimeSeriesLoadOrAreRefusedWithALoadError) 
 // Exported at another frame rate, a recorded trial is resampled: its frames at the new rate, each value the
 // interpolation of the two recorded frames around it, its events at the frames nearest their times.
 TEST(LabSubject, ARecordedTrialIsResampledToTheRateAsked) {
-  Subject lab;
-  lab.label = "lab";
-  lab.trial = sample("Qualisys.c3d");
-  lab.age = 30;
-  lab.height = 0;
-  lab.sex_given = false;
-  SubjectResult s = record_lab_subject(lab, SpeedLaw::named_or_file("bohannon-andrews-2011"), "subjects[0]");
+  SubjectResult s = qualisys_subject();
   ASSERT_TRUE(s.trial.recorded);
   const Trial before = s.trial;
   ASSERT_NEAR(before.rate, 200, 1e-9);
