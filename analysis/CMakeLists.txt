@@ -15,6 +15,7 @@ add_library(agewalk_analysis STATIC
   marker_set.cpp
   lab_subject.cpp
   population.cpp
+  crowd.cpp
   trial_info.cpp
   marker_gait.cpp
   trial_compare.cpp

@@ -31,10 +31,13 @@ Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const
     s.index += 2 * warm;
     walk.steps.push_back(s);
   }
-  if (!walk.path.points().empty() && warm > 0) {
-    GaitSolution g;
-    GaitSolveJob{&subject.body, &pattern, &subject.profile, subject.speed_at(0.0), &g}.run();
-    walk.start_progress = -warm * g.stride_length;
+  if (!walk.path.points().empty()) {
+    walk.start_progress = o.path_start;
+    if (warm > 0) {
+      GaitSolution g;
+      GaitSolveJob{&subject.body, &pattern, &subject.profile, subject.speed_at(0.0), &g}.run();
+      walk.start_progress -= warm * g.stride_length;
+    }
   }
   Walker w(subject.body, pattern, subject.profile, walk);
   Trial tr;

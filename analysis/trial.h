@@ -67,6 +67,7 @@ struct RecordOptions {
   double rate = 100;          // Hz
   double duration = 0;        // s; if > 0, record this long instead of counting strides
   std::uint32_t seed = 1;
+  double path_start = 0;      // m along the subject's path where the recorded walk starts (with a path)
 };
 
 // Walks a resolved subject with a pattern and records the trial.

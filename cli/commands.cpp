@@ -241,6 +241,7 @@ int crowd_command(const RenderArgs& a, std::ostream& out, std::ostream& err) {
   co.walkers = a.crowd;
   co.duration = a.duration > 0 ? a.duration : 10.0;
   co.seed = a.seed;
+  co.scene = crowd_scene_from_name(a.scene);
   co.width = a.width > 0 ? a.width : 1280;
   co.height = a.height > 0 ? a.height : 720;
   CrowdRenderer crowd(co);
@@ -453,9 +454,12 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   render->add_option("--fps", ra.fps, "Frames per second")->check(in_range(1.0, 120.0));
   render->add_option("--duration", ra.duration, "Seconds of the session's clock")->check(in_range(0.1, 3600.0));
   render->add_option("--speed", ra.speed, "Playback speed: 0.5 writes slow motion")->check(in_range(0.05, 4.0));
-  render->add_option("--crowd", ra.crowd, "Instead of the session: a crowd of N people of 20-90 years walking both ways along a "
-                                          "corridor, drawn from the population data (--duration s, 10 by default)")
+  render->add_option("--crowd", ra.crowd, "Instead of the session: a crowd of N people of 20-90 years walking both ways along the "
+                                          "lanes of a corridor or across a plaza, drawn from the population data (--duration s, 10 by default)")
       ->check(in_range(1, 5000));
+  render->add_option("--scene", ra.scene, "Where the crowd walks: corridor (straight lanes) or plaza (lanes bent round a fountain)")
+      ->check(CLI::IsMember({"corridor", "plaza"}))
+      ->capture_default_str();
   render->add_option("--seed", ra.seed, "The crowd's draws (the same seed, the same crowd)");
   add_views(render, ra.views);
 
@@ -521,11 +525,13 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (*trial_compare) return trial_compare_command(tc, out);
     if (*render) {
       ra.strides_given = render->count("--strides") > 0;
+      if (ra.crowd == 0 && render->count("--scene") > 0)
+        throw LoadError("--scene", "", "places a crowd (corridor or plaza): give it with --crowd N");
       if (ra.crowd > 0)
         for (const char* o : {"--layout", "--camera", "--body", "--forces", "--charts", "--phases", "--strides", "--pattern",
                               "--speed-law", "--match-speed"})
           if (render->count(o) > 0)
-            throw LoadError("--crowd", "", std::string("walks its own corridor, seen from above its side: ") + o +
+            throw LoadError("--crowd", "", std::string("walks its own corridor or plaza, seen from above: ") + o +
                                                " does not apply (--duration, --seed, --width, --height, --fps and --speed do)");
       return render_command(ra, out, err);
     }

@@ -87,6 +87,7 @@ struct RenderArgs {
   bool strides_given = false;  // --strides given: the video records that many strides
   int crowd = 0;               // > 0: a crowd of this many people instead of the session (viz/crowd.h)
   unsigned seed = 1;           // the crowd's draws
+  std::string scene = "corridor";  // where the crowd walks: corridor or plaza
 };
 struct SnapshotArgs {
   CommonArgs common;

@@ -1,6 +1,5 @@
 #include "viz/crowd.h"
 
-#include "analysis/population.h"
 #include "engine/atomic_file.h"
 #include "engine/cpu_state.h"
 #include "viz/body_figure.h"
@@ -11,6 +10,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCylinderSource.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkNew.h>
 #include <vtkPlaneSource.h>
@@ -29,18 +29,12 @@
 #include <opencv2/core.hpp>
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <random>
-#include <stdexcept>
-#include <thread>
 
 namespace agewalk {
 
 namespace {
 
-constexpr double kLaneWidth = 0.8;  // m between lanes
 constexpr std::size_t kPointsPerWalker = kJointCount + kSiteCount;
 
 // The skeleton's lines, as point indices of a walker (joints, then sites).
@@ -56,19 +50,11 @@ const std::pair<std::size_t, std::size_t> kLines[] = {
     {J(Joint::LElbow), J(Joint::LWrist)},    {J(Joint::LWrist), S(Site::LHand)},
 };
 
-struct Person {
-  Trial trial;
-  double age = 0, speed = 0;
-  double x0 = 0, z0 = 0, direction = 1;  // where its root starts, and which way along x it walks
-  glm::dvec3 root0{0.0};                 // its trial's first root position
-};
-
 }  // namespace
 
 struct CrowdRenderer::Impl {
   CrowdOptions options;
-  std::vector<Person> people;
-  double walk_seconds = 0;
+  Crowd crowd;
   vtkNew<vtkRenderWindow> window;
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkPoints> points, heads;
@@ -77,69 +63,36 @@ struct CrowdRenderer::Impl {
   vtkNew<vtkUnsignedCharArray> pixels;
 
   explicit Impl(const CrowdOptions& o) : options(o) {
-    if (o.walkers < 1 || o.walkers > 5000) throw std::invalid_argument("--crowd must be in [1, 5000] walkers, got " + std::to_string(o.walkers));
-    if (!(o.duration >= 0.5 && o.duration <= 600)) throw std::invalid_argument("a crowd walks 0.5-600 s (--duration)");
-    walk();
-    place();
+    CrowdSpec spec;
+    spec.walkers = o.walkers;
+    spec.duration = o.duration;
+    spec.seed = o.seed;
+    spec.scene = o.scene;
+    spec.threads = o.threads;
+    crowd = walk_crowd(spec);
     build();
   }
 
-  // Each person drawn and walked with its own seed, on every core.
-  void walk() {
-    const auto start = std::chrono::steady_clock::now();
-    const Population pop = Population::builtin("fukuchi-2018");
-    const SpeedLaw law = SpeedLaw::builtin("bohannon-andrews-2011");
-    const Pattern pattern = Pattern::builtin("normative");
-    people.resize(static_cast<std::size_t>(options.walkers));
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-      for (std::size_t i = next++; i < people.size(); i = next++) {
-        const std::uint32_t seed = options.seed * 2654435761u + static_cast<std::uint32_t>(i);
-        std::mt19937 rng(seed);
-        Subject sub;
-        sub.label = "walker " + std::to_string(i + 1);
-        while (!draw_person(pop, law, pattern, 20, 90, i % 2 ? Sex::Male : Sex::Female, rng, sub)) {
-        }
-        RecordOptions ro;
-        ro.duration = options.duration + 0.1;
-        ro.rate = 60;
-        ro.seed = seed;
-        Person& p = people[i];
-        p.trial = record_trial(resolve(sub, law), pattern, ro);
-        p.age = sub.age;
-        p.speed = sub.speed.value;
-        p.root0 = p.trial.joints.front()[index(Joint::HumanoidRoot)];
-      }
+  // The plaza's fountain: a low stone basin with its water, which the lanes bend round.
+  void add_fountain(double radius) {
+    auto disc = [&](double r, double y0, double height, const double colour[3]) {
+      vtkNew<vtkCylinderSource> c;
+      c->SetRadius(r);
+      c->SetHeight(height);
+      c->SetCenter(0, y0 + 0.5 * height, 0);
+      c->SetResolution(64);
+      vtkNew<vtkPolyDataMapper> m;
+      m->SetInputConnection(c->GetOutputPort());
+      vtkNew<vtkActor> a;
+      a->SetMapper(m);
+      a->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+      a->GetProperty()->SetAmbient(0.5);
+      a->GetProperty()->SetDiffuse(0.5);
+      renderer->AddActor(a);
     };
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    const unsigned n = std::min<unsigned>(options.threads > 0 ? static_cast<unsigned>(options.threads) : cores,
-                                          static_cast<unsigned>(people.size()));
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < n; ++t) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
-    walk_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-
-  // Lanes of the corridor, both ways in turn; in each lane the fastest walks in front, so no one catches up.
-  void place() {
-    const std::size_t lanes = std::clamp<std::size_t>(people.size() / 6, 1, 40);
-    std::mt19937 rng(options.seed);
-    std::uniform_real_distribution<double> gap(3.0, 4.5);
-    for (std::size_t l = 0; l < lanes; ++l) {
-      std::vector<Person*> lane;
-      for (std::size_t i = l; i < people.size(); i += lanes) lane.push_back(&people[i]);
-      std::sort(lane.begin(), lane.end(), [](const Person* a, const Person* b) { return a->speed > b->speed; });
-      const double direction = l % 2 == 0 ? 1.0 : -1.0;
-      const double z = (static_cast<double>(l) - 0.5 * static_cast<double>(lanes - 1)) * kLaneWidth;
-      double behind = 9.0;  // the front walker's distance ahead of the corridor's middle
-      for (Person* p : lane) {
-        p->direction = direction;
-        p->x0 = direction * behind;
-        p->z0 = z;
-        behind -= gap(rng);
-      }
-    }
+    const double stone[3] = {0.70, 0.68, 0.64}, water[3] = {0.45, 0.66, 0.84};
+    disc(radius, 0.0, 0.45, stone);
+    disc(radius - 0.25, 0.0, 0.47, water);
   }
 
   void build() {
@@ -150,11 +103,13 @@ struct CrowdRenderer::Impl {
     window->SetSize(options.width, options.height);
     window->AddRenderer(renderer);
     renderer->SetBackground(0.86, 0.90, 0.95);
-    const double half_width = 0.5 * kLaneWidth * static_cast<double>(std::clamp<std::size_t>(people.size() / 6, 1, 40)) + 1.5;
+    const double half_width = crowd.half_width;
+    const bool plaza = crowd.scene == CrowdScene::Plaza;
+    const double half_length = plaza ? std::max(20.0, half_width + 4) : 40.0;
     vtkNew<vtkPlaneSource> floor;
-    floor->SetOrigin(-40, 0, -half_width);
-    floor->SetPoint1(40, 0, -half_width);
-    floor->SetPoint2(-40, 0, half_width);
+    floor->SetOrigin(-half_length, 0, -half_width);
+    floor->SetPoint1(half_length, 0, -half_width);
+    floor->SetPoint2(-half_length, 0, half_width);
     vtkNew<vtkPolyDataMapper> floor_mapper;
     floor_mapper->SetInputConnection(floor->GetOutputPort());
     vtkNew<vtkActor> floor_actor;
@@ -163,9 +118,10 @@ struct CrowdRenderer::Impl {
     floor_actor->GetProperty()->SetAmbient(0.6);
     floor_actor->GetProperty()->SetDiffuse(0.4);
     renderer->AddActor(floor_actor);
+    if (plaza) add_fountain(crowd.fountain_radius);
 
     // Every walker's lines in one mesh, each walker in the colour of its age (20 years blue, 90 orange).
-    const std::size_t n = people.size();
+    const std::size_t n = crowd.walkers.size();
     points->SetDataTypeToFloat();
     points->SetNumberOfPoints(static_cast<vtkIdType>(n * kPointsPerWalker));
     vtkNew<vtkCellArray> cells;
@@ -178,7 +134,7 @@ struct CrowdRenderer::Impl {
     };
     for (std::size_t i = 0; i < n; ++i) {
       unsigned char c[3];
-      age_colour(people[i].age, c);
+      age_colour(crowd.walkers[i].age, c);
       for (const auto& [a, b] : kLines) {
         const vtkIdType ids[2] = {static_cast<vtkIdType>(i * kPointsPerWalker + a), static_cast<vtkIdType>(i * kPointsPerWalker + b)};
         cells->InsertNextCell(2, ids);
@@ -205,7 +161,7 @@ struct CrowdRenderer::Impl {
     head_colours->SetNumberOfComponents(3);
     for (std::size_t i = 0; i < n; ++i) {
       unsigned char c[3];
-      age_colour(people[i].age, c);
+      age_colour(crowd.walkers[i].age, c);
       head_colours->InsertNextTypedTuple(c);
     }
     head_data->SetPoints(heads);
@@ -224,8 +180,9 @@ struct CrowdRenderer::Impl {
     renderer->AddActor(head_actor);
 
     vtkNew<vtkTextActor> title;
-    title->SetInput(("A crowd of " + std::to_string(n) + " people, 20 to 90 years, each walking as the model walks its age, " +
-                     "height and preferred speed (colour: age, blue 20 to orange 90)")
+    title->SetInput(("A crowd of " + std::to_string(n) + " people, 20 to 90 years, " +
+                     (plaza ? "crossing a plaza round its fountain,\n" : "") +
+                     "each walking as the model walks its age, height and preferred speed (colour: age, blue 20 to orange 90)")
                         .c_str());
     title->GetTextProperty()->SetFontSize(std::max(12, options.height / 45));
     title->GetTextProperty()->SetColor(0.15, 0.17, 0.22);
@@ -235,7 +192,10 @@ struct CrowdRenderer::Impl {
 
     vtkCamera* cam = renderer->GetActiveCamera();
     cam->SetFocalPoint(0, 0.5, 0);
-    cam->SetPosition(-7, 7 + 0.35 * half_width, 9 + 1.6 * half_width);
+    if (plaza)
+      cam->SetPosition(-8, 6 + 0.9 * half_width, 8 + 1.3 * half_width);
+    else
+      cam->SetPosition(-7, 7 + 0.35 * half_width, 9 + 1.6 * half_width);
     cam->SetViewUp(0, 1, 0);
     cam->SetViewAngle(40);
     // The walkers' points hold nothing yet: posed first, so that no bounds (the clipping range, culling) are
@@ -247,15 +207,13 @@ struct CrowdRenderer::Impl {
   void pose(double t) {
     float* p = static_cast<float*>(points->GetVoidPointer(0));
     float* h = static_cast<float*>(heads->GetVoidPointer(0));
-    for (std::size_t i = 0; i < people.size(); ++i) {
-      const Person& q = people[i];
+    for (std::size_t i = 0; i < crowd.walkers.size(); ++i) {
+      const CrowdWalker& q = crowd.walkers[i];
       const Trial& tr = q.trial;
       const std::size_t f = frame_at(tr, t);
       auto place = [&](const glm::dvec3& a, float* out) {
-        const glm::dvec3 d = a - q.root0;
-        out[0] = static_cast<float>(q.x0 + q.direction * d.x);
-        out[1] = static_cast<float>(a.y);
-        out[2] = static_cast<float>(q.z0 + q.direction * d.z);
+        const glm::dvec3 d = q.place(a);
+        for (int k = 0; k < 3; ++k) out[k] = static_cast<float>(d[k]);
       };
       float* w = p + 3 * i * kPointsPerWalker;
       for (std::size_t j = 0; j < kJointCount; ++j) place(tr.joints[f][j], w + 3 * j);
@@ -274,7 +232,7 @@ CrowdRenderer::CrowdRenderer(const CrowdOptions& options) : impl_(std::make_uniq
 CrowdRenderer::~CrowdRenderer() = default;
 int CrowdRenderer::width() const { return impl_->options.width; }
 int CrowdRenderer::height() const { return impl_->options.height; }
-double CrowdRenderer::walk_seconds() const { return impl_->walk_seconds; }
+double CrowdRenderer::walk_seconds() const { return impl_->crowd.walk_seconds; }
 
 void CrowdRenderer::draw(double t) {
   impl_->pose(t);

@@ -1,10 +1,10 @@
-// A crowd for animators (`agewalk-cli render --crowd N`): N people of mixed ages, drawn from the population
-// data (analysis/population.h), walking both ways along the lanes of a corridor, each as the model walks a
-// person of that age, height and preferred speed. Drawn as one mesh of lines for every skeleton and
-// instanced spheres for the heads (not an actor per walker), coloured by age. No two walkers of a lane meet:
-// each lane's walkers are ordered fastest in front. No VTK in this header.
+// A crowd for animators (`agewalk-cli render --crowd N [--scene corridor|plaza]`): the people of
+// analysis/crowd.h, drawn as one mesh of lines for every skeleton and instanced spheres for the heads (not an
+// actor per walker), coloured by age, on the corridor's floor or the plaza's with its fountain. No VTK in this
+// header.
 #pragma once
 
+#include "analysis/crowd.h"
 #include "viz/video.h"
 
 #include <cstdint>
@@ -20,6 +20,7 @@ struct CrowdOptions {
   std::uint32_t seed = 1;
   int width = 1280, height = 720;
   int threads = 0;  // for walking the trials; 0: one per core
+  CrowdScene scene = CrowdScene::Corridor;
 };
 
 class CrowdRenderer : public FrameSource {

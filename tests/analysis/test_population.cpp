@@ -2,11 +2,13 @@
 // (recomputed here from the per-subject data), they pass between the age groups as documented, and a
 // simulated cohort shows what the model predicts with age (slower, shorter steps) with the spread the
 // distributions give; the same seed gives the same cohort on any number of threads.
+#include "analysis/crowd.h"
 #include "analysis/metric_table.h"
 #include "analysis/population.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -136,4 +138,93 @@ TEST(Population, OptionsOutsideTheirRangesAreRefusedNamingTheOption) {
   }
   o.age_from = 20, o.per_decade = 0;
   EXPECT_THROW(simulate_population(o), std::invalid_argument);
+}
+
+namespace {
+
+struct CrowdCheck {
+  double closest = 1e9;   // m between any two walkers' roots, over every frame
+  double fountain = 1e9;  // m from the fountain's centre to the nearest root
+};
+
+CrowdCheck check_crowd(const Crowd& c) {
+  CrowdCheck r;
+  const std::size_t frames = c.walkers.front().trial.frames();
+  std::vector<glm::dvec3> at(c.walkers.size());
+  for (std::size_t f = 0; f < frames; ++f) {
+    for (std::size_t i = 0; i < c.walkers.size(); ++i)
+      at[i] = c.walkers[i].place(c.walkers[i].trial.joints[std::min(f, c.walkers[i].trial.frames() - 1)][index(Joint::HumanoidRoot)]);
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      r.fountain = std::min(r.fountain, std::hypot(at[i].x, at[i].z));
+      for (std::size_t j = i + 1; j < at.size(); ++j) r.closest = std::min(r.closest, std::hypot(at[i].x - at[j].x, at[i].z - at[j].z));
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+// A crowd on the plaza: its lanes bend round the fountain, so the walkers near the middle turn into the curve
+// and out of it (their heading swings by tens of degrees, pelvis and feet with it), and still no two come
+// closer than the lanes' spacing at the middle allows, and no one walks through the fountain.
+TEST(Crowd, ThePlazasWalkersTurnRoundTheFountainAndNeverMeet) {
+  CrowdSpec spec;
+  spec.walkers = 120;
+  spec.duration = 10;
+  spec.scene = CrowdScene::Plaza;
+  const Crowd c = walk_crowd(spec);
+  ASSERT_EQ(c.walkers.size(), 120u);
+  EXPECT_EQ(c.lanes, 20);
+  EXPECT_DOUBLE_EQ(c.fountain_radius, 2.0);
+  const CrowdCheck k = check_crowd(c);
+  EXPECT_GT(k.closest, 0.5);
+  EXPECT_GT(k.fountain, c.fountain_radius + 0.6);
+  // Everyone who passes the middle in a lane next to the fountain has turned round it.
+  int passed = 0;
+  for (const CrowdWalker& w : c.walkers) {
+    const Trial& tr = w.trial;
+    bool middle = false;
+    double lo = 0, hi = 0, turned = 0;  // the heading, unwrapped, from the first frame's
+    for (std::size_t f = 0; f < tr.frames(); ++f) {
+      const glm::dvec3 r = tr.joints[f][index(Joint::HumanoidRoot)];
+      middle = middle || (std::abs(r.x) < 0.3 && std::abs(r.z) < 4.0);
+      if (f > 0) turned += std::remainder(tr.heading[f] - tr.heading[f - 1], 2 * 3.14159265358979);
+      lo = std::min(lo, turned);
+      hi = std::max(hi, turned);
+    }
+    if (std::abs(tr.joints.back()[index(Joint::HumanoidRoot)].x) > 8.5)  // out of the bend as it went in
+      EXPECT_LT(std::abs(std::remainder(tr.heading.back() - (w.lane % 2 == 0 ? 0.0 : 3.14159265358979), 2 * 3.14159265358979)), 0.05)
+          << "lane " << w.lane;
+    if (!middle) continue;
+    ++passed;
+    EXPECT_GT(hi - lo, 30.0 * 3.14159265358979 / 180.0) << "lane " << w.lane;
+  }
+  EXPECT_GE(passed, 4);
+}
+
+// The corridor keeps its straight lanes (the trials walk along +x and are turned into their lanes), and the
+// same seed walks the same crowd.
+TEST(Crowd, TheCorridorsWalkersKeepTheirLanesAndTheSameSeedWalksTheSameCrowd) {
+  CrowdSpec spec;
+  spec.walkers = 60;
+  spec.duration = 4;
+  const Crowd a = walk_crowd(spec);
+  EXPECT_EQ(a.lanes, 10);
+  EXPECT_DOUBLE_EQ(a.fountain_radius, 0);
+  EXPECT_GT(check_crowd(a).closest, 0.5);
+  for (const CrowdWalker& w : a.walkers) {
+    const glm::dvec3 end = w.place(w.trial.joints.back()[index(Joint::HumanoidRoot)]);
+    EXPECT_NEAR(end.z, w.z0, 0.1);
+    EXPECT_GT(w.direction * (end.x - w.x0), 0.5 * w.speed * spec.duration);
+  }
+  spec.threads = 1;
+  const Crowd b = walk_crowd(spec);
+  for (std::size_t i = 0; i < a.walkers.size(); ++i) {
+    EXPECT_EQ(a.walkers[i].age, b.walkers[i].age);
+    EXPECT_EQ(a.walkers[i].trial.joints.back()[0], b.walkers[i].trial.joints.back()[0]);
+  }
+  spec.walkers = 0;
+  EXPECT_THROW(walk_crowd(spec), std::invalid_argument);
+  EXPECT_THROW(crowd_scene_from_name("park"), std::invalid_argument);
+  EXPECT_EQ(crowd_scene_from_name("plaza"), CrowdScene::Plaza);
 }

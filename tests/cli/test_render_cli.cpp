@@ -119,8 +119,9 @@ TEST(RenderCli, SnapshotWritesAPngOfTheRequestedSize) {
   std::filesystem::remove(out);
 }
 
-// A crowd: its people walked and drawn, the video as long as asked; a crowd with a session is refused.
-TEST(RenderCli, ACrowdWalksBothWaysAlongTheCorridorAsAVideo) {
+// A crowd: its people walked and drawn in the corridor or on the plaza, the video as long as asked; a crowd
+// with a session, an unknown scene and a scene without a crowd are refused.
+TEST(RenderCli, ACrowdWalksTheCorridorOrThePlazaAsAVideo) {
   SKIP_WITHOUT_X;
   const std::string out = temp("crowd.mp4");
   const Result r = cli("render --crowd 24 --duration 1 --width 640 --height 360 --output " + out);
@@ -132,6 +133,15 @@ TEST(RenderCli, ACrowdWalksBothWaysAlongTheCorridorAsAVideo) {
   const Result ghost = cli("render --crowd 4 --layout ghost --output " + out);
   EXPECT_EQ(ghost.code, 2) << ghost.out;
   EXPECT_NE(ghost.out.find("--layout does not apply"), std::string::npos) << ghost.out;
+  const Result plaza = cli("render --crowd 24 --scene plaza --duration 1 --width 640 --height 360 --output " + out);
+  ASSERT_EQ(plaza.code, 0) << plaza.out;
+  EXPECT_EQ(ffprobe(out)["nb_read_frames"], "30");
+  const Result park = cli("render --crowd 4 --scene park --output " + out);
+  EXPECT_EQ(park.code, 2) << park.out;
+  EXPECT_NE(park.out.find("--scene"), std::string::npos) << park.out;
+  const Result alone = cli("render " + kSession + " --scene plaza --output " + out);
+  EXPECT_EQ(alone.code, 2) << alone.out;
+  EXPECT_NE(alone.out.find("--scene: places a crowd"), std::string::npos) << alone.out;
   const Result both = cli("render --crowd 4 " + kSession + " --output " + out);
   EXPECT_EQ(both.code, 2) << both.out;
   EXPECT_NE(both.out.find("--crowd"), std::string::npos) << both.out;

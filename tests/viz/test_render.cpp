@@ -155,3 +155,30 @@ TEST(Crowd, EveryCrowdShowsItsFloorAndItsWalkers) {
     EXPECT_GT(coloured, 20 * walkers < 400 ? 20 * walkers : 400) << walkers << " walkers";
   }
 }
+
+// The plaza: its floor, its fountain's water in the middle of the picture, and the walkers round it.
+TEST(Crowd, ThePlazaShowsItsFountainInTheMiddleWithItsWalkersRoundIt) {
+  CrowdOptions o;
+  o.walkers = 120;
+  o.duration = 2;
+  o.width = 640, o.height = 360;
+  o.scene = CrowdScene::Plaza;
+  CrowdRenderer crowd(o);
+  crowd.draw(1.0);
+  const std::vector<unsigned char>& rgb = crowd.grab_rgb();
+  long water = 0, water_x = 0, water_y = 0, coloured = 0;
+  for (std::size_t i = 0; i < rgb.size(); i += 3) {
+    const int r = rgb[i], g = rgb[i + 1], b = rgb[i + 2];
+    const long px = static_cast<long>(i / 3 % 640), py = static_cast<long>(i / 3 / 640);
+    if (b > r + 40 && b > g + 10 && g > r + 20 && b > 150) {  // the water's blue-green, not a young walker's blue
+      ++water;
+      water_x += px;
+      water_y += py;
+    }
+    coloured += std::max({r, g, b}) - std::min({r, g, b}) > 70;
+  }
+  ASSERT_GT(water, 400);
+  EXPECT_NEAR(static_cast<double>(water_x) / static_cast<double>(water), 320, 64);
+  EXPECT_NEAR(static_cast<double>(water_y) / static_cast<double>(water), 180, 72);
+  EXPECT_GT(coloured, 2000);
+}
