@@ -702,47 +702,63 @@ struct SceneView::Impl {
       cam->SetViewUp(up);
     }
     // The labels stand at the top of the view: a preset that would put a head under them (a raised camera
-    // sees the heads high in the view) is turned down until the tallest walker's head stands below the
-    // lowest label line, and moved back if that would take the feet out of the view.
+    // sees the heads high in the view), or that would cut the feet at the bottom edge (a camera close behind
+    // sees the trailing foot low in the view), is moved up or down until the heads stand below the lowest
+    // label line and the feet above the bottom edge, and moved back if both do not fit.
     const bool stacked_labels = layout == Layout::Lanes && v.walkers.size() > 1;
     const int* size = v.renderer->GetSize();
-    double label_bottom = 1.0;  // normalised viewport height
+    double label_bottom = 0.98;  // normalised viewport height
     for (std::size_t i : v.walkers) {
       const Walker& w = walkers[i];
-      if (!w.label || !w.label->GetInput() || !size || size[1] <= 0) continue;
-      int lines = 1;
-      for (const char* c = w.label->GetInput(); *c; ++c) lines += *c == '\n';
-      label_bottom = std::min(label_bottom, 0.96 - static_cast<double>(lines * w.label->GetTextProperty()->GetFontSize()) / size[1]);
+      if (stacked_labels || !w.label || !w.label->GetInput() || !size || size[1] <= 0) continue;
+      // The text's height as it is drawn (its top stands at 0.96 of the view).
+      double box[4];
+      w.label->GetBoundingBox(v.renderer, box);
+      label_bottom = std::min(label_bottom, 0.96 - (box[3] - box[2]) / size[1]);
     }
-    if (camera != Camera::Top && !stacked_labels && label_bottom < 1.0) {
-      const double aspect = size && size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 16.0 / 9.0;
+    if (camera != Camera::Top && size && size[1] > 0) {
+      const double aspect = static_cast<double>(size[0]) / size[1];
       auto ndc_y = [&](const glm::dvec3& q) {
         double p[4] = {q.x, q.y, q.z, 1.0};
         cam->GetCompositeProjectionTransformMatrix(aspect, -1, 1)->MultiplyPoint(p, p);
         return p[3] > 0 ? p[1] / p[3] : 0.0;
       };
-      // The heads and feet where they are now (a ghost walks in the first walker's place).
-      double head = -1e9, feet = 1e9;
-      for (std::size_t i : v.walkers) {
-        const Walker& w = walkers[i];
-        const Trial& tr = study->subjects[w.subject].trial;
-        if (tr.frames() == 0 || w.ghost) continue;
-        const double f = t * tr.rate;
-        const glm::dvec3 top = trial_point(tr, f, site_point(Site::HeadTop)) + glm::dvec3(0, 0.02, w.lane_z);
-        const glm::dvec3 root = trial_point(tr, f, static_cast<int>(index(Joint::HumanoidRoot)));
-        head = std::max(head, ndc_y(top));
-        feet = std::min(feet, ndc_y(glm::dvec3(root.x, 0.0, root.z + w.lane_z)));
-      }
-      const double over = head - (2.0 * label_bottom - 1.0);  // in NDC
-      if (over > 0) {
+      // The heads where they are now, and the floor half a stride ahead of and behind each walker (where its
+      // feet reach; a ghost walks in the first walker's place).
+      const glm::dvec3 ahead(std::cos(heading), 0.0, -std::sin(heading));
+      auto extent = [&](double& head, double& feet) {
+        head = -1e9, feet = 1e9;
+        for (std::size_t i : v.walkers) {
+          const Walker& w = walkers[i];
+          const Trial& tr = study->subjects[w.subject].trial;
+          if (tr.frames() == 0 || w.ghost) continue;
+          const double f = t * tr.rate;
+          const glm::dvec3 top = trial_point(tr, f, site_point(Site::HeadTop)) + glm::dvec3(0, 0.02, w.lane_z);
+          const glm::dvec3 root = trial_point(tr, f, static_cast<int>(index(Joint::HumanoidRoot)));
+          const glm::dvec3 floor(root.x, 0.0, root.z + w.lane_z);
+          const double reach = 0.3 * study->subjects[w.subject].subject.body.dims().height;
+          head = std::max(head, ndc_y(top));
+          feet = std::min({feet, ndc_y(floor - reach * ahead), ndc_y(floor + reach * ahead)});
+        }
+      };
+      const double top_limit = 2.0 * label_bottom - 1.0, bottom_limit = -0.94;
+      for (int i = 0; i < 12; ++i) {
+        double head, feet;
+        extent(head, feet);
+        if (head < -1e8 || (head <= top_limit + 1e-3 && feet >= bottom_limit - 1e-3)) break;
+        if (head - feet > top_limit - bottom_limit) {
+          cam->Dolly(0.94);
+          continue;
+        }
+        // Centre the walkers between the limits: moving the camera along its up vector moves them the other way.
+        const double over = head > top_limit ? head - top_limit : feet - bottom_limit;
         const double* up = cam->GetViewUp();
         const double span = 2.0 * cam->GetDistance() * std::tan(0.5 * cam->GetViewAngle() * M_PI / 180.0);
         const double shift = 0.5 * over * span;
-        const double* f = cam->GetFocalPoint();
+        const double* fp = cam->GetFocalPoint();
         const double* pos = cam->GetPosition();
-        cam->SetFocalPoint(f[0] + shift * up[0], f[1] + shift * up[1], f[2] + shift * up[2]);
+        cam->SetFocalPoint(fp[0] + shift * up[0], fp[1] + shift * up[1], fp[2] + shift * up[2]);
         cam->SetPosition(pos[0] + shift * up[0], pos[1] + shift * up[1], pos[2] + shift * up[2]);
-        for (int i = 0; i < 8 && feet - over < -0.94; ++i, feet = 0.96 * feet) cam->Dolly(0.96);
       }
     }
     // The viewer's own turn of the preset.

@@ -517,7 +517,7 @@ TEST(Fonts, EachTextTakesTheFaceThatHasItsCharacters) {
 
 // Small pictures, raised cameras: each walker's head stands below the label over it (the lowest row of the
 // label's text in the subject's colour above the topmost skin-coloured row of the head), in every camera
-// that has labels over the walkers, side by side at 480x270.
+// that has labels over the walkers, side by side at 480x270 (written to build/test-output/viz/views).
 TEST(Views, AtEveryCameraTheHeadsStandBelowTheirLabels) {
   SKIP_WITHOUT_X;
   for (Camera camera : {Camera::Side, Camera::Front, Camera::ThreeQuarter, Camera::Follow}) {
@@ -525,25 +525,35 @@ TEST(Views, AtEveryCameraTheHeadsStandBelowTheirLabels) {
     o.title = false;
     o.camera = camera;
     o.style.body = BodyLook::Solid;
-    const std::vector<unsigned char> px = picture(o, 1.8);
+    Renderer r(study(), o);
+    r.draw(1.8);
+    const std::string dir = std::string(AGEWALK_BINARY_DIR) + "/test-output/viz/views";
+    std::filesystem::create_directories(dir);
+    r.save_png(dir + "/labels-480x270-" + name(camera) + ".png");
+    const std::vector<unsigned char> px = r.grab_bgr();
     auto near = [](const unsigned char* p, int r_, int g, int b, int tol) {
       return std::abs(p[2] - r_) < tol && std::abs(p[1] - g) < tol && std::abs(p[0] - b) < tol;
     };
     for (int half = 0; half < 2; ++half) {
       const Colour c = o.style.subjects[static_cast<std::size_t>(half)];
-      // The label's text (a darker shade of the subject's colour) in the left third of the walker's half,
-      // where the walker is not; the head, a run of four skin-coloured pixels (text strokes are thinner).
+      // The label's text (a darker shade of the subject's colour) in the left third of the walker's half:
+      // its rows from the top down to the first gap of 8 rows without it (lines are closer; below the gap a
+      // walker's shaded clothes may be of the same shade); the head, a run of four skin-coloured pixels
+      // (text strokes are thinner).
       const int x0 = half * o.width / 2, x1 = (half + 1) * o.width / 2;
       int label_bottom = -1, head_top = o.height;
+      bool label_done = false;
       for (int y = 0; y < o.height; ++y) {
         int run = 0;
+        bool text = false;
         for (int x = x0; x < x1; ++x) {
           const unsigned char* p = &px[3 * static_cast<std::size_t>(y * o.width + x)];
-          if (y < o.height / 3 && x < x0 + (x1 - x0) / 3 && near(p, c.r * 63 / 100, c.g * 63 / 100, c.b * 63 / 100, 35))
-            label_bottom = std::max(label_bottom, y);
+          text = text || (x < x0 + (x1 - x0) / 3 && near(p, c.r * 63 / 100, c.g * 63 / 100, c.b * 63 / 100, 35));
           run = near(p, 222, 184, 153, 30) && p[2] > p[1] && p[1] > p[0] ? run + 1 : 0;
           if (run >= 4) head_top = std::min(head_top, y);
         }
+        if (text && !label_done) label_bottom = y;
+        label_done = label_done || (label_bottom >= 0 && y - label_bottom >= 8);
       }
       ASSERT_GE(label_bottom, 0) << "no label in half " << half;
       ASSERT_LT(head_top, o.height) << "no head in half " << half;
