@@ -137,14 +137,14 @@ std::vector<GaitEventRecord> detect_events(const Trial& tr) {
   for (int s = 0; s < 2; ++s) {
     std::vector<char> raw(tr.frames(), 0);
     for (std::size_t f = 0; f + 1 < tr.frames(); ++f) {
-      // The foot's lowest marked point: heel, ball or toe tip.
-      std::size_t lo_site = heel[s];
-      for (std::size_t k : {ball[s], toe[s]})
-        if (tr.sites[f][k].y < tr.sites[f][lo_site].y) lo_site = k;
-      const glm::dvec3& lo = tr.sites[f][lo_site];
-      const glm::dvec3& next = tr.sites[f + 1][lo_site];
-      const double v = std::hypot(next.x - lo.x, next.z - lo.z) / dt;
-      raw[f] = lo.y < kPlantedHeight && v < 0.2;
+      // Planted while any of its marked points (heel, ball or toe tip) rests on the floor: within the height
+      // and still, in any direction (a heel still coming down at half a metre per second has not landed;
+      // rolling on to the toes, the ball rises while the toe tip stays put).
+      for (std::size_t k : {heel[s], ball[s], toe[s]}) {
+        const glm::dvec3& at = tr.sites[f][k];
+        const glm::dvec3& next = tr.sites[f + 1][k];
+        raw[f] = raw[f] || (at.y < kPlantedHeight && glm::length(next - at) / dt < 0.2);
+      }
     }
     if (tr.frames() > 1) raw[tr.frames() - 1] = raw[tr.frames() - 2];
     bool planted = raw.empty() ? false : raw[0] != 0;

@@ -73,8 +73,8 @@ struct RecordOptions {
 // Walks a resolved subject with a pattern and records the trial.
 Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const RecordOptions& options);
 
-// Heel strike and toe off from the kinematics alone: the foot is planted while its lowest point (heel,
-// ball or toe tip) is within 10 mm of the ground and moves slower than 0.2 m/s horizontally.
+// Heel strike and toe off from the kinematics alone: the foot is planted while any of its marked points
+// (heel, ball or toe tip) is within 10 mm of the ground and moves slower than 0.2 m/s (in any direction).
 std::vector<GaitEventRecord> detect_events(const Trial& trial);
 
 // Stride k of a trial, from one detected right heel strike to the next (frames; the last stride when there

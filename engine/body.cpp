@@ -20,7 +20,12 @@ Body Body::from_height(double H, double leg_length) {
   d.ankle_height = 0.039 * H * k;
   d.foot_length = 0.152 * H;
   d.foot_width = 0.055 * H;
-  d.hip_width = 0.191 * H;
+  // The hip joint centres stand about 0.72 of the pelvis's breadth across its anterior spines apart (Bell,
+  // Pedersen & Brand 1990), about 0.10 H; the trochanters, 0.191 H apart (Drillis & Contini), are the hips'
+  // breadth as seen. The legs hang from the joint centres, so these set where the feet land (steps about
+  // 7-10 cm wide) and how far the pelvis's list lowers and raises the body.
+  d.hip_width = 0.10 * H;
+  d.pelvis_width = 0.191 * H;
   d.shoulder_height = d.leg_length + (0.818 - 0.530) * H;
   d.shoulder_width = 0.259 * H;
   d.upper_arm = 0.186 * H;

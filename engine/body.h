@@ -39,7 +39,9 @@ struct BodyDimensions {
   double height = 1.75;
   double leg_length = 0;  // hip joint height, the model's normaliser Ht
   double thigh = 0, shank = 0, ankle_height = 0;
-  double foot_length = 0, foot_width = 0, hip_width = 0;
+  double foot_length = 0, foot_width = 0;
+  double hip_width = 0;     // between the hip joint centres
+  double pelvis_width = 0;  // across the greater trochanters: the body's breadth at the hips, as drawn
   double shoulder_height = 0, shoulder_width = 0;
   double upper_arm = 0, forearm = 0, hand = 0, neck = 0, head = 0;
 };

@@ -61,8 +61,8 @@ double Walker::step_travel(double gain, double mean) const {
   // stance pitch (see ankle_over_floor: rolling, so a function of the pitch alone).
   auto root_x = [&](double t, double p) {
     const Angles a = at(t);
-    const double leg = -(d.thigh * std::sin(a.hip * kDeg) + d.shank * std::sin((a.hip - a.knee) * kDeg)) *
-                       std::cos(a.yaw * kDeg);
+    // The leg swings in the walking direction, whichever way the pelvis has turned (see pattern_kinematics).
+    const double leg = -(d.thigh * std::sin(a.hip * kDeg) + d.shank * std::sin((a.hip - a.knee) * kDeg));
     return ankle_over_floor(p).x + leg - 0.5 * d.hip_width * std::sin(a.yaw * kDeg);
   };
   const double end = 0.5;
@@ -225,6 +225,13 @@ void Walker::pattern_kinematics() {
   lr[index(Joint::HumanoidRoot)] = P.root_rotation;
   lr[index(Joint::Sacroiliac)] = glm::dquat(1, 0, 0, 0);
   const std::array<const std::array<double, kDofCount>*, 2> side = {&R, &L};
+  // The legs neither lean with the pelvis's list nor turn with its rotation: a hip abducts as its side drops
+  // and rotates against the pelvis's turn (people's thighs swing in the walking direction, near vertical seen
+  // from the front), so the feet land under the hip joints, pointing the way the walk goes, wherever the
+  // pelvis has tilted and turned. The hips' local rotations take the list and the turn out of the thighs.
+  const glm::dquat tilt = rot_z(-v(R, Dof::PelvisTilt));
+  const glm::dquat unlist = glm::inverse(tilt) * rot_x(-v(R, Dof::PelvisObliquity)) * tilt;
+  const glm::dquat unturn = glm::inverse(tilt) * rot_x(-v(R, Dof::PelvisObliquity)) * rot_y(v(R, Dof::PelvisRotation)) * tilt;
   const Joint shoulders[2] = {Joint::RShoulder, Joint::LShoulder}, elbows[2] = {Joint::RElbow, Joint::LElbow};
   const Joint wrists[2] = {Joint::RWrist, Joint::LWrist};
   for (int s = 0; s < 2; ++s) {
@@ -234,9 +241,11 @@ void Walker::pattern_kinematics() {
     // the tilt.
     const double hip = hip_mean_ + hip_gain_ * (v(a, Dof::HipFlexion) - hip_mean_) + v(R, Dof::PelvisTilt);
     P.asked[s] = {hip, v(a, Dof::KneeFlexion), v(a, Dof::AnkleFlexion)};
-    lr[kHip[s]] = rot_z(hip);
+    const double add = (s == 0 ? 1.0 : -1.0) * kHipAdduction;
+    const glm::dquat sagittal = rot_z(hip - v(a, Dof::KneeFlexion));
+    lr[kHip[s]] = unturn * rot_x(add) * rot_z(hip);
     lr[kKnee[s]] = rot_z(-v(a, Dof::KneeFlexion));
-    lr[kAnkle[s]] = rot_z(v(a, Dof::AnkleFlexion));
+    lr[kAnkle[s]] = glm::inverse(sagittal) * rot_x(-add) * sagittal * rot_z(v(a, Dof::AnkleFlexion));
     lr[kMid[s]] = glm::dquat(1, 0, 0, 0);
     lr[index(shoulders[s])] = rot_z(v(a, Dof::ShoulderFlexion));
     lr[index(elbows[s])] = rot_z(v(a, Dof::ElbowFlexion));
@@ -245,8 +254,7 @@ void Walker::pattern_kinematics() {
   // The trunk does not lean with the pelvis's list: the lumbar spine bends sideways against it (people's
   // thorax stays near upright in the frontal plane while the pelvis lists), so only the pelvis's rotation and
   // tilt carry on up the spine.
-  const glm::dquat tilt = rot_z(-v(R, Dof::PelvisTilt));
-  lr[index(Joint::Vl5)] = glm::inverse(tilt) * rot_x(-v(R, Dof::PelvisObliquity)) * tilt *
+  lr[index(Joint::Vl5)] = unlist *
                           rot_y(-v(R, Dof::TrunkRotation)) * rot_z(-v(R, Dof::TrunkFlexion));
   // The head is kept level and facing the walking direction (the 1990 model has no head trajectory).
   lr[index(Joint::Skullbase)] = glm::inverse(P.root_rotation * lr[index(Joint::Vl5)]) * facing;

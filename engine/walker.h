@@ -152,8 +152,9 @@ class Walker {
 
  private:
   // The stance foot: it lands on its heel (or forefoot), rolls on the heel to flat, then on the forefoot
-  // with the toes flat on the floor (see ankle_over_floor). Rolling, not sliding: the ankle's place is a
-  // function of the pitch alone; the foot keeps the yaw it landed with.
+  // with the toes flat on the floor (see ankle_over_floor), and late in stance, with the heel high, on to the
+  // tip of the toes (the toe rocker: the ball lifts). Rolling, not sliding: the ankle's place is a function of
+  // the pitch and the toe roll alone; the foot keeps the yaw it landed with.
   struct FootLock {
     bool ball = false;               // rolling on the forefoot, else on the heel
     glm::dvec3 pivot{0.0};           // the point of the floor under the ankle when the foot is flat
@@ -161,12 +162,13 @@ class Walker {
     glm::dquat landing{1, 0, 0, 0};  // foot orientation at heel strike
     double landing_pitch = 0;        // its pitch, deg (toe up +)
     double pitch = 0;                // this frame's pitch, deg
-    double toe_bend = 0;             // this frame's midtarsal bend (toes flat on the floor), deg
+    double toe_bend = 0;             // this frame's midtarsal bend, deg
+    double toe_roll = 0;             // this frame's toe roll: the toes pitched down from flat about their tip, deg
     glm::dquat foot{1, 0, 0, 0};     // this frame's stance foot orientation
     glm::dvec3 ankle{0.0};           // this frame's stance ankle position
     // Joint corrections at toe off, faded out early in swing (local hip and ankle rotations, knee deg).
     glm::dquat lift_hip{1, 0, 0, 0}, lift_knee{1, 0, 0, 0}, lift_ankle{1, 0, 0, 0};
-    double lift_toe_bend = 0;
+    double lift_toe_bend = 0, lift_toe_roll = 0;
     bool solved = false;             // stance_foot ran this frame
     double carry_offset = 0;         // root disagreement with the trailing foot when this one took over
     bool carry_offset_set = false;
@@ -190,10 +192,12 @@ class Walker {
                  double twist = 0);
   void leg_chain(int side);
   void plant(int side, const glm::dvec3& ankle, const glm::dquat& foot);
-  void place_stance_foot(int side, double pitch);
+  void place_stance_foot(int side, double pitch, double toe_roll = 0);
   glm::dvec2 ankle_over_floor(double pitch) const;
-  glm::dvec3 stance_ankle(const FootLock& lock, double pitch) const;
+  glm::dvec2 toe_roll_lift(double toe_roll) const;
+  glm::dvec3 stance_ankle(const FootLock& lock, double pitch, double toe_roll = 0) const;
   static double ankle_range(double pattern_pitch);
+  static double toe_roll_range(double pattern_pitch);
   double foot_lowest(const glm::dvec3& ankle, const glm::dquat& foot, double toe_bend) const;
   void compute_sites();
   void compute_com();

@@ -39,9 +39,23 @@ glm::dvec2 Walker::ankle_over_floor(double pitch) const {
   return {m.x - (m.x * cp - m.y * sp), rho - (m.x * sp + m.y * cp)};
 }
 
-// Where a planted foot's ankle is at a pitch: over its floor reference, along its heading.
-glm::dvec3 Walker::stance_ankle(const FootLock& L, double pitch) const {
-  const glm::dvec2 a = ankle_over_floor(pitch);
+// The toe rocker: how far the midtarsal joint (and with it the whole foot) moves, forward and up, when the
+// toes pitch down from flat by `toe_roll` deg about their tip, which stays where it is on the floor (the
+// ball lifts). People roll on to the tips of their toes in pre-swing (Perry's fourth rocker).
+glm::dvec2 Walker::toe_roll_lift(double toe_roll) const {
+  if (toe_roll <= 0) return {0.0, 0.0};
+  const glm::dvec3 t = body_.site_offset(Site::RToe);  // the tip, from the midtarsal joint: forward, down
+  double s, c;
+  sincos_fast(toe_roll * kDeg, s, c);
+  // The midtarsal joint relative to the tip, before (-t) and after the toes pitch down (turn clockwise,
+  // seen from the walker's right) by the roll.
+  const glm::dvec2 before(-t.x, -t.y), after(-(t.x * c + t.y * s), t.x * s - t.y * c);
+  return after - before;
+}
+
+// Where a planted foot's ankle is at a pitch and toe roll: over its floor reference, along its heading.
+glm::dvec3 Walker::stance_ankle(const FootLock& L, double pitch, double toe_roll) const {
+  const glm::dvec2 a = ankle_over_floor(pitch) + toe_roll_lift(toe_roll);
   return L.pivot + a.x * L.heading + glm::dvec3(0, a.y, 0);
 }
 
@@ -71,17 +85,26 @@ void Walker::stance_foot(int s) {
   place_stance_foot(s, L.ball ? std::min(pattern_pitch, 0.0) : std::max(pattern_pitch, 0.0));
 }
 
-void Walker::place_stance_foot(int s, double pitch) {
+void Walker::place_stance_foot(int s, double pitch, double toe_roll) {
   FootLock& L = lock_[s];
   L.pitch = pitch;
+  L.toe_roll = L.ball ? toe_roll : 0.0;
   L.foot = L.landing * rot_z(pitch - L.landing_pitch);
-  L.ankle = stance_ankle(L, pitch);
-  L.toe_bend = L.ball ? -pitch : 0.0;
+  L.ankle = stance_ankle(L, pitch, L.toe_roll);
+  L.toe_bend = L.ball ? -pitch - L.toe_roll : 0.0;
 }
 
 // How far the stance ankle may depart from the pattern's pitch to fit the leg: nothing while the heel is
-// down, growing to kStanceAnkleRange as the pattern lifts it (so that nothing jumps when it does).
-double Walker::ankle_range(double pattern_pitch) { return kStanceAnkleRange * smoothstep(0.0, 10.0, -pattern_pitch); }
+// down, growing to kStanceAnkleRange as the pattern lifts it (so that nothing jumps when it does). A foot pitched nearly upright (some patterns raise the heel that far before toe off) is given none either:
+// raising its heel further barely brings the ankle nearer the hip, so the knee takes it.
+double Walker::ankle_range(double pattern_pitch) {
+  return kStanceAnkleRange * smoothstep(0.0, 10.0, -pattern_pitch) * (1.0 - smoothstep(55.0, 70.0, -pattern_pitch));
+}
+
+// How far the toes may roll about their tip: nothing until the heel is well up, then up to kToeRollMax.
+double Walker::toe_roll_range(double pattern_pitch) {
+  return kToeRollMax * smoothstep(kToeRollFrom, kToeRollFull, -pattern_pitch);
+}
 
 // Fits the stance leg to the root the carry chose. Out of reach, the heel rises further; on the forefoot,
 // the heel rises or comes down (never below flat) until the hip-to-ankle distance is the pattern's, so
@@ -93,7 +116,8 @@ void Walker::reach(int s) {
   const double lmax = kReach * (body_.dims().thigh + body_.dims().shank);
   auto dist2 = [&](const glm::dvec3& a) { return glm::dot(a - hip, a - hip); };
   const bool too_far = dist2(L.ankle) > lmax * lmax;
-  auto ankle_at = [&](double p) { return stance_ankle(L, p); };
+  double roll = 0;  // the toe roll, on the forefoot (below)
+  auto ankle_at = [&](double p) { return stance_ankle(L, p, roll); };
   if (!L.ball) {
     if (!too_far) return;
     // On the heel and out of reach: the foot rolls forward towards flat, and on to its forefoot if that is
@@ -114,25 +138,42 @@ void Walker::reach(int s) {
     return;
   }
   const double target = std::min(pattern_leg_[s], lmax);
-  // The distance falls as the heel rises (the ankle comes up and forward, towards the hip). The ankle
-  // takes up to kStanceAnkleRange degrees; the knee what is left, unless the leg is out of reach.
+  // The distance falls as the heel rises (the ankle comes up and forward, towards the hip). A leg too short
+  // at the pattern's pitch rolls on to the tips of its toes first, when the heel is high enough for it (no
+  // joint angle changes); then the ankle takes up to kStanceAnkleRange degrees; the knee what is left,
+  // unless the leg is out of reach.
   const double pattern_pitch = std::min(pitch_of(pattern_foot_[s]), 0.0);
   const double range = ankle_range(pattern_pitch);
+  const double roll_max = toe_roll_range(pattern_pitch);
+  if (roll_max > 0 && dist2(ankle_at(pattern_pitch)) > target * target) {
+    auto rolled = [&](double r) { return stance_ankle(L, pattern_pitch, r); };
+    if (dist2(rolled(roll_max)) <= target * target) {
+      double a = 0, b = roll_max;  // out of reach at a, within at b
+      for (int i = 0; i < 30; ++i) {
+        const double mid = 0.5 * (a + b);
+        (dist2(rolled(mid)) > target * target ? a : b) = mid;
+      }
+      place_stance_foot(s, pattern_pitch, b);
+      return;
+    }
+    roll = roll_max;
+  }
+  auto place = [&](double p) { place_stance_foot(s, p, roll); };
   double lo = std::max(pattern_pitch - range, kMaxHeelRise);
   double hi = std::max(std::min(pattern_pitch + range, 0.0), lo);
   if (dist2(ankle_at(hi)) <= target * target) {
-    place_stance_foot(s, hi);
+    place(hi);
     return;
   }
   if (dist2(ankle_at(lo)) > target * target) {
     // Out of reach at that: the heel rises as far as it must for the leg to reach.
     if (dist2(ankle_at(lo)) <= lmax * lmax) {
-      place_stance_foot(s, lo);
+      place(lo);
       return;
     }
     double far = std::min(lo, kMaxHeelRise);
     if (dist2(ankle_at(far)) > lmax * lmax) {
-      place_stance_foot(s, far);
+      place(far);
       L.ankle = hip + (L.ankle - hip) * (lmax / glm::length(L.ankle - hip));
       return;
     }
@@ -142,7 +183,7 @@ void Walker::reach(int s) {
       const double mid = 0.5 * (lo + hi);
       (dist2(ankle_at(mid)) > lmax * lmax ? hi : lo) = mid;
     }
-    place_stance_foot(s, lo);
+    place(lo);
     return;
   }
   // Bracketed (Illinois) regula falsi: the distance is smooth and monotone in the pitch, so a few steps
@@ -165,7 +206,7 @@ void Walker::reach(int s) {
       side = 1;
     }
   }
-  place_stance_foot(s, p);
+  place(p);
 }
 
 // Re-runs one leg's chain (hip, knee, ankle, midtarsal) after its local rotations changed.
@@ -200,7 +241,10 @@ void Walker::swing_leg(int s, double tau) {
   // toes for the landing.
   const double pitch_now = pitch_of(P.world_rotation[kAnkle[s]]);
   const double toe_fade = 1.0 - smoothstep(kToeBlendStart, kToeBlendEnd, tau);
-  const double bend = toe_fade * L.lift_toe_bend + seek * std::max(0.0, -pitch_now);
+  // A foot that left the floor on the tips of its toes lifts them back to where they lay flat first (over
+  // the first kToeRollRelease of swing), so that they do not hang into the floor as it swings through.
+  const double lifted_bend = L.lift_toe_bend + L.lift_toe_roll * smoothstep(0.0, kToeRollRelease, tau);
+  const double bend = toe_fade * lifted_bend + seek * std::max(0.0, -pitch_now);
   P.local_rotation[kMid[s]] = rot_z(bend);
   leg_chain(s);
   const glm::dvec3 ankle = P.joint_position[kAnkle[s]];
@@ -335,11 +379,13 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
     // A profile's scale or offset of the vertical translation moves the body by the difference from the
     // pattern's own, before the landing approach, so that the landing leg still reaches the floor.
     const double vertical_personification = P.dof[0][index(Dof::BodyVertical)] - pattern_vertical_;
-    auto height_over = [&](int s, double root_x, const glm::dvec3& ankle) {
+    // (length > 0: a leg of that hip-to-ankle length instead of the pattern's.)
+    auto height_over = [&](int s, double root_x, const glm::dvec3& ankle, double length = 0) {
       const glm::dvec3 hip = P.joint_position[kHip[s]] + (root_x - s_) * ahead;
       const glm::dvec3 leg = P.joint_position[kAnkle[s]] - P.joint_position[kHip[s]];
       const double dx = ankle.x - hip.x, dz = ankle.z - hip.z;
-      const double vertical = std::sqrt(std::max(glm::dot(leg, leg) - dx * dx - dz * dz, 0.25 * leg.y * leg.y));
+      const double l2 = length > 0 ? length * length : glm::dot(leg, leg);
+      const double vertical = std::sqrt(std::max(l2 - dx * dx - dz * dz, 0.25 * leg.y * leg.y));
       return ankle.y + vertical - (hip.y - P.root_position.y) + vertical_personification;
     };
     auto height_from = [&](int s, double root_x) { return height_over(s, root_x, lock_[s].ankle); };
@@ -377,9 +423,16 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       // leg stretches.
       const FootLock& T = lock_[1 - lead];
       const double pp = std::min(pitch_of(pattern_foot_[1 - lead]), 0.0);
-      const double cap = height_over(1 - lead, x, stance_ankle(T, std::max(pp - ankle_range(pp), kMaxHeelRise)));
+      const double cap =
+          height_over(1 - lead, x, stance_ankle(T, std::max(pp - ankle_range(pp), kMaxHeelRise), toe_roll_range(pp)));
       // The share holds to toe off; what it leaves the leading leg is let go over early single support.
       y_legs -= kCapShare * (y_legs - soft_cap(y_legs, cap, 0.004));
+      // And never higher than the trailing leg reaches at all (its heel as high as it goes, on the tips of its
+      // toes, the knee straight), so that its foot stays on the floor to toe off.
+      const double pp_far = kMaxHeelRise + 10.0;
+      const double lmax_trail = kReach * (body_.dims().thigh + body_.dims().shank);
+      const double far_cap = height_over(1 - lead, x, stance_ankle(T, pp_far, toe_roll_range(pp_far)), lmax_trail);
+      y_legs = soft_cap(y_legs, far_cap, 0.004);
       exit_offset_ = y_legs - lead_height;
       exit_lead_ = lead;
     } else if (carries[0] || carries[1]) {
@@ -453,6 +506,7 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       L.lift_knee = P.local_rotation[kKnee[s]] * glm::inverse(pattern_knee_[s]);
       L.lift_ankle = P.local_rotation[kAnkle[s]] * glm::inverse(pattern_ankle_rot_[s]);
       L.lift_toe_bend = L.toe_bend;
+      L.lift_toe_roll = L.toe_roll;
     }
     if (!P.stance[s]) {
       const double phase = s == 0 ? P.phase : wrap01(P.phase + 0.5), rds = P.stance_fraction;

@@ -198,7 +198,7 @@ void BodyFigure::resize(const SubjectResult& s) {
   z.waist = 0.125 * h * hips;
   z.chest_depth = (female ? 0.115 : 0.12) * h;
   z.chest_width = 0.5 * d.shoulder_width * 0.86;
-  z.pelvis_width = 0.5 * d.hip_width * hips + 0.07 * h;
+  z.pelvis_width = 0.5 * d.pelvis_width * hips + 0.07 * h;
   z.pelvis_depth = 0.11 * h * hips;
   z.pelvis_height = 0.11 * h;
   z.hand_width = 0.042 * h;

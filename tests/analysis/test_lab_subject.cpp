@@ -392,7 +392,9 @@ TEST(LabSubject, TheProjectsTimeSeriesReadsBackWithItsOwnEvents) {
   EXPECT_NEAR(b.cadence_spm, a.cadence_spm, 0.005 * a.cadence_spm);
   EXPECT_NEAR(b.stance_pct, a.stance_pct, 0.6);
   EXPECT_NEAR(b.double_support_pct, a.double_support_pct, 1.2);
-  EXPECT_NEAR(b.rom_knee, a.rom_knee, 0.05);
+  // (The read-back cycles are cut at the stance columns' events, the model's at the events detected from its
+  // feet, a frame apart at most.)
+  EXPECT_NEAR(b.rom_knee, a.rom_knee, 0.1);
 }
 
 // The fuzzing contract for the coordinates and time-series readers, on mutations of real files: each mutant

@@ -192,9 +192,10 @@ TEST(Crowd, ThePlazasWalkersTurnRoundTheFountainAndNeverMeet) {
       lo = std::min(lo, turned);
       hi = std::max(hi, turned);
     }
-    if (std::abs(tr.joints.back()[index(Joint::HumanoidRoot)].x) > 8.5)  // out of the bend as it went in
+    if (std::abs(tr.joints.back()[index(Joint::HumanoidRoot)].x) > 8.5) {  // out of the bend as it went in
       EXPECT_LT(std::abs(std::remainder(tr.heading.back() - (w.lane % 2 == 0 ? 0.0 : 3.14159265358979), 2 * 3.14159265358979)), 0.05)
           << "lane " << w.lane;
+    }
     if (!middle) continue;
     ++passed;
     EXPECT_GT(hi - lo, 30.0 * 3.14159265358979 / 180.0) << "lane " << w.lane;

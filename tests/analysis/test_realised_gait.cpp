@@ -44,25 +44,28 @@ TEST(RealisedGait, StanceFallsWithSpeedAndRisesWithAge) {
 }
 
 // The body vaults over the stance leg: 3-5 cm of vertical COM excursion (Orendurff et al. 2004), growing
-// with speed; 3-7 cm mediolateral. (Orendurff's growth, 2.1 cm from 0.7 to 1.6 m/s, is not reached: a
-// known miss that docs/VALIDATION.md names with its number; the excursion must at least not fall.)
+// with speed; 3-7 cm mediolateral. (Orendurff's growth, 2.1 cm from 0.7 to 1.6 m/s, and the model's bar of
+// 1 cm from 0.8 to 1.6 m/s are not reached: 0.9 cm, a known miss that docs/VALIDATION.md names with its
+// number; it must not fall back.)
 TEST(RealisedGait, CentreOfMassMovesAsInPeople) {
   const GaitMetrics m = walk(25, 1.3);
   expect_between("COM vertical (m)", m.com_vertical_excursion_m, 0.029, 0.055);
   expect_between("COM lateral (m)", m.com_lateral_excursion_m, 0.030, 0.070);
-  EXPECT_GT(walk(25, 1.6).com_vertical_excursion_m - walk(25, 0.8).com_vertical_excursion_m, 0.0);
+  EXPECT_GT(walk(25, 1.6).com_vertical_excursion_m - walk(25, 0.8).com_vertical_excursion_m, 0.0085);
 }
 
 // Step width, as a lab measures it: the feet's sideways distance at successive heel strikes of opposite
 // feet. Moving every left-foot position 3 cm towards the right foot narrows it by exactly that and leaves the
-// step length as it was. (The walker's own, 21-26 cm against people's 5-12 cm, is a known departure that
-// docs/VALIDATION.md names with its reason; it must at least not widen.)
+// step length as it was. The walker's own is people's (5-12 cm) at every speed and age: the legs hang from
+// the hip joint centres and swing in the walking direction whatever the pelvis's list and turn.
 TEST(RealisedGait, StepWidthIsTheFeetsSidewaysDistanceAtHeelStrike) {
   SubjectResult r = walk_at(25, 1.3);
   const GaitMetrics before = compute_metrics(r.trial, r.curves);
   EXPECT_NEAR(before.step_width_m, r.metrics.step_width_m, 1e-12);
   EXPECT_GT(before.step_width_m, 0.05);
-  EXPECT_LT(before.step_width_m, 0.24);
+  EXPECT_LT(before.step_width_m, 0.12);
+  for (double age : {25.0, 80.0})
+    for (double speed : {0.8, 1.6, 2.0}) expect_between("step width (m)", walk(age, speed).step_width_m, 0.05, 0.12);
   for (auto& frame : r.trial.joints) frame[index(Joint::LAnkle)].z += 0.03;  // left is -Z
   const GaitMetrics after = compute_metrics(r.trial, r.curves);
   EXPECT_NEAR(after.step_width_m, before.step_width_m - 0.03, 1e-9);
@@ -113,8 +116,8 @@ TEST(RealisedGait, FootLockIsAResidualCorrectionAtNaturalSpeeds) {
       Walker walker(rs.body, Pattern::builtin("normative"), rs.profile);
       const PatternFidelity f = measure_pattern_fidelity(walker, speed);
       EXPECT_LT(f.hip_rms_deg, 2.0) << age << " y at " << speed << " m/s";
-      EXPECT_LT(f.knee_rms_deg, 3.2) << age << " y at " << speed << " m/s";
-      EXPECT_LT(f.ankle_rms_deg, 3.2) << age << " y at " << speed << " m/s";
+      EXPECT_LT(f.knee_rms_deg, 3.0) << age << " y at " << speed << " m/s";
+      EXPECT_LT(f.ankle_rms_deg, 3.0) << age << " y at " << speed << " m/s";
     }
   }
 }

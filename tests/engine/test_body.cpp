@@ -30,14 +30,15 @@ TEST(Body, SegmentLengthsAreWintersFractionsOfHeight) {
   EXPECT_NEAR(d.ankle_height, 0.039 * 1.80, 1e-12);
   EXPECT_NEAR(d.thigh + d.shank + d.ankle_height, d.leg_length, 1e-12);
   EXPECT_NEAR(d.foot_length, 0.152 * 1.80, 1e-12);
-  EXPECT_NEAR(d.hip_width, 0.191 * 1.80, 1e-12);
+  EXPECT_NEAR(d.hip_width, 0.10 * 1.80, 1e-12);
+  EXPECT_NEAR(d.pelvis_width, 0.191 * 1.80, 1e-12);
   EXPECT_NEAR(d.shoulder_height, 0.818 * 1.80, 1e-12);
   EXPECT_NEAR(d.shoulder_width, 0.259 * 1.80, 1e-12);
   EXPECT_NEAR(d.upper_arm, 0.186 * 1.80, 1e-12);
   EXPECT_NEAR(d.forearm, 0.146 * 1.80, 1e-12);
   EXPECT_NEAR(d.hand, 0.108 * 1.80, 1e-12);
-  // Rest pose: the hip joints are 0.191 H apart, the shoulders 0.259 H.
-  EXPECT_NEAR(b.offset(Joint::RHip).z - b.offset(Joint::LHip).z, 0.191 * 1.80, 1e-12);
+  // Rest pose: the hip joint centres are 0.10 H apart (Bell et al. 1990), the shoulders 0.259 H.
+  EXPECT_NEAR(b.offset(Joint::RHip).z - b.offset(Joint::LHip).z, 0.10 * 1.80, 1e-12);
   EXPECT_NEAR(b.offset(Joint::RShoulder).z - b.offset(Joint::LShoulder).z, 0.259 * 1.80, 1e-12);
 }
 
