@@ -94,9 +94,11 @@ Crowd walk_crowd(const CrowdSpec& spec) {
   }
 
   // The lanes, both ways in turn; in each the fastest walks in front, 3-4.5 m apart, so no one catches up.
+  // Each lane's queue is placed so that its middle passes the scene's middle half-way through the walk (a
+  // lone walker crosses the middle at mid-time), give or take a couple of metres from lane to lane.
   std::vector<double> path_start(subjects.size(), 0.0);
   std::mt19937 rng(spec.seed);
-  std::uniform_real_distribution<double> gap(3.0, 4.5);
+  std::uniform_real_distribution<double> gap(3.0, 4.5), jitter(-2.0, 2.0);
   for (int l = 0; l < crowd.lanes; ++l) {
     std::vector<std::size_t> lane;
     for (std::size_t i = static_cast<std::size_t>(l); i < subjects.size(); i += static_cast<std::size_t>(crowd.lanes))
@@ -105,8 +107,16 @@ Crowd walk_crowd(const CrowdSpec& spec) {
     const double direction = l % 2 == 0 ? 1.0 : -1.0;
     const double z = (static_cast<double>(l) - 0.5 * static_cast<double>(crowd.lanes - 1)) * lane_width;
     const WalkPath path = plaza ? plaza_lane(z, direction) : WalkPath();
-    double behind = 9.0;  // the front walker's distance ahead of the scene's middle
-    for (std::size_t i : lane) {
+    std::vector<double> gaps(lane.size());
+    double queue = 0, speed = 0;
+    for (std::size_t k = 0; k < lane.size(); ++k) {
+      gaps[k] = gap(rng);
+      if (k + 1 < lane.size()) queue += gaps[k];
+      speed += crowd.walkers[lane[k]].speed / static_cast<double>(lane.size());
+    }
+    double behind = 0.5 * queue - 0.5 * speed * spec.duration + jitter(rng);  // the front walker's, ahead of the middle
+    for (std::size_t k = 0; k < lane.size(); ++k) {
+      const std::size_t i = lane[k];
       CrowdWalker& w = crowd.walkers[i];
       w.lane = l;
       if (plaza) {
@@ -117,7 +127,7 @@ Crowd walk_crowd(const CrowdSpec& spec) {
         w.x0 = direction * behind;
         w.z0 = z;
       }
-      behind -= gap(rng);
+      behind -= gaps[k];
     }
   }
 
@@ -142,6 +152,21 @@ Crowd walk_crowd(const CrowdSpec& spec) {
   for (unsigned t = 1; t < n; ++t) pool.emplace_back(work);
   work();
   for (std::thread& t : pool) t.join();
+  // The floor under everyone, all the way.
+  crowd.floor_x0 = crowd.floor_z0 = 1e300;
+  crowd.floor_x1 = crowd.floor_z1 = -1e300;
+  for (const CrowdWalker& w : crowd.walkers)
+    for (const auto& frame : w.trial.joints) {
+      const glm::dvec3 r = w.place(frame[index(Joint::HumanoidRoot)]);
+      crowd.floor_x0 = std::min(crowd.floor_x0, r.x), crowd.floor_x1 = std::max(crowd.floor_x1, r.x);
+      crowd.floor_z0 = std::min(crowd.floor_z0, r.z), crowd.floor_z1 = std::max(crowd.floor_z1, r.z);
+    }
+  constexpr double kMargin = 3.0;  // m beyond the furthest root: a stride and the body's breadth
+  const double least = plaza ? std::max(20.0, crowd.half_width + 4) : 40.0;  // m either way of the middle
+  crowd.floor_x0 = std::min(crowd.floor_x0 - kMargin, -least);
+  crowd.floor_x1 = std::max(crowd.floor_x1 + kMargin, least);
+  crowd.floor_z0 = std::min(crowd.floor_z0 - kMargin, -crowd.half_width);
+  crowd.floor_z1 = std::max(crowd.floor_z1 + kMargin, crowd.half_width);
   crowd.walk_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return crowd;
 }

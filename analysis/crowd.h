@@ -49,6 +49,8 @@ struct Crowd {
   std::vector<CrowdWalker> walkers;
   int lanes = 1;
   double half_width = 0;       // m: the walkway's half width across the lanes (z)
+  // The floor that every walker stays on over the whole walk (x and z, m; the walkway's width at least).
+  double floor_x0 = 0, floor_x1 = 0, floor_z0 = 0, floor_z1 = 0;
   double fountain_radius = 0;  // m, at the origin (the plaza; 0 in the corridor)
   double walk_seconds = 0;     // what walking the trials took
 };

@@ -105,11 +105,13 @@ struct CrowdRenderer::Impl {
     renderer->SetBackground(0.86, 0.90, 0.95);
     const double half_width = crowd.half_width;
     const bool plaza = crowd.scene == CrowdScene::Plaza;
-    const double half_length = plaza ? std::max(20.0, half_width + 4) : 40.0;
+    // The floor under every walker all the way (a corridor's walls, if it had them, would stand at its
+    // lanes' edges: the floor runs on along them).
     vtkNew<vtkPlaneSource> floor;
-    floor->SetOrigin(-half_length, 0, -half_width);
-    floor->SetPoint1(half_length, 0, -half_width);
-    floor->SetPoint2(-half_length, 0, half_width);
+    const double z0 = plaza ? crowd.floor_z0 : -half_width, z1 = plaza ? crowd.floor_z1 : half_width;
+    floor->SetOrigin(crowd.floor_x0, 0, z0);
+    floor->SetPoint1(crowd.floor_x1, 0, z0);
+    floor->SetPoint2(crowd.floor_x0, 0, z1);
     vtkNew<vtkPolyDataMapper> floor_mapper;
     floor_mapper->SetInputConnection(floor->GetOutputPort());
     vtkNew<vtkActor> floor_actor;
@@ -180,7 +182,7 @@ struct CrowdRenderer::Impl {
     renderer->AddActor(head_actor);
 
     vtkNew<vtkTextActor> title;
-    title->SetInput(("A crowd of " + std::to_string(n) + " people, 20 to 90 years, " +
+    title->SetInput(("A crowd of " + std::to_string(n) + (n == 1 ? " person" : " people") + ", 20 to 90 years, " +
                      (plaza ? "crossing a plaza round its fountain,\n" : "") +
                      "each walking as the model walks its age, height and preferred speed (colour: age, blue 20 to orange 90)")
                         .c_str());

@@ -179,6 +179,15 @@ TEST(Crowd, ThePlazasWalkersTurnRoundTheFountainAndNeverMeet) {
   const CrowdCheck k = check_crowd(c);
   EXPECT_GT(k.closest, 0.5);
   EXPECT_GT(k.fountain, c.fountain_radius + 0.6);
+  // Everyone stays on the floor all the way.
+  for (const CrowdWalker& w : c.walkers)
+    for (const auto& frame : w.trial.joints) {
+      const glm::dvec3 r = w.place(frame[index(Joint::HumanoidRoot)]);
+      ASSERT_GT(r.x, c.floor_x0 + 1.0);
+      ASSERT_LT(r.x, c.floor_x1 - 1.0);
+      ASSERT_GT(r.z, c.floor_z0 + 1.0);
+      ASSERT_LT(r.z, c.floor_z1 - 1.0);
+    }
   // Everyone who passes the middle in a lane next to the fountain has turned round it.
   int passed = 0;
   for (const CrowdWalker& w : c.walkers) {
@@ -213,6 +222,15 @@ TEST(Crowd, TheCorridorsWalkersKeepTheirLanesAndTheSameSeedWalksTheSameCrowd) {
   EXPECT_EQ(a.lanes, 10);
   EXPECT_DOUBLE_EQ(a.fountain_radius, 0);
   EXPECT_GT(check_crowd(a).closest, 0.5);
+  // A lone walker crosses the middle half-way through its walk.
+  spec.walkers = 1;
+  spec.duration = 10;
+  const Crowd one = walk_crowd(spec);
+  const Trial& t1 = one.walkers[0].trial;
+  const double mid_x = one.walkers[0].place(t1.joints[t1.frames() / 2][index(Joint::HumanoidRoot)]).x;
+  EXPECT_LT(std::abs(mid_x), 2.5);
+  spec.walkers = 60;
+  spec.duration = 4;
   for (const CrowdWalker& w : a.walkers) {
     const glm::dvec3 end = w.place(w.trial.joints.back()[index(Joint::HumanoidRoot)]);
     EXPECT_NEAR(end.z, w.z0, 0.1);
