@@ -4,6 +4,7 @@
 #include "engine/builtin_data.h"
 #include "engine/error.h"
 #include "engine/json_reader.h"
+#include "engine/pattern.h"
 
 #include <nlohmann/json.hpp>
 
@@ -201,6 +202,10 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
       }
       if (const std::string problem = steps_problem(sub.steps); !problem.empty()) st.fail(problem);
     }
+    for (std::size_t k = 0; k < s.subjects.size(); ++k)
+      if (s.subjects[k].label == sub.label)
+        throw LoadError(file, where + ".label", "\"" + sub.label + "\" already labels subject " + std::to_string(k + 1) +
+                                                    " (subjects[" + std::to_string(k) + "]): every subject needs a label of its own");
     s.subjects.push_back(sub);
   }
   check_matches(s.subjects, file);
@@ -235,6 +240,20 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
   return s;
 }
 
+namespace {
+
+template <class T>
+void check_named(const std::string& file, const std::string& key, const std::string& name) {
+  try {
+    (void)T::named_or_file(name);
+  } catch (const LoadError& e) {
+    if (e.file().empty() || e.file().rfind("built-in ", 0) == 0) throw LoadError(file, key, e.detail());
+    throw LoadError(file, key, "names " + e.file() + (e.key().empty() ? "" : ", whose key '" + e.key() + "'") + ": " + e.detail());
+  }
+}
+
+}  // namespace
+
 Session Session::load(const std::string& path) {
   Session s = from_json_text(read_text_file(path), path);
   const auto slash = path.find_last_of('/');
@@ -249,6 +268,16 @@ Session Session::load(const std::string& path) {
         (sub.gait.find('/') != std::string::npos || sub.gait.find(".json") != std::string::npos))
       sub.gait = beside(sub.gait);
     if (!sub.trial.empty() && sub.trial[0] != '/') sub.trial = beside(sub.trial);
+  }
+  // The patterns, speed laws and gaits the session names, loaded once here: a wrong name or a file that is not
+  // there is said with the session's file and key, and no part of the session is taken.
+  check_named<Pattern>(path, "pattern", s.pattern);
+  check_named<SpeedLaw>(path, "speed_law", s.speed_law);
+  for (std::size_t i = 0; i < s.subjects.size(); ++i) {
+    const Subject& sub = s.subjects[i];
+    const std::string where = "subjects[" + std::to_string(i) + "].";
+    if (!sub.pattern.empty()) check_named<Pattern>(path, where + "pattern", sub.pattern);
+    if (!sub.gait.empty()) check_named<Profile>(path, where + "gait", sub.gait);
   }
   return s;
 }

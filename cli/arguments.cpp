@@ -214,7 +214,6 @@ void add_common(CLI::App* c, CommonArgs& o) {
 Session build_session(const CommonArgs& o) {
   Session s;
   if (!o.session_file.empty()) s = Session::load(o.session_file);
-  else s.title = "agewalk-cli";
   if (o.session_file.empty() && o.subjects.empty()) {
     Subject d;
     d.label = "subject1";
@@ -226,7 +225,22 @@ Session build_session(const CommonArgs& o) {
     throw LoadError("--subject", "",
                     "at most " + std::to_string(SubjectLimits::kSubjectsMax) + " subjects can be compared at once (the session and --subject give " +
                         std::to_string(s.subjects.size()) + ")");
+  for (std::size_t i = 0; i < s.subjects.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (s.subjects[i].label == s.subjects[k].label)
+        throw LoadError("--subject", "label", "\"" + s.subjects[i].label + "\" labels two subjects (" + std::to_string(k + 1) + " and " +
+                                                  std::to_string(i + 1) + "): give each a label of its own");
   check_matches(s.subjects, "--subject");
+  // Without a session, the title says who walks: "young (25 y) and old (85 y)".
+  if (o.session_file.empty()) {
+    s.title.clear();
+    for (std::size_t i = 0; i < s.subjects.size(); ++i) {
+      const Subject& q = s.subjects[i];
+      if (i > 0) s.title += i + 1 == s.subjects.size() ? " and " : ", ";
+      s.title += q.label;
+      if (q.trial.empty() && q.match.empty()) s.title += " (" + format_number(q.age) + " y)";
+    }
+  }
   if (!o.pattern.empty()) s.pattern = o.pattern;
   if (!o.speed_law.empty()) s.speed_law = o.speed_law;
   if (o.match_speed > 0) s.match_speed = o.match_speed;

@@ -9,10 +9,11 @@ namespace agewalk {
 class LoadError : public std::runtime_error {
  public:
   LoadError(const std::string& file, const std::string& key, const std::string& what)
-      : std::runtime_error(compose(file, key, what)), file_(file), key_(key) {}
+      : std::runtime_error(compose(file, key, what)), file_(file), key_(key), detail_(what) {}
   ~LoadError() override;  // out of line: one type identity across libraries and sanitizer builds
   const std::string& file() const { return file_; }
   const std::string& key() const { return key_; }
+  const std::string& detail() const { return detail_; }  // what is wrong, without the file and the key
 
  private:
   static std::string compose(const std::string& file, const std::string& key, const std::string& what) {
@@ -20,7 +21,7 @@ class LoadError : public std::runtime_error {
     if (!key.empty()) s += ": key '" + key + "'";
     return s + ": " + what;
   }
-  std::string file_, key_;
+  std::string file_, key_, detail_;
 };
 
 }  // namespace agewalk

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
+#include <vector>
 
 namespace agewalk {
 
@@ -61,7 +62,20 @@ json parse_json(std::string_view text, const std::string& file) {
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
     throw LoadError(file, "", "the file is empty; expected a JSON object");
   try {
-    return json::parse(text.begin(), text.end());
+    // A key given twice in one object is refused (the parser would keep the last one silently).
+    std::vector<std::vector<std::string>> keys;
+    json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
+      if (event == json::parse_event_t::object_start) keys.emplace_back();
+      else if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+      else if (event == json::parse_event_t::key && !keys.empty()) {
+        const std::string k = parsed.get<std::string>();
+        if (std::find(keys.back().begin(), keys.back().end(), k) != keys.back().end())
+          throw LoadError(file, k, "is given twice in one object; give each key once");
+        keys.back().push_back(k);
+      }
+      return true;
+    };
+    return json::parse(text.begin(), text.end(), check);
   } catch (const json::parse_error& e) {
     std::size_t pos = e.byte > 0 ? e.byte - 1 : 0;
     std::size_t line = 1, col = 1;
@@ -84,8 +98,16 @@ json parse_json(std::string_view text, const std::string& file) {
     const std::size_t start = here.find_first_not_of(" \t\r\n-+");
     if (start != std::string_view::npos && (here[start] == 'N' || here[start] == 'n' || here[start] == 'I' || here[start] == 'i'))
       what += " (numbers must be finite decimal numbers: NaN and Infinity are not JSON)";
-    std::string key = last_key_before(text, pos);
-    throw LoadError(file, key, what);
+    // A comma before a closing brace or bracket (JSON has no trailing commas), said as such.
+    std::size_t before = std::min(pos, text.size());
+    while (before > 0 && std::string_view(" \t\r\n").find(text[before - 1]) != std::string_view::npos) --before;
+    const std::size_t next = text.find_first_not_of(" \t\r\n", std::min(pos, text.size()));
+    const std::string key = last_key_before(text, pos);
+    const std::string after = key.empty() ? std::string() : " (after key '" + key + "')";
+    if (before > 0 && text[before - 1] == ',' && next != std::string_view::npos && (text[next] == '}' || text[next] == ']'))
+      throw LoadError(file, "", "has a comma before a closing '" + std::string(1, text[next]) + "' at " + where + after +
+                                    ": JSON allows no comma after the last entry");
+    throw LoadError(file, "", what + after);
   } catch (const json::out_of_range& e) {
     // A number too large for a double: name the key it belongs to.
     const std::string msg = e.what();
@@ -129,8 +151,8 @@ void JsonReader::expect_object() const {
 void JsonReader::expect_array(std::size_t min_size, std::size_t max_size) const {
   if (!j_->is_array()) fail(std::string("must be an array, got ") + type_name(*j_));
   if (j_->size() < min_size || j_->size() > max_size)
-    fail("must hold " + std::to_string(min_size) + " to " + std::to_string(max_size) + " entries, got " +
-         std::to_string(j_->size()));
+    fail("must hold " + (min_size == max_size ? std::to_string(min_size) : std::to_string(min_size) + " to " + std::to_string(max_size)) +
+         " entries, got " + std::to_string(j_->size()));
 }
 
 bool JsonReader::has(std::string_view key) const {

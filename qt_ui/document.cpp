@@ -194,8 +194,16 @@ bool Document::add_subjects(const std::vector<Subject>& subjects, QString* error
   return true;
 }
 
-void Document::rename_subject(std::size_t i, const std::string& label) {
+void Document::rename_subject(std::size_t i, const std::string& wanted) {
   const std::string before = session_.subjects.at(i).label;
+  // Every subject keeps a label of its own (a session with two alike does not load): another's label gets a number.
+  auto taken = [&](const std::string& l) {
+    for (std::size_t j = 0; j < session_.subjects.size(); ++j)
+      if (j != i && session_.subjects[j].label == l) return true;
+    return false;
+  };
+  std::string label = wanted;
+  for (int n = 2; taken(label); ++n) label = wanted + " " + std::to_string(n);
   for (std::size_t j = 0; j < session_.subjects.size(); ++j)
     if (j != i && session_.subjects[j].match == before) {
       session_.subjects[j].match = label;

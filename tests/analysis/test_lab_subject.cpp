@@ -97,9 +97,9 @@ TEST(LabSubject, AMatchOrATrialWithKeysThatDoNotApplyIsOneErrorNamingTheKey) {
   EXPECT_NE(load_error(R"({"label": "lab", "trial": "w.c3d"}, {"label": "m", "match": "lab", "age": 40})").find("subjects[1].age"),
             std::string::npos);
   EXPECT_NE(load_error(R"({"label": "x", "trial": "w.c3d", "match": "x"})").find("not both"), std::string::npos);
-  // A match must name one subject: two labelled alike is ambiguous.
+  // A match must name one subject: two labelled alike is refused (every subject has a label of its own).
   EXPECT_NE(load_error(R"({"label": "lab", "trial": "a.c3d"}, {"label": "lab", "trial": "b.c3d"}, {"label": "m", "match": "lab"})")
-                .find("more than one subject"),
+                .find("subjects[1].label': \"lab\" already labels subject 1"),
             std::string::npos);
   // Without a trial or a match, a subject still needs its age.
   EXPECT_NE(load_error(R"({"label": "a"})").find("age"), std::string::npos);

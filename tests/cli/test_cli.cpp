@@ -171,12 +171,17 @@ TEST(Cli, ExportFileNamesKeepUnicodeAndNeverCollide) {
   ASSERT_EQ(cjk.code, 0) << cjk.out;
   EXPECT_TRUE(std::filesystem::exists(dir + "/cjk-步态.csv")) << cjk.out;
   EXPECT_TRUE(std::filesystem::exists(dir + "/cjk-行走.csv")) << cjk.out;
-  const CliRun dup = run("export --strides 2 --subject label=a,age=30 --subject label=a,age=80 --subject label=a/b,age=50 "
+  // Labels that differ but make the same file name ("a/b" and "a_b") still get a file each.
+  const CliRun dup = run("export --strides 2 --subject label=a_b,age=30 --subject label=a/b,age=80 --subject label=a,age=50 "
                          "--to bvh --output " + dir + "/dup.bvh");
   ASSERT_EQ(dup.code, 0) << dup.out;
-  for (const char* f : {"/dup-a.bvh", "/dup-a-2.bvh", "/dup-a_b.bvh"})
+  for (const char* f : {"/dup-a_b.bvh", "/dup-a_b-2.bvh", "/dup-a.bvh"})
     EXPECT_TRUE(std::filesystem::exists(dir + f)) << f << ": " << dup.out;
   EXPECT_EQ(std::count(dup.out.begin(), dup.out.end(), '\n'), 3) << dup.out;
+  // The same label twice is refused: the outputs could not say which subject is which.
+  const CliRun twice = run("export --strides 2 --subject label=a,age=30 --subject label=a,age=80 --to bvh --output " + dir + "/t.bvh");
+  EXPECT_EQ(twice.code, 2) << twice.out;
+  EXPECT_NE(twice.out.find("labels two subjects"), std::string::npos) << twice.out;
   // A CSV is never written under a .json name.
   const CliRun wrong = run("export --strides 2 --subject age=30 --to csv --output " + dir + "/x.json");
   EXPECT_EQ(wrong.code, 2) << wrong.out;

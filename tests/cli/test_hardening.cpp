@@ -168,9 +168,22 @@ TEST(BadInput, EachIsRefusedWithOneClearMessage) {
        "render " + std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json --duration 2 --strides 3 --output " +
            dir() + "/v.mp4",
        {"--duration, --strides", "give one"}},
+      // Names and keys a session gets wrong, said with the session's file and key.
+      {"unknown pattern", R"({"format": "agewalk-session/1", "pattern": "weird", "subjects": [{"age": 30}]})", "",
+       {".agewalk.json: key 'pattern'", "no built-in pattern named 'weird'", "classic, normative"}},
+      {"unknown speed law", R"({"format": "agewalk-session/1", "speed_law": "fast", "subjects": [{"age": 30}]})", "",
+       {"key 'speed_law'", "no built-in speed law named 'fast'"}},
+      {"missing gait file", session(R"({"age": 30, "gait": "nothere.gait.json"})"), "",
+       {"key 'subjects[0].gait'", "nothere.gait.json", "does not exist"}},
+      {"key given twice", session(R"({"age": 30, "age": 40})"), "", {"key 'age'", "given twice"}},
+      {"label given twice", session(R"({"label": "a", "age": 30}, {"label": "a", "age": 80})"), "",
+       {"subjects[1].label", "already labels subject 1"}},
+      {"trailing comma", session(R"({"age": 30,})"), "", {"comma before a closing '}'", "after key 'age'"}},
       // Paths and step overrides.
       {"path of one point", session(R"({"age": 30, "path": [[0, 0]]})"), "", {"subjects[0].path", "2 to 256"}},
       {"path point not a pair", session(R"({"age": 30, "path": [[0, 0], [1, 2, 3]]})"), "", {"subjects[0].path[1]"}},
+      {"path point of one number", session(R"({"age": 30, "path": [[0, 0], [1]]})"), "",
+       {"subjects[0].path[1]", "must hold 2 entries, got 1"}},
       {"path turning back", session(R"({"age": 30, "path": [[0, 0], [5, 0], [0, 0.2]]})"), "",
        {"subjects[0].path", "the turn at point 2 is 178 deg", "at most 135"}},
       {"path too tight", session(R"({"age": 30, "path": [[0, 0], [5, 0], [5, 0.3], [9, 0.3]]})"), "",

@@ -478,6 +478,10 @@ TEST(App, ARecordedTrialJoinsTheSessionWithTheModelOfTheSamePerson) {
   EXPECT_EQ(app.w.document().session().subjects[3].match, "Ada");
   EXPECT_EQ(compared_pair(app.w.document().study()).a, 3u);
   EXPECT_EQ(compared_pair(app.w.document().study()).b, 2u);
+  // Given another subject's label, a subject takes it with a number: every label stays its own.
+  const std::string first = app.w.document().session().subjects[0].label;
+  app.w.document().rename_subject(1, first);
+  EXPECT_EQ(app.w.document().session().subjects[1].label, first + " 2");
   // Full: a fifth subject is refused, and nothing changes.
   EXPECT_FALSE(app.w.add_trial(walk, 30));
   EXPECT_EQ(app.w.document().study().subjects.size(), 4u);
