@@ -453,6 +453,10 @@ struct SceneView::Impl {
         // In the subject's chart colour: the key to the charts' curves.
         label->GetTextProperty()->SetColor(0.6 * c.r / 255.0, 0.6 * c.g / 255.0, 0.6 * c.b / 255.0);
         label->GetTextProperty()->SetVerticalJustificationToTop();
+        // On the sky's colour, so that a path or a footprint passing under it (from above, the floor fills the
+        // view) does not cross the text.
+        label->GetTextProperty()->SetBackgroundColor(0.88, 0.92, 0.96);
+        label->GetTextProperty()->SetBackgroundOpacity(0.85);
         label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
         if (stacked)
           label->SetPosition(0.02 + 0.245 * static_cast<double>(j % 4), 0.96 - 0.16 * static_cast<double>(j / 4));
