@@ -1,6 +1,7 @@
 #include "analysis/crowd.h"
 
 #include "analysis/population.h"
+#include "engine/json_reader.h"
 #include "engine/path.h"
 
 #include <algorithm>
@@ -61,7 +62,7 @@ Crowd walk_crowd(const CrowdSpec& spec) {
   if (spec.walkers < CrowdLimits::kWalkersMin || spec.walkers > CrowdLimits::kWalkersMax)
     throw std::invalid_argument("--crowd must be in [1, 5000] walkers, got " + std::to_string(spec.walkers));
   if (!(spec.duration >= CrowdLimits::kDurationMin && spec.duration <= CrowdLimits::kDurationMax))
-    throw std::invalid_argument("a crowd walks 0.5-600 s (--duration)");
+    throw std::invalid_argument("a crowd walks 0.5-600 s (--duration), got " + format_number(spec.duration));
   const auto start = std::chrono::steady_clock::now();
   const Population pop = Population::builtin("fukuchi-2018");
   const SpeedLaw law = SpeedLaw::builtin("bohannon-andrews-2011");

@@ -77,7 +77,8 @@ int check_command(const std::string& file, std::ostream& out) {
       j.is_object() && j.contains("format") && j["format"].is_string() ? j["format"].get<std::string>() : "";
   if (format.rfind("agewalk-gait/", 0) == 0) {
     const Profile p = Profile::from_json_text(text, file);
-    out << file << ": valid gait file '" << p.name() << "' with " << p.keys().size() << " key velocities\n";
+    out << file << ": valid gait file '" << p.name() << "' with " << p.keys().size()
+        << (p.keys().size() == 1 ? " key velocity\n" : " key velocities\n");
   } else if (format.rfind("agewalk-pattern/", 0) == 0) {
     const Pattern p = Pattern::from_json_text(text, file);
     out << file << ": valid walking pattern '" << p.name() << "'\n";
@@ -96,7 +97,8 @@ int check_command(const std::string& file, std::ostream& out) {
     for (std::size_t i = 0; i < s.subjects.size(); ++i)
       if (s.subjects[i].trial.empty() && s.subjects[i].match.empty()) (void)resolve(s.subjects[i], law);
       else (void)run_subject(s, i, pattern, law, StudyOptions{});
-    out << file << ": valid session '" << s.title << "' with " << s.subjects.size() << " subjects\n";
+    out << file << ": valid session '" << s.title << "' with " << s.subjects.size()
+        << (s.subjects.size() == 1 ? " subject\n" : " subjects\n");
   } else {
     throw LoadError(file, "format",
                     "must name a known file kind: \"agewalk-session/1\", \"agewalk-gait/1\", \"agewalk-pattern/1\", "
@@ -361,7 +363,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   metrics->add_option("--format", ma.format, "Output format")->check(CLI::IsMember({"table", "json", "csv"}))->capture_default_str();
 
   CurvesArgs ca;
-  CLI::App* curves = app.add_subcommand("curves", "Print the joint angles and the kinetics normalised to the gait cycle (101 rows)");
+  CLI::App* curves = app.add_subcommand("curves", "Print the joint angles and the kinetics normalised to the gait cycle (101 rows). "
+                                                  "Units: angles deg; grf_* body weights; cop_x_* m along the foot from the heel; "
+                                                  "*_moment_* N m/kg; *_power_* W/kg");
   add_common(curves, ca.common);
   curves->add_option("--format", ca.format, "Output format")->check(CLI::IsMember({"csv", "json"}))->capture_default_str();
 

@@ -188,11 +188,16 @@ std::string strobe_png(const StudyResult& study, const StrobeOptions& o) {
       const int a = at(fa)({pelvis_x(t, fa), 0, 0}).x, b = at(fb)({pelvis_x(t, fb), 0, 0}).x;
       const cv::Scalar band = k++ % 2 ? cv::Scalar(236, 232, 228) : cv::Scalar(222, 214, 206);
       cv::rectangle(img, cv::Point(a, floor_y + 4), cv::Point(b, floor_y + 18), band, cv::FILLED);
-      int pb = 0;
-      const cv::Size sz = cv::getTextSize(p.abbreviation, kFont, 0.38, 1, &pb);
-      if (sz.width + 4 <= b - a)
-        cv::putText(img, p.abbreviation, cv::Point((a + b - sz.width) / 2, floor_y + 15), cv::FONT_HERSHEY_SIMPLEX, 0.38,
+      // The phase's name in its band, smaller where the band is narrow (pre-swing, mid-swing), left out only
+      // where even that does not fit (the note below names them all).
+      for (const double size : {0.38, 0.30}) {
+        int pb = 0;
+        const cv::Size sz = cv::getTextSize(p.abbreviation, kFont, size, 1, &pb);
+        if (sz.width + 2 > b - a) continue;
+        cv::putText(img, p.abbreviation, cv::Point((a + b - sz.width) / 2, floor_y + 15), cv::FONT_HERSHEY_SIMPLEX, size,
                     kInk, 1, cv::LINE_AA);
+        break;
+      }
     }
     title_font.draw(img, titles[i], cv::Point(8, top + 17), own);
     cv::putText(img, note, cv::Point(8, floor_y + 31), kFont, kNoteScale, kInk, 1, cv::LINE_AA);
