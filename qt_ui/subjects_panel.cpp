@@ -23,7 +23,9 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace agewalk {
 
@@ -141,6 +143,19 @@ void SubjectsPanel::add_row(std::size_t i) {
                                                                                      ? doc_.study().subjects[i].subject.preferred_speed
                                                                                      : 1.2);
   speed->setEnabled(!preferred->isChecked());
+  if (sub.speed.kind == SpeedSpec::Kind::Ramp) {
+    // A ramp (set in the session file) is shown as such, not as one speed; the box stays off so that no edit
+    // replaces it by accident (ticking "preferred" does, on purpose).
+    char text[64];
+    std::snprintf(text, sizeof text, "ramp %.1f-%.1f m/s", sub.speed.from, sub.speed.to);
+    speed->setRange(0.0, L::kSpeedMax);
+    speed->setSpecialValueText(text);
+    speed->setValue(0.0);
+    speed->setEnabled(false);
+    speed->setToolTip(QString("The speed ramps from %1 to %2 m/s over %3 s (the session file's); tick \"preferred\" to walk "
+                              "at the preferred speed instead")
+                          .arg(sub.speed.from, 0, 'f', 2).arg(sub.speed.to, 0, 'f', 2).arg(sub.speed.duration, 0, 'f', 0));
+  }
   speed_row->addWidget(preferred);
   speed_row->addWidget(speed);
   auto* gait_row = new QHBoxLayout;
@@ -242,6 +257,13 @@ void SubjectsPanel::add_row(std::size_t i) {
     edited();
   });
   auto speed_edit = [this, i, preferred, speed, edited] {
+    if (speed->minimum() < L::kSpeedMin) {  // leaving a ramp: the box takes a speed again
+      const QSignalBlocker quiet(speed);
+      speed->setSpecialValueText(QString());
+      speed->setRange(L::kSpeedMin, L::kSpeedMax);
+      speed->setValue(std::clamp(doc_.subject(i).speed.from, L::kSpeedMin, L::kSpeedMax));
+      speed->setToolTip(QString());
+    }
     speed->setEnabled(!preferred->isChecked());
     SpeedSpec& sp = doc_.subject(i).speed;
     sp.kind = preferred->isChecked() ? SpeedSpec::Kind::Preferred : SpeedSpec::Kind::Value;
@@ -312,7 +334,7 @@ void SubjectsPanel::show_study() {
   const auto& st = doc_.study().subjects;
   for (std::size_t i = 0; i < speed_boxes_.size() && i < st.size(); ++i)
     if (!speed_boxes_[i]->isEnabled() && st[i].subject.preferred_speed > 0 && doc_.session().subjects[i].trial.empty() &&
-        doc_.session().subjects[i].match.empty()) {
+        doc_.session().subjects[i].match.empty() && doc_.session().subjects[i].speed.kind != SpeedSpec::Kind::Ramp) {
       const QSignalBlocker quiet(speed_boxes_[i]);
       speed_boxes_[i]->setValue(st[i].subject.preferred_speed);
     }

@@ -570,6 +570,19 @@ TEST(App, PreferredSpeedBoxFollowsTheAgeAndPauseClearsThePlaybackRate) {
   EXPECT_FALSE(app.w.statusBar()->currentMessage().startsWith("playback"));
 }
 
+// A subject whose speed ramps shows the ramp, not one speed, and keeps it until "preferred" is ticked.
+TEST(App, ASpeedRampIsShownAsARampAndKeptUntilReplaced) {
+  App app;
+  ASSERT_TRUE(app.w.open_session(AGEWALK_SOURCE_DIR "/sample_sessions/speed-ramp.agewalk.json"));
+  QDoubleSpinBox* box = app.w.subjects()->speed_box(0);
+  ASSERT_NE(box, nullptr);
+  EXPECT_FALSE(box->isEnabled());
+  EXPECT_EQ(box->text(), "ramp 0.6-1.6 m/s");
+  app.w.subjects()->age_box(1)->setValue(70);  // the study recomputed: the ramp is still shown
+  EXPECT_EQ(app.w.subjects()->speed_box(0)->text(), "ramp 0.6-1.6 m/s");
+  EXPECT_EQ(app.w.document().session().subjects[0].speed.kind, SpeedSpec::Kind::Ramp);
+}
+
 // After an age change the profile editor shows the key nearest the subject's normalised speed, and says
 // which keys that speed lies between.
 TEST(App, ProfileEditorSelectsTheKeyNearestTheSubject) {
