@@ -741,7 +741,13 @@ struct SceneView::Impl {
           const glm::dvec3 root = trial_point(tr, f, static_cast<int>(index(Joint::HumanoidRoot)));
           const glm::dvec3 floor(root.x, 0.0, root.z + w.lane_z);
           const double reach = 0.3 * study->subjects[w.subject].subject.body.dims().height;
-          head = std::max(head, ndc_y(top));
+          if (std::isfinite(top.y)) head = std::max(head, ndc_y(top));
+          // A recorded walk's markers, as drawn (a head marker stands above the estimated head).
+          if (!tr.markers.empty()) {
+            const std::size_t at = std::min(tr.markers.size() - 1, static_cast<std::size_t>(std::max(0.0, std::floor(f))));
+            for (const glm::dvec3& m : tr.markers[at])
+              if (std::isfinite(m.y)) head = std::max(head, ndc_y(m + glm::dvec3(0, 0.03, w.lane_z)));
+          }
           feet = std::min({feet, ndc_y(floor - reach * ahead), ndc_y(floor + reach * ahead)});
         }
       };
