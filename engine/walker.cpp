@@ -241,11 +241,12 @@ void Walker::pattern_kinematics() {
     // the tilt.
     const double hip = hip_mean_ + hip_gain_ * (v(a, Dof::HipFlexion) - hip_mean_) + v(R, Dof::PelvisTilt);
     P.asked[s] = {hip, v(a, Dof::KneeFlexion), v(a, Dof::AnkleFlexion)};
-    const double add = (s == 0 ? 1.0 : -1.0) * kHipAdduction;
+    // Each leg leans in by kHipAdduction; the ankle takes the lean out of the foot, which stays level.
+    static const glm::dquat lean_in[2] = {rot_x(kHipAdduction), rot_x(-kHipAdduction)};
     const glm::dquat sagittal = rot_z(hip - v(a, Dof::KneeFlexion));
-    lr[kHip[s]] = unturn * rot_x(add) * rot_z(hip);
+    lr[kHip[s]] = unturn * lean_in[s] * rot_z(hip);
     lr[kKnee[s]] = rot_z(-v(a, Dof::KneeFlexion));
-    lr[kAnkle[s]] = glm::inverse(sagittal) * rot_x(-add) * sagittal * rot_z(v(a, Dof::AnkleFlexion));
+    lr[kAnkle[s]] = glm::conjugate(sagittal) * lean_in[1 - s] * sagittal * rot_z(v(a, Dof::AnkleFlexion));
     lr[kMid[s]] = glm::dquat(1, 0, 0, 0);
     lr[index(shoulders[s])] = rot_z(v(a, Dof::ShoulderFlexion));
     lr[index(elbows[s])] = rot_z(v(a, Dof::ElbowFlexion));

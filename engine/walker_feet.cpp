@@ -147,13 +147,27 @@ void Walker::reach(int s) {
   const double roll_max = toe_roll_range(pattern_pitch);
   if (roll_max > 0 && dist2(ankle_at(pattern_pitch)) > target * target) {
     auto rolled = [&](double r) { return stance_ankle(L, pattern_pitch, r); };
-    if (dist2(rolled(roll_max)) <= target * target) {
-      double a = 0, b = roll_max;  // out of reach at a, within at b
-      for (int i = 0; i < 30; ++i) {
-        const double mid = 0.5 * (a + b);
-        (dist2(rolled(mid)) > target * target ? a : b) = mid;
+    const double t2 = target * target;
+    double fb = dist2(rolled(roll_max)) - t2;
+    if (fb <= 0) {
+      // Illinois regula falsi, as for the pitch below: out of reach at a (fa > 0), within at b.
+      double a = 0, b = roll_max, fa = dist2(ankle_at(pattern_pitch)) - t2, r = b;
+      int side = 0;
+      for (int i = 0; i < 24 && b - a > 1e-6; ++i) {
+        r = (a * fb - b * fa) / (fb - fa);
+        const double fr = dist2(rolled(r)) - t2;
+        if (std::fabs(fr) < 1e-12) break;
+        if (fr > 0) {
+          a = r, fa = fr;
+          if (side == 1) fb *= 0.5;
+          side = 1;
+        } else {
+          b = r, fb = fr;
+          if (side == -1) fa *= 0.5;
+          side = -1;
+        }
       }
-      place_stance_foot(s, pattern_pitch, b);
+      place_stance_foot(s, pattern_pitch, r);
       return;
     }
     roll = roll_max;
