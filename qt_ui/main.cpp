@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
   cli.addOption(edits);
   QCommandLineOption paced("paced", "With --benchmark-playback: one frame per refresh of the screen, as playback does");
   cli.addOption(paced);
-  QCommandLineOption size("size", "Window size, e.g. 1280x800", "WxH");
+  QCommandLineOption size("size", "Window size, e.g. 1280x800 (640x400 to 7680x4320)", "WxH");
   cli.addOption(size);
   QCommandLineOption views("views",
                            "How the 3D view and the charts reach the screen: pictures (VTK renders offscreen, the "
@@ -179,7 +179,14 @@ int main(int argc, char** argv) {
   if (cli.isSet(forces)) w.set_forces_shown(true);
   if (cli.isSet(size)) {
     const QStringList wh = cli.value(size).split('x');
-    if (wh.size() == 2 && wh[0].toInt() >= 640 && wh[1].toInt() >= 400) w.resize(wh[0].toInt(), wh[1].toInt());
+    bool ok_w = false, ok_h = false;
+    const int ww = wh.size() == 2 ? wh[0].toInt(&ok_w) : 0, hh = wh.size() == 2 ? wh[1].toInt(&ok_h) : 0;
+    if (!ok_w || !ok_h || ww < 640 || hh < 400 || ww > 7680 || hh > 4320) {
+      std::fprintf(stderr, "agewalk: --size must be WIDTHxHEIGHT from 640x400 to 7680x4320, got '%s'\n",
+                   cli.value(size).toLocal8Bit().constData());
+      return 2;
+    }
+    w.resize(ww, hh);
   }
   w.show();
   if (!trial.isEmpty()) QTimer::singleShot(0, &w, [&w, trial] { w.add_trial(trial); });
