@@ -47,11 +47,12 @@ std::size_t chart_kind_count() { return sizeof(kRegistry) / sizeof(kRegistry[0])
 int ChartCanvas::font() const { return std::max(9, style.font_px); }
 
 void ChartCanvas::style_chart(vtkChartXY* chart, const char* x_title, const char* y_title) const {
-  // The title fits the picture's width: a narrow chart gets a smaller font (bold text is about 0.6 of its
-  // size wide per character), never below 9 px, and its short title if even that is too wide.
+  // The title fits the picture's width: a chart too narrow for its readable title at the full size takes its
+  // short title (so that the charts of one grid keep one size), then a smaller font (bold text is about 0.6
+  // of its size wide per character), never below 9 px.
   const ChartKindSpec& spec = chart_kind_spec(kind);
   auto fitting = [&](const char* t) { return 0.92 * width / (0.6 * static_cast<double>(std::strlen(t))); };
-  const char* title = spec.short_title && fitting(spec.title) < 9.0 ? spec.short_title : spec.title;
+  const char* title = spec.short_title && fitting(spec.title) < font() + 2 ? spec.short_title : spec.title;
   chart->SetTitle(title);
   const double fit = fitting(title);
   chart->GetTitleProperties()->SetFontSize(std::max(9, std::min(font() + 2, static_cast<int>(fit))));

@@ -170,13 +170,16 @@ extern const ChartKindSpec kShoulderChart{"Shoulder flexion (deg)", true, false,
 extern const ChartKindSpec kElbowChart{"Elbow flexion (deg)", true, false, fill, label_phases, cursors};
 // Estimated from the motion (analysis/kinetics.h), right foot and leg.
 extern const ChartKindSpec kGrfChart{"Ground reaction force (BW): vertical, fore-aft thin", true, false, fill,
-                                     label_phases, cursors, "Ground force (BW), fore-aft thin"};
+                                     label_phases, cursors, "Ground force (BW)"};
 extern const ChartKindSpec kAnkleMomentChart{"Ankle moment, plantarflexor + (N m/kg)", true, false, fill, label_phases,
                                              cursors, "Ankle moment (N m/kg)"};
-extern const ChartKindSpec kAnklePowerChart{"Ankle power, generation + (W/kg)", true, false, fill, label_phases, cursors};
-extern const ChartKindSpec kKneePowerChart{"Knee power, generation + (W/kg)", true, false, fill, label_phases, cursors};
-extern const ChartKindSpec kHipPowerChart{"Hip power, generation + (W/kg)", true, false, fill, label_phases, cursors};
+extern const ChartKindSpec kAnklePowerChart{"Ankle power, generation + (W/kg)", true, false, fill, label_phases, cursors,
+                                            "Ankle power (W/kg)"};
+extern const ChartKindSpec kKneePowerChart{"Knee power, generation + (W/kg)", true, false, fill, label_phases, cursors,
+                                           "Knee power (W/kg)"};
+extern const ChartKindSpec kHipPowerChart{"Hip power, generation + (W/kg)", true, false, fill, label_phases, cursors,
+                                          "Hip power (W/kg)"};
 extern const ChartKindSpec kHipAbductorMomentChart{"Hip abductor moment, frontal plane (N m/kg)", true, false, fill,
-                                                   label_phases, cursors, "Hip abductor moment (N m/kg)"};
+                                                   label_phases, cursors, "Hip abductor (N m/kg)"};
 
 }  // namespace agewalk
