@@ -135,7 +135,10 @@ std::string kinetics_section() {
         format_number("%.2f", classic.metrics.grf_ap_braking_peak_bw) + " and propulsive " +
         format_number("%.2f", classic.metrics.grf_ap_propulsive_peak_bw) + " BW, the vertical force's second peak " +
         format_number("%.2f", classic.metrics.grf_vertical_peak2_bw) + " BW (its stride is about 10 % longer than "
-        "modern adults', section 2; the causes named above were not measured apart for this pattern).\n";
+        "modern adults', section 2; the causes named above were not measured apart for this pattern). Its centre of "
+        "mass also moves too far up and down: " + format_number("%.1f", 100 * classic.metrics.com_vertical_excursion_m) +
+        " cm (people: 3-5 cm), the long stride's legs spread wide in double support; the normative pattern, fitted "
+        "to modern adults, is the one to compare people with.\n";
   return md;
 }
 
