@@ -106,6 +106,34 @@ double Walker::toe_roll_range(double pattern_pitch) {
   return kToeRollMax * smoothstep(kToeRollFrom, kToeRollFull, -pattern_pitch);
 }
 
+namespace {
+
+// Bracketed (Illinois) regula falsi for a root of f between x0 and x1, where f(x0) = f0 and f(x1) = f1 have
+// opposite signs: on the smooth, monotone distances of the foot lock a few steps reach a micro-degree where
+// bisection needs twenty. Returns `start` if the bracket is already that narrow.
+template <class F>
+double illinois(F f, double x0, double x1, double f0, double f1, double start) {
+  double x = start;
+  int side = 0;
+  for (int i = 0; i < 24 && x1 - x0 > 1e-6; ++i) {
+    x = (x0 * f1 - x1 * f0) / (f1 - f0);
+    const double fx = f(x);
+    if (std::fabs(fx) < 1e-12) break;
+    if ((fx > 0) == (f1 > 0)) {
+      x1 = x, f1 = fx;
+      if (side == -1) f0 *= 0.5;
+      side = -1;
+    } else {
+      x0 = x, f0 = fx;
+      if (side == 1) f1 *= 0.5;
+      side = 1;
+    }
+  }
+  return x;
+}
+
+}  // namespace
+
 // Fits the stance leg to the root the carry chose. Out of reach, the heel rises further; on the forefoot,
 // the heel rises or comes down (never below flat) until the hip-to-ankle distance is the pattern's, so
 // that the knee keeps the pattern's flexion and the ankle, which moves the hip least for a degree, takes
@@ -149,24 +177,9 @@ void Walker::reach(int s) {
     auto rolled = [&](double r) { return stance_ankle(L, pattern_pitch, r); };
     const double t2 = target * target;
     double fb = dist2(rolled(roll_max)) - t2;
-    if (fb <= 0) {
-      // Illinois regula falsi, as for the pitch below: out of reach at a (fa > 0), within at b.
-      double a = 0, b = roll_max, fa = dist2(ankle_at(pattern_pitch)) - t2, r = b;
-      int side = 0;
-      for (int i = 0; i < 24 && b - a > 1e-6; ++i) {
-        r = (a * fb - b * fa) / (fb - fa);
-        const double fr = dist2(rolled(r)) - t2;
-        if (std::fabs(fr) < 1e-12) break;
-        if (fr > 0) {
-          a = r, fa = fr;
-          if (side == 1) fb *= 0.5;
-          side = 1;
-        } else {
-          b = r, fb = fr;
-          if (side == -1) fa *= 0.5;
-          side = -1;
-        }
-      }
+    if (fb <= 0) {  // out of reach without the roll, within with all of it
+      const double r = illinois([&](double x) { return dist2(rolled(x)) - t2; }, 0.0, roll_max,
+                                dist2(ankle_at(pattern_pitch)) - t2, fb, roll_max);
       place_stance_foot(s, pattern_pitch, r);
       return;
     }
@@ -200,27 +213,10 @@ void Walker::reach(int s) {
     place(lo);
     return;
   }
-  // Bracketed (Illinois) regula falsi: the distance is smooth and monotone in the pitch, so a few steps
-  // reach a micro-degree where bisection needs twenty.
+  // The distance is smooth and monotone in the pitch: within reach at lo, out of it at hi.
   const double t2 = target * target;
-  double flo = dist2(ankle_at(lo)) - t2, fhi = dist2(ankle_at(hi)) - t2;  // flo <= 0 < fhi
-  double p = lo;
-  int side = 0;
-  for (int i = 0; i < 24 && hi - lo > 1e-6; ++i) {
-    p = (lo * fhi - hi * flo) / (fhi - flo);
-    const double fp = dist2(ankle_at(p)) - t2;
-    if (std::fabs(fp) < 1e-12) break;
-    if (fp > 0) {
-      hi = p, fhi = fp;
-      if (side == -1) flo *= 0.5;
-      side = -1;
-    } else {
-      lo = p, flo = fp;
-      if (side == 1) fhi *= 0.5;
-      side = 1;
-    }
-  }
-  place(p);
+  auto f = [&](double x) { return dist2(ankle_at(x)) - t2; };
+  place(illinois(f, lo, hi, f(lo), f(hi), lo));
 }
 
 // Re-runs one leg's chain (hip, knee, ankle, midtarsal) after its local rotations changed.

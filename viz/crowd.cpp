@@ -7,6 +7,7 @@
 #include "viz/x_display.h"
 
 #include <vtkActor.h>
+#include <vtkAlgorithm.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -73,6 +74,18 @@ struct CrowdRenderer::Impl {
     build();
   }
 
+  // A lit surface of one colour from a source (the floor, the fountain's basin and water).
+  void add_surface(vtkAlgorithm* source, const double colour[3], double ambient) {
+    vtkNew<vtkPolyDataMapper> m;
+    m->SetInputConnection(source->GetOutputPort());
+    vtkNew<vtkActor> a;
+    a->SetMapper(m);
+    a->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+    a->GetProperty()->SetAmbient(ambient);
+    a->GetProperty()->SetDiffuse(1.0 - ambient);
+    renderer->AddActor(a);
+  }
+
   // The plaza's fountain: a low stone basin with its water, which the lanes bend round.
   void add_fountain(double radius) {
     auto disc = [&](double r, double y0, double height, const double colour[3]) {
@@ -81,14 +94,7 @@ struct CrowdRenderer::Impl {
       c->SetHeight(height);
       c->SetCenter(0, y0 + 0.5 * height, 0);
       c->SetResolution(64);
-      vtkNew<vtkPolyDataMapper> m;
-      m->SetInputConnection(c->GetOutputPort());
-      vtkNew<vtkActor> a;
-      a->SetMapper(m);
-      a->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
-      a->GetProperty()->SetAmbient(0.5);
-      a->GetProperty()->SetDiffuse(0.5);
-      renderer->AddActor(a);
+      add_surface(c, colour, 0.5);
     };
     const double stone[3] = {0.70, 0.68, 0.64}, water[3] = {0.45, 0.66, 0.84};
     disc(radius, 0.0, 0.45, stone);
@@ -112,14 +118,7 @@ struct CrowdRenderer::Impl {
     floor->SetOrigin(crowd.floor_x0, 0, z0);
     floor->SetPoint1(crowd.floor_x1, 0, z0);
     floor->SetPoint2(crowd.floor_x0, 0, z1);
-    vtkNew<vtkPolyDataMapper> floor_mapper;
-    floor_mapper->SetInputConnection(floor->GetOutputPort());
-    vtkNew<vtkActor> floor_actor;
-    floor_actor->SetMapper(floor_mapper);
-    floor_actor->GetProperty()->SetColor(kGroundRgb[0], kGroundRgb[1], kGroundRgb[2]);
-    floor_actor->GetProperty()->SetAmbient(0.6);
-    floor_actor->GetProperty()->SetDiffuse(0.4);
-    renderer->AddActor(floor_actor);
+    add_surface(floor, kGroundRgb, 0.6);
     if (plaza) add_fountain(crowd.fountain_radius);
 
     // Every walker's lines in one mesh, each walker in the colour of its age (20 years blue, 90 orange).
