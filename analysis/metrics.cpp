@@ -152,23 +152,33 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
   const std::vector<int> hs_r = frames_of(tr.events, Side::Right, true), hs_l = frames_of(tr.events, Side::Left, true);
   const std::vector<int> to_r = frames_of(tr.events, Side::Right, false), to_l = frames_of(tr.events, Side::Left, false);
   auto T = [&](int f) { return tr.time[static_cast<std::size_t>(f)]; };
+  // An event's own time (between frames, where its detection dated it).
+  auto when = [&](Side side, bool heel_strike, int f) {
+    for (const GaitEventRecord& e : tr.events)
+      if (e.frame == f && e.side == side && e.heel_strike == heel_strike) return e.time;
+    return T(f);
+  };
+  auto hsr = [&](int f) { return when(Side::Right, true, f); };
+  auto hsl = [&](int f) { return when(Side::Left, true, f); };
+  auto tor = [&](int f) { return when(Side::Right, false, f); };
+  auto tol = [&](int f) { return when(Side::Left, false, f); };
   std::vector<double> stride_times, stance, ds, steps, widths;
   for (std::size_t k = 0; k + 1 < hs_r.size(); ++k) {
     const int a = hs_r[k], b = hs_r[k + 1];
-    const double st = T(b) - T(a);
+    const double st = hsr(b) - hsr(a);
     stride_times.push_back(st);
     const int tr_ = first_after(to_r, a), hl = first_after(hs_l, a), tl = first_after(to_l, a);
-    if (tr_ > 0 && tr_ < b) stance.push_back((T(tr_) - T(a)) / st);
+    if (tr_ > 0 && tr_ < b) stance.push_back((tor(tr_) - hsr(a)) / st);
     if (hl > 0 && hl < b) {
       // Double support: right heel strike to left toe off, and left heel strike to right toe off.
       const int tr2 = first_after(to_r, hl);
-      if (tl > 0 && tl < hl && tr2 > 0 && tr2 <= b) ds.push_back(((T(tl) - T(a)) + (T(tr2) - T(hl))) / st);
+      if (tl > 0 && tl < hl && tr2 > 0 && tr2 <= b) ds.push_back(((tol(tl) - hsr(a)) + (tor(tr2) - hsl(hl))) / st);
     }
   }
   for (std::size_t k = 0; k + 1 < hs_l.size(); ++k) {
     const int a = hs_l[k], b = hs_l[k + 1];
     const int t = first_after(to_l, a);
-    if (t > 0 && t < b) stance.push_back((T(t) - T(a)) / (T(b) - T(a)));
+    if (t > 0 && t < b) stance.push_back((tol(t) - hsl(a)) / (hsl(b) - hsl(a)));
   }
   // Steps: successive heel strikes of opposite feet, along the walking direction.
   std::vector<GaitEventRecord> strikes;
@@ -200,7 +210,7 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
         const glm::dvec3 p0 = contact(tr, hs[k], side), p1 = contact(tr, hs[k + 1], side);
         dist += std::hypot(p1.x - p0.x, p1.z - p0.z);
       }
-      time = T(hs.back()) - T(hs.front());
+      time = when(side, true, hs.back()) - when(side, true, hs.front());
       return std::isfinite(dist) && time > 0;
     };
     double dr, tr_time, dl, tl_time;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace agewalk {
 
@@ -132,29 +133,43 @@ std::vector<GaitEventRecord> detect_events(const Trial& tr) {
   constexpr double kPlantedHeight = 0.010;
   const double dt = 1.0 / tr.rate;
   // A change of state counts once it has held for 40 ms, so that a foot slowing through the threshold as
-  // it lands does not flicker; the event is dated to the first frame of the new state.
+  // it lands does not flicker; the event's frame is the first of the new state.
   const std::size_t hold = std::max<std::size_t>(2, static_cast<std::size_t>(std::lround(0.04 * tr.rate)));
+  constexpr double kStillSpeed = 0.2;   // m/s
+  constexpr double kDescending = 0.05;  // m/s downwards
+  const double none = std::numeric_limits<double>::infinity();
   for (int s = 0; s < 2; ++s) {
-    std::vector<char> raw(tr.frames(), 0);
+    // Per frame, the slowest of the foot's marked points within the height: planted while it is still,
+    // in any direction (rolling on to the toes, the ball rises while the toe tip stays put), and not coming
+    // down (a heel still coming down, however slowly, has not landed). Still coming into the frame or going
+    // out of it: the frame a foot lands on is still after it, the frame it leaves from before it.
+    std::vector<double> slowest(tr.frames(), none);
+    auto speed = [&](const glm::dvec3& from, const glm::dvec3& to) {
+      return (to.y - from.y) / dt < -kDescending ? none : glm::length(to - from) / dt;
+    };
     for (std::size_t f = 0; f + 1 < tr.frames(); ++f) {
-      // Planted while any of its marked points (heel, ball or toe tip) rests on the floor: within the height
-      // and still, in any direction (a heel still coming down at half a metre per second has not landed;
-      // rolling on to the toes, the ball rises while the toe tip stays put).
       for (std::size_t k : {heel[s], ball[s], toe[s]}) {
         const glm::dvec3& at = tr.sites[f][k];
-        const glm::dvec3& next = tr.sites[f + 1][k];
-        raw[f] = raw[f] || (at.y < kPlantedHeight && glm::length(next - at) / dt < 0.2);
+        if (at.y >= kPlantedHeight) continue;
+        const double out_of = speed(at, tr.sites[f + 1][k]);
+        const double into = f > 0 ? speed(tr.sites[f - 1][k], at) : out_of;
+        slowest[f] = std::min(slowest[f], std::min(into, out_of));
       }
     }
-    if (tr.frames() > 1) raw[tr.frames() - 1] = raw[tr.frames() - 2];
-    bool planted = raw.empty() ? false : raw[0] != 0;
+    if (tr.frames() > 1) slowest[tr.frames() - 1] = slowest[tr.frames() - 2];
+    auto still = [&](std::size_t f) { return slowest[f] < kStillSpeed; };
+    bool planted = tr.frames() > 0 && still(0);
     for (std::size_t f = 1; f + hold <= tr.frames(); ++f) {
-      if ((raw[f] != 0) == planted) continue;
+      if (still(f) == planted) continue;
       bool held = true;
-      for (std::size_t k = f; k < f + hold; ++k) held = held && ((raw[k] != 0) != planted);
+      for (std::size_t k = f; k < f + hold; ++k) held = held && (still(k) != planted);
       if (!held) continue;
       planted = !planted;
-      out.push_back({static_cast<Side>(s), planted, static_cast<int>(f), tr.time[f]});
+      // Dated between frames where the speed crosses the threshold (linearly), as a gait lab dates events
+      // between its frames; half-way where the foot was out of the height on one side.
+      const double a = slowest[f - 1], b = slowest[f];
+      const double frac = a == none || b == none ? 0.5 : std::clamp((a - kStillSpeed) / (a - b), 0.0, 1.0);
+      out.push_back({static_cast<Side>(s), planted, static_cast<int>(f), tr.time[f - 1] + frac * (tr.time[f] - tr.time[f - 1])});
     }
   }
   std::sort(out.begin(), out.end(), [](const GaitEventRecord& a, const GaitEventRecord& b) { return a.frame < b.frame; });

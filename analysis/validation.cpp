@@ -395,6 +395,23 @@ std::string validation_report(const std::string& winter_path, const std::string&
     for (std::size_t k = std::max<std::size_t>(t.frames() / 10, 1); k + 1 < t.frames(); ++k)
       com_acc_max = std::max(com_acc_max, std::fabs(t.com[k + 1].y - 2 * t.com[k].y + t.com[k - 1].y) / (h * h));
   }
+  // How far the pelvis falls over the landing approach (the last 9 % of the cycle before each right heel
+  // strike), and the double support the support law gives the young woman at 1.3 m/s.
+  double let_down_fall = 0;
+  {
+    const Trial& t = natural.trial;
+    const auto back = static_cast<std::size_t>(std::lround(0.09 * natural.metrics.stride_time_s * t.rate));
+    int n = 0;
+    for (const GaitEventRecord& e : t.events) {
+      const auto f = static_cast<std::size_t>(e.frame);
+      if (e.side != Side::Right || !e.heel_strike || f < back + t.frames() / 10) continue;
+      let_down_fall += t.joints[f - back][index(Joint::HumanoidRoot)].y - t.joints[f][index(Joint::HumanoidRoot)].y;
+      ++n;
+    }
+    if (n > 0) let_down_fall /= n;
+  }
+  const double law_double_support =
+      200.0 * (Walker(natural.subject.body, Pattern::builtin("normative"), natural.subject.profile).solve(1.3).stance_fraction - 0.5);
   // The pelvis (root joint) over the same trials, after the first stride.
   auto root_range = [](const Trial& t) {
     double lo = 1e9, hi = -1e9;
@@ -416,7 +433,9 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "leading one over the first 30 % of it, and above what the trailing leg reaches with its heel raised 6 deg "
         "further the two legs share the difference (a quarter to the leading knee, which keeps it through toe off "
         "and lets it go over the next 10 % of the cycle: a loading-response knee peak near 12 %); over "
-        "the last 9 % of the cycle before each heel strike the body is let down to where the landing leg, knee bent 6 deg, meets the floor; "
+        "the last 9 % of the cycle before each heel strike the body is let down 70 % of the way to where the landing leg, "
+        "knee bent 6 deg, meets the floor, and the landing leg swings back on its hip for the rest (the step-length "
+        "correction counts the shorter step); "
         "the swing foot keeps 1.2 cm above the floor in mid-swing and rises off it as it leaves. The pattern's hip "
         "flexion is the thigh's angle from the vertical (as Winter measured it), so the pelvic tilt does not swing the "
         "thighs; the angles below are compared with what the pattern asks of each joint (the hip relative to the "
@@ -425,8 +444,9 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "Known departures, with their numbers and reasons:\n\n"
         "- **COM vertical excursion grows with speed, but less than people's**: " + format_number("%.1f", 100 * com_slow) + " cm at 0.8 m/s, " +
         format_number("%.1f", 100 * com_fast) + " cm at 1.6 m/s, " + format_number("%.1f", 100 * (com_fast - com_slow)) +
-        " cm more (Orendurff et al.: about 2.1 cm more; the bar set for the model is 1 cm). The excursion comes from the "
-        "legs: the pelvis (root) moves " + format_number("%.1f", 100 * root_range(slow.trial)) + " cm at 0.8 m/s and " +
+        " cm more (Orendurff et al.: about 2.1 cm more; the bar set for the model is 1 cm; while the body was let down "
+        "all the way onto the landing leg it grew 0.9 cm, since the let-down, largest at slow speeds, adds to the "
+        "slow excursion). The excursion comes from the legs: the pelvis (root) moves " + format_number("%.1f", 100 * root_range(slow.trial)) + " cm at 0.8 m/s and " +
         format_number("%.1f", 100 * root_range(fast.trial)) + " cm at 1.6 m/s, and the swinging arms, which rise "
         "while the pelvis is low and swing further at speed, take part of that growth out of the whole-body COM; the "
         "normative pattern's stance knee flexes more with speed, which lowers the mid-stance peak. (Orendurff measured "
@@ -435,8 +455,9 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "about twice as much and the COM grew 0.3 cm.)\n"
         "- **The COM's vertical path has corners**: for a 25-year-old woman at 1.3 m/s its largest vertical "
         "acceleration is " + format_number("%.0f", com_acc_max) + " m/s^2 (people: about 3-5 m/s^2, the vertical ground force "
-        "staying within about 0.7-1.4 body weights), where the body is let down onto the landing leg (a fall of "
-        "about 2.5 cm over the last 9 % of the cycle) and where the landing leg lifts it after heel strike; between "
+        "staying within about 0.7-1.4 body weights; 22 m/s^2 while the body was let down all the way), where the body "
+        "is let down onto the landing leg (the pelvis falls " + format_number("%.1f", 100 * let_down_fall) +
+        " cm over the last 9 % of the cycle) and where the landing leg lifts it after heel strike; between "
         "them the path is smooth, highest near mid-stance and lowest at heel strike. The same geometric "
         "disagreement as below sets it; the forces estimated from this motion show it (section 7). Two "
         "structural fixes were tried and left out: a smooth planned height under what the legs reach (a Gaussian "
@@ -445,12 +466,13 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "at heel strike than at foot flat) closes most of the landing gap, but then the COM moves only 1.3 cm: at "
         "1.3 m/s about half of the walker's vertical excursion is the let-down itself, and the vault over the "
         "stance leg alone is too small.\n"
-        "- **Realised angles depart from the personified pattern by more than 2 deg RMS** (table above; within 2 deg "
-        "for all three at 1.6 m/s at 25 and 80 years, and for the hip from 1.3 m/s up), most at the ankle in terminal "
-        "stance (the body let down before the other foot's heel strike: 8 deg more dorsiflexion at 45 % of the cycle, "
-        "25 y at 1.3 m/s), at the knee at "
-        "heel strike (it lands bent 6 deg or more) and in mid-swing (the clearance below), and most at the slow end of "
-        "the speed range (0.5 m/s: the knee 13 deg more flexed at 45 %, where the body is let down): Winter's "
+        "- **Realised angles depart from the personified pattern by more than 2 deg RMS** (table above; within about "
+        "2 deg for all three from 1.3 to 1.6 m/s, and for the hip from 1.3 m/s up), most at the knee at heel strike "
+        "(it lands bent 6 deg or more, where the pattern, like Winter's stride, has it straight), at the ankle in "
+        "terminal stance (the body let down before the other foot's heel strike: 5 deg more dorsiflexion at 45 % of "
+        "the cycle, 25 y at 1.3 m/s; 8 deg while the body was let down all the way) and in mid-swing (the clearance "
+        "below), and most at the slow end of the speed range (0.5 m/s: the knee 12 deg more flexed at 45 %, where "
+        "the body is let down, and 13 deg in pre-swing, where the trailing leg folds to toe off): Winter's "
         "angles on this body's segment proportions and foot rockers do not give a consistent double support. With "
         "both feet planted, the root height each leg gives at the pattern's own angles differs: at 1.3 m/s the landing "
         "leg is 1.8 cm lower than the trailing one at heel strike and 3.2 cm higher at toe off (0.8 m/s: -2.3 and "
@@ -458,6 +480,13 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "terminal stance; in pre-swing, since the toe rocker, its toes) and the leading knee in loading response; below 0.8 and above 1.6 m/s the "
         "pattern's own disagreement grows and so do the residuals (these disagreements were measured on the sagittal "
         "geometry of the 25-year-old's pattern when this was written; they change with the pattern).\n"
+        "- **Double support at 1.3 m/s, 25 years**: " + format_number("%.1f", natural.metrics.double_support_pct) +
+        " % (stance " + format_number("%.1f", natural.metrics.stance_pct) + " %), just above the 18-25 % set for the "
+        "model (people: about 20-24 % at natural speed). The support law, passed through Winter's stance at his "
+        "speed with the classic slope, gives this woman " + format_number("%.1f", law_double_support) +
+        " %; her events, dated between the 100 Hz frames, add the rest. A law fitted to more people than Winter's "
+        "one subject would settle it; no table of stance times by speed is in data/reference. (Dated to the last frame "
+        "on the floor, as it once was, the toe off came a frame early and double support read about 1 point less.)\n"
         "- **Late-stance plantarflexion falls with age about one and a half times as much as Judge et al. found** (section 5: " +
         format_number("%.1f", pf26) + " vs " + format_number("%.1f", pf79) + " deg against 17 vs 13). The young value is near Winter's own (24 deg "
         "at 64 % of his stride; Judge's marker set gives less). The drop comes mostly from the slower preferred speed "

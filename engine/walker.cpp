@@ -95,8 +95,12 @@ void Walker::update_gait(double speed) {
   hip_mean_ = 0;
   for (int i = 0; i < 32; ++i) hip_mean_ += pers_.apply(Dof::HipFlexion, traj_[index(Dof::HipFlexion)](i / 32.0));
   hip_mean_ /= 32.0;
-  gait_.hip_gain = speed > 0 ? hip_gain_for(0.5 * gait_.stride_length * stride_trim_) : 1.0;
-  landing_root_height_ = landing_height(gait_.hip_gain);
+  if (speed > 0) {
+    gait_.hip_gain = step_gain(0.5 * gait_.stride_length * stride_trim_, landing_gait_);
+  } else {
+    gait_.hip_gain = 1.0;
+    landing_gait_ = landing(1.0);
+  }
   gains_for_step_ = -1;
   update_step_gains();
 
@@ -124,10 +128,11 @@ double Walker::hip_gain_for(double want) const {
   return g1;
 }
 
-// The root's height at heel strike, with the pattern's pose there: where the body must be let down to
-// for the landing foot to meet the floor. The pattern pose of phase 0 is built in place and the frame's
-// pose put back.
-double Walker::landing_height(double gain) {
+// Heel strike with the pattern's pose at a hip gain: the root's height at which the landing foot meets the
+// floor (where the body must be let down to), and how far the landing leg swings back for its share of
+// what the trailing leg, which holds the body higher, disagrees on. The pattern pose of phase 0 is built in
+// place and the frame's pose put back.
+Walker::Landing Walker::landing(double gain) {
   const Pose saved = pose_;
   const auto foot = pattern_foot_, hip = pattern_hip_, knee = pattern_knee_, ankle = pattern_ankle_rot_;
   const auto leg = pattern_leg_;
@@ -136,31 +141,68 @@ double Walker::landing_height(double gain) {
   hip_gain_ = gain;
   evaluate_dofs();
   pattern_kinematics();
-  double height = -foot_lowest(pose_.joint_position[kAnkle[0]], pattern_foot_[0], 0.0);
+  Landing out;
+  out.height = -foot_lowest(pose_.joint_position[kAnkle[0]], pattern_foot_[0], 0.0);
   // The leg lands with its knee bent at least kLandingKnee (a straighter pattern knee lands that much
   // lower): at full extension the leg cannot shorten smoothly as the body rolls over the heel, and
   // people land with the knee a few degrees flexed. The landing approach's smoothing keeps half a
   // millimetre above its target.
-  const glm::dvec3 leg_vector = pose_.joint_position[kAnkle[0]] - pose_.joint_position[kHip[0]];
-  const double l1 = body_.dims().thigh, l2 = body_.dims().shank, leg_length = glm::length(leg_vector);
-  const double bent = std::sqrt(l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kLandingKnee * kDeg));
-  if (leg_length > bent) height -= (leg_length - bent) * (-leg_vector.y / leg_length);
-  height -= 0.0005;
+  const glm::dvec3 hip_at = pose_.joint_position[kHip[0]];
+  glm::dvec3 leg_vector = pose_.joint_position[kAnkle[0]] - hip_at;
+  const double leg_length = glm::length(leg_vector);
+  const double bent = landing_leg_length();
+  if (leg_length > bent) {
+    out.height -= (leg_length - bent) * (-leg_vector.y / leg_length);
+    leg_vector *= bent / leg_length;
+  }
+  out.height -= 0.0005;
+  // The trailing foot, on its forefoot with the toes flat, holds the root this high (with a personified
+  // vertical translation, as the walker's legs do); the body is let down by kLetDown of the difference,
+  // and the landing leg reaches the rest by swinging back on its hip.
+  const double trail_pitch = pitch_of(pattern_foot_[1]);
+  const double trail = -foot_lowest(pose_.joint_position[kAnkle[1]], pattern_foot_[1], std::max(0.0, -trail_pitch)) +
+                       pose_.dof[0][index(Dof::BodyVertical)] - pattern_vertical_;
+  const double gap = trail - out.height;
+  const double reach = gap - kLetDown * smooth_positive(gap) - 0.0005;
+  if (reach > 0) {
+    const glm::dvec3 ahead = forward_dir();
+    const double fwd = glm::dot(leg_vector, ahead);
+    const double side2 = std::max(glm::dot(leg_vector, leg_vector) - fwd * fwd - leg_vector.y * leg_vector.y, 0.0);
+    const double down = -leg_vector.y + reach;
+    out.swing_back = fwd - std::sqrt(std::max(bent * bent - down * down - side2, 0.0));
+  }
   pose_ = saved;
   hip_gain_ = gain_now;
   pattern_foot_ = foot, pattern_hip_ = hip, pattern_knee_ = knee, pattern_ankle_rot_ = ankle, pattern_leg_ = leg;
   pattern_vertical_ = vertical;
-  return height;
+  return out;
 }
 
-void Walker::step_gait(int k, double& gain, double& landing) {
+double Walker::landing_leg_length() const {
+  const double l1 = body_.dims().thigh, l2 = body_.dims().shank;
+  return std::sqrt(l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kLandingKnee * kDeg));
+}
+
+// The hip gain with which one step travels `want` m, the landing leg's swing back included (it shortens
+// the step by as much), and the landing height at that gain.
+double Walker::step_gain(double want, Landing& landing_out) {
+  double gain = hip_gain_for(want);
+  Landing l = landing(gain);
+  for (int i = 0; i < 3 && l.swing_back > 1e-6; ++i) {
+    gain = hip_gain_for(want + l.swing_back);
+    l = landing(gain);
+  }
+  landing_out = l;
+  return gain;
+}
+
+void Walker::step_gait(int k, double& gain, Landing& landing) {
   gain = gait_.hip_gain;
-  landing = landing_root_height_;
+  landing = landing_gait_;
   if (gait_speed_ <= 0) return;
   for (const StepOverride& o : options_.steps)
     if (o.index == k) {
-      gain = hip_gain_for(0.5 * gait_.stride_length * stride_trim_ * o.length_scale);
-      landing = landing_height(gain);
+      gain = step_gain(0.5 * gait_.stride_length * stride_trim_ * o.length_scale, landing);
       return;
     }
 }
@@ -170,7 +212,7 @@ void Walker::update_step_gains() {
   if (gains_for_step_ == step_index_) return;
   if (options_.steps.empty()) {
     gain_prev_ = gain_cur_ = gait_.hip_gain;
-    landing_prev_ = landing_cur_ = landing_root_height_;
+    landing_prev_ = landing_cur_ = landing_gait_;
   } else if (gains_for_step_ >= 0 && gains_for_step_ + 1 == step_index_) {
     gain_prev_ = gain_cur_;
     landing_prev_ = landing_cur_;
@@ -191,7 +233,7 @@ void Walker::blend_step() {
   const double u = (phase >= 0.5 ? phase - 0.5 : phase) / 0.5;
   const double w = smoothstep(0.0, std::max(2.0 * gait_.stance_fraction - 1.0, 1e-3), u);
   hip_gain_ = gain_prev_ + (gain_cur_ - gain_prev_) * w;
-  landing_now_ = landing_prev_ + (landing_cur_ - landing_prev_) * w;
+  landing_now_.height = landing_prev_.height + (landing_cur_.height - landing_prev_.height) * w;
   if (hip_gain_ != gait_.hip_gain) override_in_stride_ = true;
   pose_.hip_gain = hip_gain_;
 }

@@ -204,10 +204,17 @@ class Walker {
   double step_travel(double gain, double mean) const;
   // The hip gain with which the stance foot carries the root `want` m over one step.
   double hip_gain_for(double want) const;
-  // The root's height at heel strike with the pattern's pose at a hip gain (see update_gait).
-  double landing_height(double gain);
-  // The hip gain and landing height of step k: the gait's own, or those of its override.
-  void step_gait(int k, double& gain, double& landing);
+  // Heel strike with the pattern's pose at a hip gain (see update_gait): the root's height at which the
+  // landing foot meets the floor, and how far back (m) the landing leg swings to reach it.
+  struct Landing {
+    double height = 0, swing_back = 0;
+  };
+  Landing landing(double gain);
+  double landing_leg_length() const;
+  // The hip gain with which one step travels `want` m, and its landing.
+  double step_gain(double want, Landing& landing);
+  // The hip gain and landing of step k: the gait's own, or those of its override.
+  void step_gait(int k, double& gain, Landing& landing);
   void update_step_gains();
   void blend_step();
   glm::dvec3 forward_dir() const { return {std::cos(heading_), 0.0, -std::sin(heading_)}; }
@@ -233,7 +240,8 @@ class Walker {
   // previous and the current step (blended over the double support between them).
   int step_index_ = 1, cycles_ = 0;
   int gains_for_step_ = -1;
-  double gain_prev_ = 1, gain_cur_ = 1, landing_prev_ = 0, landing_cur_ = 0;
+  double gain_prev_ = 1, gain_cur_ = 1;
+  Landing landing_prev_, landing_cur_;
   bool override_in_stride_ = false;
 
   bool started_ = false;
@@ -255,8 +263,8 @@ class Walker {
   double legs_height_ = 0;                     // root height the stance legs give, this frame
   double exit_offset_ = 0;                     // root height below the leading leg's at the end of double support
   int exit_lead_ = -1;                         // which leg led that double support
-  double landing_root_height_ = 0;             // root height at heel strike with the pattern's pose, m
-  double landing_now_ = 0;                     // that, for this frame's step (see blend_step)
+  Landing landing_gait_;                       // heel strike with the pattern's pose at the gait's gain
+  Landing landing_now_;                        // that, for this frame's step (see blend_step)
   double pattern_vertical_ = 0;                // the pattern's own vertical translation, this frame
   std::array<glm::dquat, 2> pattern_foot_{};   // foot orientation the pattern gives, this frame
   std::array<double, 2> pattern_leg_{};        // hip-to-ankle distance the pattern gives, this frame

@@ -276,11 +276,20 @@ void Walker::swing_leg(int s, double tau) {
   const glm::dquat ankle0 = P.local_rotation[kAnkle[s]];
   // The swing leg reaches no further than a knee bent kLandingKnee: it lands with the knee a little
   // flexed, as people do, instead of snapping out of full extension at heel strike.
-  const double l1 = body_.dims().thigh, l2 = body_.dims().shank;
+  const double max_len = landing_leg_length();
+  glm::dvec3 target = ankle + glm::dvec3(0, lift, 0);
+  {
+    // The landing leg's share of what the two legs of double support disagree on (see landing()): out
+    // of the bent leg's reach, it swings back (the hip flexes less) until the foot reaches the floor.
+    const glm::dvec3 ahead = forward_dir();
+    const glm::dvec3 d = target - P.joint_position[kHip[s]];
+    const double fwd = glm::dot(d, ahead);
+    const double rest = max_len * max_len - (glm::dot(d, d) - fwd * fwd);
+    if (fwd > 0 && fwd * fwd > rest && rest > 0) target -= (fwd - std::sqrt(rest)) * ahead;
+  }
   // The soft reach comes in over early swing, so that a leg that leaves stance nearly straight is not
   // squeezed into a bent knee at once.
-  solve_leg(s, ankle + glm::dvec3(0, lift, 0), foot, (1.0 - seek) * smoothstep(0.0, kLiftBlendEnd, tau),
-            std::sqrt(l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kLandingKnee * kDeg)));
+  solve_leg(s, target, foot, (1.0 - seek) * smoothstep(0.0, kLiftBlendEnd, tau), max_len);
   if (w < 1.0) {
     P.local_rotation[kHip[s]] = nlerp(hip0, P.local_rotation[kHip[s]], w);
     P.local_rotation[kKnee[s]] = nlerp(knee0, P.local_rotation[kKnee[s]], w);
@@ -425,7 +434,7 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       const int lead = phase_of[0] < phase_of[1] ? 0 : 1;
       const double wy = smoothstep(0.0, kHeightHandover, phase_of[lead] / std::max(P.stance_fraction - 0.5, 1e-6));
       const double trail = height_from(1 - lead, x);
-      const double landed = trail - smooth_positive(trail - landing_now_);
+      const double landed = trail - kLetDown * smooth_positive(trail - landing_now_.height);
       const double lead_height = height_from(lead, x);
       y_legs = (1.0 - wy) * landed + wy * lead_height;
       // Above what the trailing leg reaches with its heel raised as far as reach() lets the ankle go, the
@@ -458,7 +467,7 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       // swing, so that the height passes to it without a dip.
       const double phase_sw = sw == 0 ? P.phase : wrap01(P.phase + 0.5);
       const double c = struck[sw] ? 1.0 : smoothstep(1.0 - kLandingApproach, 1.0, phase_sw);
-      if (c > 0) y_legs -= c * smooth_positive(y_legs - landing_now_);
+      if (c > 0) y_legs -= c * kLetDown * smooth_positive(y_legs - landing_now_.height);
     }
     legs_height_ = y_legs;
     const glm::dvec2 from = options_.path.point(s_), to = options_.path.point(x);

@@ -27,6 +27,7 @@ constexpr double kMaxHeelRise = -75.0;      // deg: the steepest a stance foot p
 constexpr double kCapShare = 0.25;           // the leading leg's share of what the two legs of double support disagree on
 constexpr double kExitFade = 0.10;          // cycle fraction after toe off over which the leading leg takes the full height
 constexpr double kLandingApproach = 0.09;   // cycle fraction before heel strike over which the body is let down onto the landing leg
+constexpr double kLetDown = 0.7;           // the body's share of the landing leg's shortfall at heel strike (the rest: the leg swings back)
 constexpr double kLandingKnee = 6.0;        // deg: the least knee flexion at heel strike
 constexpr double kSwingClearance = 0.012;   // m, the swing foot's least height over the floor in mid-swing
 constexpr double kClearanceRamp = 0.06;     // swing fraction over which that clearance comes in after toe off

@@ -29,8 +29,10 @@ TEST(ComPath, ExcursionsMatchTheMetricsAndTheForwardSwayIsSmall) {
     ASSERT_EQ(p.forward.size(), s.trial.frames());
     const auto skip = static_cast<std::size_t>(s.metrics.stride_time_s * s.trial.rate);
     const std::size_t end = s.trial.frames() - skip;
-    // Vertical: the per-stride excursion of the metrics, within the whole trial's range.
-    EXPECT_GE(range(p.vertical, skip, end) + 1e-4, s.metrics.com_vertical_excursion_m);
+    // Vertical: the per-stride excursion of the metrics, within the whole trial's range (strides differ by
+    // a percent or so: their durations vary, and the first stride, which the metrics include, starts the
+    // walk).
+    EXPECT_GE(range(p.vertical, skip, end), 0.98 * s.metrics.com_vertical_excursion_m);
     EXPECT_LT(range(p.vertical, skip, end), 3 * s.metrics.com_vertical_excursion_m + 0.005);
     // Lateral sway a few centimetres; forward sway about the progression of a centimetre or two, not the
     // walk itself (metres).
