@@ -466,8 +466,10 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "at heel strike than at foot flat) closes most of the landing gap, but then the COM moves only 1.3 cm: at "
         "1.3 m/s about half of the walker's vertical excursion is the let-down itself, and the vault over the "
         "stance leg alone is too small.\n"
-        "- **Realised angles depart from the personified pattern by more than 2 deg RMS** (table above; within about "
-        "2 deg for all three from 1.3 to 1.6 m/s, and for the hip from 1.3 m/s up), most at the knee at heel strike "
+        "- **Realised angles depart from the personified pattern by more than 2 deg RMS** (table above; within 2.5 deg "
+        "for all three from 1.3 to 2.0 m/s at 25 and 80 years, and for the hip from 1.3 m/s up at every age; at "
+        "2.0 m/s the toes roll on their tips by up to 40 deg before toe off, where the trailing leg would otherwise "
+        "straighten its knee to reach the floor), most at the knee at heel strike "
         "(it lands bent 6 deg or more, where the pattern, like Winter's stride, has it straight), at the ankle in "
         "terminal stance (the body let down before the other foot's heel strike: 5 deg more dorsiflexion at 45 % of "
         "the cycle, 25 y at 1.3 m/s; 8 deg while the body was let down all the way) and in mid-swing (the clearance "
@@ -515,7 +517,7 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "ankle) Winter's mid-swing angles put the toe tip under the floor; the swing leg bends its hip and "
         "knee a little more so that the foot's lowest point stays 1.2 cm above it (the knee up to 3 deg more than the "
         "pattern at 80 % of the cycle, 25 y at 1.3 m/s). Toes that left the floor on their tips come back to where they "
-        "lay flat over the first tenth of swing, so that they do not hang into it.\n";
+        "lay flat over the first 15 % of swing, so that they do not hang into it.\n";
 
   md += kinetics_section();
 

@@ -33,10 +33,10 @@ constexpr double kSwingClearance = 0.012;   // m, the swing foot's least height 
 constexpr double kClearanceRamp = 0.06;     // swing fraction over which that clearance comes in after toe off
 constexpr double kReach = 0.9995;           // stance legs stretch to this fraction of their length at most
 constexpr double kSoftStart = 0.985;        // swing legs start to stretch softly at this fraction
-constexpr double kToeRollMax = 25.0;        // deg the toes may roll about their tip, the heel high (the toe rocker)
+constexpr double kToeRollMax = 40.0;        // deg the toes may roll about their tip, the heel high (the toe rocker)
 constexpr double kToeRollFrom = 20.0, kToeRollFull = 40.0;  // deg of heel rise over which the toe rocker comes in
 constexpr double kHipAdduction = 1.0;       // deg
-constexpr double kToeRollRelease = 0.10;    // swing fraction over which toes that left on their tips come back to flat
+constexpr double kToeRollRelease = 0.15;    // swing fraction over which toes that left on their tips come back to flat
 constexpr double kHeelArc = 25.0;           // deg: the heel arc's extent behind straight down (see Body)
 
 inline glm::dquat rot_x(double deg) {
