@@ -21,7 +21,7 @@ add_library(agewalk_engine STATIC
   spline.cpp
   path.cpp
   walk_cycle.cpp
-  walker.cpp walker_feet.cpp
+  walker.cpp foot_lock.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_data.cpp)
 target_include_directories(agewalk_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(agewalk_engine PUBLIC glm::glm nlohmann_json::nlohmann_json PRIVATE agewalk_warnings)

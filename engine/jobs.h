@@ -2,8 +2,8 @@
 // outputs (spans, so that one job serves one walker or a batch of them), with validate(), which says what
 // is wrong with its inputs (empty: nothing), and run(), which does the work and returns false, writing
 // nothing, when validate() would complain. The Walker orchestrates them around its stateful stages (the
-// velocity control loop's cache, the stride trim, the stride-time draws and the foot lock) — see
-// docs/ENGINE.md for the picture.
+// velocity control loop's cache, the stride trim, the stride-time draws); the foot lock is a job too, whose
+// state the walker holds (engine/foot_lock.h) — see docs/ENGINE.md for the picture.
 //
 //   GaitSolveJob         the velocity control loop for a speed: RV_t, f', L', RDs'
 //   SamplePatternJob     the personified pattern at cycle phases: every DOF of both sides

@@ -63,7 +63,7 @@ double Walker::step_travel(double gain, double mean) const {
     const Angles a = at(t);
     // The leg swings in the walking direction, whichever way the pelvis has turned (see pattern_kinematics).
     const double leg = -(d.thigh * std::sin(a.hip * kDeg) + d.shank * std::sin((a.hip - a.knee) * kDeg));
-    return ankle_over_floor(p).x + leg - 0.5 * d.hip_width * std::sin(a.yaw * kDeg);
+    return ankle_over_floor(body_, p).x + leg - 0.5 * d.hip_width * std::sin(a.yaw * kDeg);
   };
   const double end = 0.5;
   const double p0 = pitch(0.0);
@@ -134,15 +134,14 @@ double Walker::hip_gain_for(double want) const {
 // place and the frame's pose put back.
 Walker::Landing Walker::landing(double gain) {
   const Pose saved = pose_;
-  const auto foot = pattern_foot_, hip = pattern_hip_, knee = pattern_knee_, ankle = pattern_ankle_rot_;
-  const auto leg = pattern_leg_;
-  const double vertical = pattern_vertical_, gain_now = hip_gain_;
+  const PatternLegs legs = legs_;
+  const double gain_now = hip_gain_;
   pose_.phase = 0.0;
   hip_gain_ = gain;
   evaluate_dofs();
   pattern_kinematics();
   Landing out;
-  out.height = -foot_lowest(pose_.joint_position[kAnkle[0]], pattern_foot_[0], 0.0);
+  out.height = -foot_lowest(body_, pose_.joint_position[kAnkle[0]], legs_.foot[0], 0.0);
   // The leg lands with its knee bent at least kLandingKnee (a straighter pattern knee lands that much
   // lower): at full extension the leg cannot shorten smoothly as the body rolls over the heel, and
   // people land with the knee a few degrees flexed. The landing approach's smoothing keeps half a
@@ -150,7 +149,7 @@ Walker::Landing Walker::landing(double gain) {
   const glm::dvec3 hip_at = pose_.joint_position[kHip[0]];
   glm::dvec3 leg_vector = pose_.joint_position[kAnkle[0]] - hip_at;
   const double leg_length = glm::length(leg_vector);
-  const double bent = landing_leg_length();
+  const double bent = landing_leg_length(body_);
   if (leg_length > bent) {
     out.height -= (leg_length - bent) * (-leg_vector.y / leg_length);
     leg_vector *= bent / leg_length;
@@ -159,9 +158,9 @@ Walker::Landing Walker::landing(double gain) {
   // The trailing foot, on its forefoot with the toes flat, holds the root this high (with a personified
   // vertical translation, as the walker's legs do); the body is let down by kLetDown of the difference,
   // and the landing leg reaches the rest by swinging back on its hip.
-  const double trail_pitch = pitch_of(pattern_foot_[1]);
-  const double trail = -foot_lowest(pose_.joint_position[kAnkle[1]], pattern_foot_[1], std::max(0.0, -trail_pitch)) +
-                       pose_.dof[0][index(Dof::BodyVertical)] - pattern_vertical_;
+  const double trail_pitch = pitch_of(legs_.foot[1]);
+  const double trail = -foot_lowest(body_, pose_.joint_position[kAnkle[1]], legs_.foot[1], std::max(0.0, -trail_pitch)) +
+                       pose_.dof[0][index(Dof::BodyVertical)] - legs_.vertical;
   const double gap = trail - out.height;
   const double reach = gap - kLetDown * smooth_positive(gap) - 0.0005;
   if (reach > 0) {
@@ -173,15 +172,10 @@ Walker::Landing Walker::landing(double gain) {
   }
   pose_ = saved;
   hip_gain_ = gain_now;
-  pattern_foot_ = foot, pattern_hip_ = hip, pattern_knee_ = knee, pattern_ankle_rot_ = ankle, pattern_leg_ = leg;
-  pattern_vertical_ = vertical;
+  legs_ = legs;
   return out;
 }
 
-double Walker::landing_leg_length() const {
-  const double l1 = body_.dims().thigh, l2 = body_.dims().shank;
-  return std::sqrt(l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kLandingKnee * kDeg));
-}
 
 // The hip gain with which one step travels `want` m, the landing leg's swing back included (it shortens
 // the step by as much), and the landing height at that gain.
@@ -240,7 +234,7 @@ void Walker::blend_step() {
 
 void Walker::evaluate_dofs() {
   Pose& P = pose_;
-  pattern_vertical_ = traj_[index(Dof::BodyVertical)](P.phase);
+  legs_.vertical = traj_[index(Dof::BodyVertical)](P.phase);
   SamplePatternJob{&traj_, &pers_, {&P.phase, 1}, {&P.dof, 1}}.run();
 }
 
@@ -255,7 +249,7 @@ void Walker::pattern_kinematics() {
 
   // The 1990 pattern's signs: lateral + is to the left (our -Z); the pelvic torsion and thorax torsion are
   // negative when the right side is forward, and the list is negative when the right side is up.
-  // Forward position: set by the stance foot afterwards (forward_kinematics); the pattern's forward
+  // Forward position: set by the stance foot afterwards (the foot lock); the pattern's forward
   // oscillation is what that produces, so it is not added again.
   // The body faces the path's heading, and sways across it.
   const glm::dvec2 base = options_.path.point(s_);
@@ -304,12 +298,30 @@ void Walker::pattern_kinematics() {
 
   ForwardKinematicsJob{&body_, {&P.root_position, 1}, {&P.local_rotation, 1}, {&P.world_rotation, 1}, {&P.joint_position, 1}}.run();
   for (int s = 0; s < 2; ++s) {
-    pattern_leg_[s] = glm::length(P.joint_position[kAnkle[s]] - P.joint_position[kHip[s]]);
-    pattern_foot_[s] = P.world_rotation[kAnkle[s]];
-    pattern_hip_[s] = lr[kHip[s]];
-    pattern_knee_[s] = lr[kKnee[s]];
-    pattern_ankle_rot_[s] = lr[kAnkle[s]];
+    legs_.leg[s] = glm::length(P.joint_position[kAnkle[s]] - P.joint_position[kHip[s]]);
+    legs_.foot[s] = P.world_rotation[kAnkle[s]];
+    legs_.hip[s] = lr[kHip[s]];
+    legs_.knee[s] = lr[kKnee[s]];
+    legs_.ankle[s] = lr[kAnkle[s]];
   }
+}
+
+void Walker::realise_pose(const std::array<bool, 2>& struck, const std::array<bool, 2>& lifted, bool plant) {
+  pattern_kinematics();
+  FootLockJob job;
+  job.body = &body_;
+  job.path = &options_.path;
+  job.pattern = &legs_;
+  job.landing_height = landing_now_.height;
+  job.dt = last_dt_;
+  job.struck = struck;
+  job.lifted = lifted;
+  job.plant = plant;
+  job.progress = &s_;
+  job.heading = &heading_;
+  job.state = &feet_;
+  job.pose = &pose_;
+  job.run();
 }
 
 void Walker::compute_com() {
@@ -336,8 +348,7 @@ void Walker::step(double dt, double speed) {
     P.stance = {true, wrap01(0.5) < rds};
     blend_step();
     evaluate_dofs();
-    plant_feet();
-    forward_kinematics(none, none);
+    realise_pose(none, none, true);
     // The left foot has been down for half a cycle, so its print comes first.
     for (int s : {1, 0}) {
       Footprint f;
@@ -410,7 +421,7 @@ void Walker::advance(double dt, double boundary) {
   P.stance = now;
   blend_step();
   evaluate_dofs();
-  forward_kinematics(struck, lifted);
+  realise_pose(struck, lifted);
   if (struck[0]) {
     // What the kinematics leave of the stride error (the sagittal model of the step-length correction
     // ignores, e.g., where the landing foot's reach puts it) is trimmed from stride to stride.

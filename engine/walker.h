@@ -21,6 +21,7 @@
 
 #include "engine/body.h"
 #include "engine/dof.h"
+#include "engine/foot_lock.h"
 #include "engine/path.h"
 #include "engine/pattern.h"
 #include "engine/profile.h"
@@ -151,55 +152,13 @@ class Walker {
   int step_index() const { return step_index_; }
 
  private:
-  // The stance foot: it lands on its heel (or forefoot), rolls on the heel to flat, then on the forefoot
-  // with the toes flat on the floor (see ankle_over_floor), and late in stance, with the heel high, on to the
-  // tip of the toes (the toe rocker: the ball lifts). Rolling, not sliding: the ankle's place is a function of
-  // the pitch and the toe roll alone; the foot keeps the yaw it landed with.
-  struct FootLock {
-    bool ball = false;               // rolling on the forefoot, else on the heel
-    glm::dvec3 pivot{0.0};           // the point of the floor under the ankle when the foot is flat
-    glm::dvec3 heading{1, 0, 0};     // horizontal forward direction of the foot
-    glm::dquat landing{1, 0, 0, 0};  // foot orientation at heel strike
-    double landing_pitch = 0;        // its pitch, deg (toe up +)
-    double pitch = 0;                // this frame's pitch, deg
-    double toe_bend = 0;             // this frame's midtarsal bend, deg
-    double toe_roll = 0;             // this frame's toe roll: the toes pitched down from flat about their tip, deg
-    glm::dquat foot{1, 0, 0, 0};     // this frame's stance foot orientation
-    glm::dvec3 ankle{0.0};           // this frame's stance ankle position
-    // Joint corrections at toe off, faded out early in swing (local hip and ankle rotations, knee deg).
-    glm::dquat lift_hip{1, 0, 0, 0}, lift_knee{1, 0, 0, 0}, lift_ankle{1, 0, 0, 0};
-    double lift_toe_bend = 0, lift_toe_roll = 0;
-    bool solved = false;             // stance_foot ran this frame
-    double carry_offset = 0;         // root disagreement with the trailing foot when this one took over
-    bool carry_offset_set = false;
-    double path_heading = 0;         // the path's heading when the foot landed, rad
-  };
-
   void update_gait(double speed);
   void advance(double dt, double boundary);
   void evaluate_dofs();
   void pattern_kinematics();
-  void forward_kinematics(const std::array<bool, 2>& struck, const std::array<bool, 2>& lifted);
-  void plant_feet();
-  void stance_foot(int side);
-  void reach(int side);
-  void swing_leg(int side, double tau);
-  void land(int side);
-  // max_length > 0: the hip-to-ankle distance the leg reaches at most (else kReach of its length).
-  // twist (rad): the leg turned about its hip-to-ankle line, so that a stance leg's knee follows its foot
-  // when the body has turned since it landed.
-  void solve_leg(int side, const glm::dvec3& ankle, const glm::dquat& foot, double softness, double max_length = 0,
-                 double twist = 0);
-  void leg_chain(int side);
-  void plant(int side, const glm::dvec3& ankle, const glm::dquat& foot);
-  void place_stance_foot(int side, double pitch, double toe_roll = 0);
-  glm::dvec2 ankle_over_floor(double pitch) const;
-  glm::dvec2 toe_roll_lift(double toe_roll) const;
-  glm::dvec3 stance_ankle(const FootLock& lock, double pitch, double toe_roll = 0) const;
-  static double ankle_range(double pattern_pitch);
-  static double toe_roll_range(double pattern_pitch);
-  double foot_lowest(const glm::dvec3& ankle, const glm::dquat& foot, double toe_bend) const;
-  void compute_sites();
+  // The pattern's pose, then the foot lock (FootLockJob) on it; `plant`: the first frame, the feet planted
+  // where the pattern puts them.
+  void realise_pose(const std::array<bool, 2>& struck, const std::array<bool, 2>& lifted, bool plant = false);
   void compute_com();
   double step_travel(double gain, double mean) const;
   // The hip gain with which the stance foot carries the root `want` m over one step.
@@ -210,7 +169,6 @@ class Walker {
     double height = 0, swing_back = 0;
   };
   Landing landing(double gain);
-  double landing_leg_length() const;
   // The hip gain with which one step travels `want` m, and its landing.
   double step_gain(double want, Landing& landing);
   // The hip gain and landing of step k: the gait's own, or those of its override.
@@ -259,18 +217,10 @@ class Walker {
   double draw_ = 0;
   bool pending_draw_ = false;
 
-  std::array<FootLock, 2> lock_{};
-  double legs_height_ = 0;                     // root height the stance legs give, this frame
-  double exit_offset_ = 0;                     // root height below the leading leg's at the end of double support
-  int exit_lead_ = -1;                         // which leg led that double support
+  FootLockState feet_;                         // the foot lock's state between frames
   Landing landing_gait_;                       // heel strike with the pattern's pose at the gait's gain
   Landing landing_now_;                        // that, for this frame's step (see blend_step)
-  double pattern_vertical_ = 0;                // the pattern's own vertical translation, this frame
-  std::array<glm::dquat, 2> pattern_foot_{};   // foot orientation the pattern gives, this frame
-  std::array<double, 2> pattern_leg_{};        // hip-to-ankle distance the pattern gives, this frame
-  std::array<glm::dquat, 2> pattern_hip_{};    // local hip rotation the pattern gives, this frame
-  std::array<glm::dquat, 2> pattern_knee_{};
-  std::array<glm::dquat, 2> pattern_ankle_rot_{};
+  PatternLegs legs_;                           // the legs as the pattern poses them, this frame
 
   Pose pose_;
   FootprintTrail prints_;

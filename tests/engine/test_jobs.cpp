@@ -119,3 +119,78 @@ TEST(Jobs, ForwardKinematicsKeepsTheBonesAndReproducesTheWalkersPose) {
   EXPECT_NE((ComJob{&body, {joints.data(), n}, {sites.data(), n - 1}, {coms.data(), n}}.validate()).find("as many"), std::string::npos);
   EXPECT_FALSE((SitesJob{nullptr, {worlds.data(), n}, {joints.data(), n}, {sites.data(), n}}.run()));
 }
+
+namespace {
+
+// A body standing at rest (every joint at its rest rotation), its root `height` m over the floor, as the
+// pattern would pose it: the pose and the legs the foot lock takes in.
+void stand(const Body& body, double height, Pose& pose, PatternLegs& legs) {
+  pose = Pose{};
+  pose.local_rotation.fill(glm::dquat(1, 0, 0, 0));
+  pose.root_position = glm::dvec3(0, height, 0);
+  pose.stance = {true, true};
+  pose.phase = 0.1;  // in double support
+  pose.stance_fraction = 0.6;
+  ASSERT_TRUE((ForwardKinematicsJob{&body, {&pose.root_position, 1}, {&pose.local_rotation, 1}, {&pose.world_rotation, 1},
+                                    {&pose.joint_position, 1}}
+                   .run()));
+  const Joint hips[2] = {Joint::RHip, Joint::LHip}, ankles[2] = {Joint::RAnkle, Joint::LAnkle};
+  const Joint knees[2] = {Joint::RKnee, Joint::LKnee};
+  for (int s = 0; s < 2; ++s) {
+    legs.foot[s] = pose.world_rotation[index(ankles[s])];
+    legs.hip[s] = pose.local_rotation[index(hips[s])];
+    legs.knee[s] = pose.local_rotation[index(knees[s])];
+    legs.ankle[s] = pose.local_rotation[index(ankles[s])];
+    legs.leg[s] = glm::length(pose.joint(ankles[s]) - pose.joint(hips[s]));
+  }
+}
+
+}  // namespace
+
+// The foot lock on its own: a body standing at rest, posed anywhere above the floor, is set down on its feet
+// (the lowest point of each foot on the floor, the legs at the pattern's length, just short of straight), and
+// frame after frame nothing moves: the feet stay where they were planted. It refuses missing inputs and a
+// negative time step, writing nothing.
+TEST(Jobs, FootLockSetsAStandingBodyOnItsFeetAndKeepsThemStill) {
+  const Body body = Body::from_height(1.70);
+  const WalkPath path = WalkPath::straight(0, 0);
+  Pose pose;
+  PatternLegs legs;
+  stand(body, 0.3, pose, legs);
+  FootLockState state;
+  double progress = 0, heading = 0;
+  FootLockJob job;
+  job.body = &body, job.path = &path, job.pattern = &legs, job.progress = &progress, job.heading = &heading;
+  job.state = &state, job.pose = &pose, job.plant = true;
+  ASSERT_EQ(job.validate(), "");
+  ASSERT_TRUE(job.run());
+  const double straight = body.dims().thigh + body.dims().shank;
+  const glm::dvec3 ankle_r = pose.joint(Joint::RAnkle), ankle_l = pose.joint(Joint::LAnkle);
+  for (Joint a : {Joint::RAnkle, Joint::LAnkle})
+    EXPECT_NEAR(foot_lowest(body, pose.joint(a), pose.world_rotation[index(a)], 0.0), 0.0, 1e-6);
+  EXPECT_NEAR(glm::length(ankle_r - pose.joint(Joint::RHip)), straight, 0.005);
+  EXPECT_LT(glm::length(ankle_r - pose.joint(Joint::RHip)), straight);
+  EXPECT_NEAR(ankle_r.y, body.dims().ankle_height, 0.002);
+  const double root = pose.root_position.y;
+  job.plant = false;
+  job.dt = 0.01;
+  for (int i = 0; i < 10; ++i) {
+    stand(body, 0.3, pose, legs);  // the pattern poses it the same way each frame
+    ASSERT_TRUE(job.run());
+    EXPECT_LT(glm::length(pose.joint(Joint::RAnkle) - ankle_r), 1e-9);
+    EXPECT_LT(glm::length(pose.joint(Joint::LAnkle) - ankle_l), 1e-9);
+    EXPECT_NEAR(pose.root_position.y, root, 1e-9);
+  }
+  EXPECT_DOUBLE_EQ(progress, 0.0);
+  // Refused, and nothing written.
+  FootLockJob bad = job;
+  bad.dt = -0.01;
+  EXPECT_NE(bad.validate().find("dt"), std::string::npos);
+  const Pose before = pose;
+  EXPECT_FALSE(bad.run());
+  bad = job;
+  bad.state = nullptr;
+  EXPECT_FALSE(bad.validate().empty());
+  EXPECT_FALSE(bad.run());
+  EXPECT_EQ(pose.root_position, before.root_position);
+}

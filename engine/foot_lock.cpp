@@ -1,9 +1,10 @@
-// The walker's foot lock: the stance foot rolling on its rockers without sliding, the root carried by the
-// stance legs, the leg IK that keeps each planted foot on its footprint, and the swing leg that clears the
-// floor and lands (see walker.h).
-#include "engine/walker.h"
+// The foot lock (see foot_lock.h): the stance foot rolling on its rockers without sliding, the root carried
+// by the stance legs, the leg IK that keeps each planted foot on its footprint, and the swing leg that clears
+// the floor and lands.
+#include "engine/foot_lock.h"
 
 #include "engine/jobs.h"
+#include "engine/walker.h"
 #include "engine/walker_internal.h"
 
 #include <algorithm>
@@ -13,6 +14,70 @@ namespace agewalk {
 
 using namespace walker_detail;
 
+namespace {
+
+// One frame of the foot lock: the job's inputs and state under the names the walker gave them.
+class FootLockRun {
+ public:
+  explicit FootLockRun(const FootLockJob& j)
+      : body_(*j.body), path_(*j.path), pose_(*j.pose), lock_(j.state->feet), legs_height_(j.state->legs_height),
+        exit_offset_(j.state->exit_offset), exit_lead_(j.state->exit_lead), pattern_foot_(j.pattern->foot),
+        pattern_hip_(j.pattern->hip), pattern_knee_(j.pattern->knee), pattern_ankle_rot_(j.pattern->ankle),
+        pattern_leg_(j.pattern->leg), pattern_vertical_(j.pattern->vertical), s_(*j.progress), heading_(*j.heading),
+        last_dt_(j.dt), landing_now_{j.landing_height} {}
+
+  void forward_kinematics(const std::array<bool, 2>& struck, const std::array<bool, 2>& lifted);
+  void plant_feet();
+
+ private:
+  struct Landing {
+    double height;
+  };
+  void stance_foot(int side);
+  void reach(int side);
+  void swing_leg(int side, double tau);
+  void land(int side);
+  // max_length > 0: the hip-to-ankle distance the leg reaches at most (else kReach of its length).
+  // twist (rad): the leg turned about its hip-to-ankle line, so that a stance leg's knee follows its foot
+  // when the body has turned since it landed.
+  void solve_leg(int side, const glm::dvec3& ankle, const glm::dquat& foot, double softness, double max_length = 0,
+                 double twist = 0);
+  void leg_chain(int side);
+  void plant(int side, const glm::dvec3& ankle, const glm::dquat& foot);
+  void place_stance_foot(int side, double pitch, double toe_roll = 0);
+  glm::dvec2 ankle_over_floor(double pitch) const { return agewalk::ankle_over_floor(body_, pitch); }
+  glm::dvec2 toe_roll_lift(double toe_roll) const;
+  glm::dvec3 stance_ankle(const FootLock& lock, double pitch, double toe_roll = 0) const;
+  static double ankle_range(double pattern_pitch);
+  static double toe_roll_range(double pattern_pitch);
+  double foot_lowest(const glm::dvec3& ankle, const glm::dquat& foot, double toe_bend) const {
+    return agewalk::foot_lowest(body_, ankle, foot, toe_bend);
+  }
+  double landing_leg_length() const { return agewalk::landing_leg_length(body_); }
+  void compute_sites();
+  glm::dvec3 forward_dir() const { return {std::cos(heading_), 0.0, -std::sin(heading_)}; }
+
+  const Body& body_;
+  const WalkPath& path_;
+  Pose& pose_;
+  std::array<FootLock, 2>& lock_;
+  double& legs_height_;
+  double& exit_offset_;
+  int& exit_lead_;
+  const std::array<glm::dquat, 2>& pattern_foot_;
+  const std::array<glm::dquat, 2>& pattern_hip_;
+  const std::array<glm::dquat, 2>& pattern_knee_;
+  const std::array<glm::dquat, 2>& pattern_ankle_rot_;
+  const std::array<double, 2>& pattern_leg_;
+  const double pattern_vertical_;
+  double& s_;
+  double& heading_;
+  const double last_dt_;
+  const Landing landing_now_;
+};
+
+}  // namespace
+
 // The foot's contact with the floor (sagittal, in the frame of its heading: x forward, y up), after the
 // rockers of stance: the heel rolls on an arc centred at the ankle with the ankle's height as radius, the
 // heel point (kHeelArc behind straight down) being its end, so that the ankle stays at the same height
@@ -21,7 +86,7 @@ using namespace walker_detail;
 // midtarsal joint, which stays put while the toes stay flat on the floor. Where the ankle is
 // relative to the point of the floor under it at foot flat, for a pitch (deg, toe up +): path-independent,
 // so that rolling forth and back is consistent and nothing slips.
-glm::dvec2 Walker::ankle_over_floor(double pitch) const {
+glm::dvec2 ankle_over_floor(const Body& body_, double pitch) {
   const BodyDimensions& d = body_.dims();
   const double r = d.ankle_height, arc = kHeelArc * kDeg, p = pitch * kDeg;
   if (p >= 0 && p < arc) return {-r * p, r};
@@ -42,7 +107,7 @@ glm::dvec2 Walker::ankle_over_floor(double pitch) const {
 // The toe rocker: how far the midtarsal joint (and with it the whole foot) moves, forward and up, when the
 // toes pitch down from flat by `toe_roll` deg about their tip, which stays where it is on the floor (the
 // ball lifts). People roll on to the tips of their toes in pre-swing (Perry's fourth rocker).
-glm::dvec2 Walker::toe_roll_lift(double toe_roll) const {
+glm::dvec2 FootLockRun::toe_roll_lift(double toe_roll) const {
   if (toe_roll <= 0) return {0.0, 0.0};
   const glm::dvec3 t = body_.site_offset(Site::RToe);  // the tip, from the midtarsal joint: forward, down
   double s, c;
@@ -54,14 +119,14 @@ glm::dvec2 Walker::toe_roll_lift(double toe_roll) const {
 }
 
 // Where a planted foot's ankle is at a pitch and toe roll: over its floor reference, along its heading.
-glm::dvec3 Walker::stance_ankle(const FootLock& L, double pitch, double toe_roll) const {
+glm::dvec3 FootLockRun::stance_ankle(const FootLock& L, double pitch, double toe_roll) const {
   const glm::dvec2 a = ankle_over_floor(pitch) + toe_roll_lift(toe_roll);
   return L.pivot + a.x * L.heading + glm::dvec3(0, a.y, 0);
 }
 
 // The lowest point of a foot (m, world height) with the ankle at `ankle`, oriented `foot`, its toes bent by
 // `toe_bend` deg at the midtarsal joint: the heel arc, the heel point, the ball and the toe tip.
-double Walker::foot_lowest(const glm::dvec3& ankle, const glm::dquat& foot, double toe_bend) const {
+double foot_lowest(const Body& body_, const glm::dvec3& ankle, const glm::dquat& foot, double toe_bend) {
   const double r = body_.dims().ankle_height;
   const double p = pitch_of(foot);
   const double arc_bottom = ankle.y - r * std::cos((p - std::clamp(p, 0.0, kHeelArc)) * kDeg);
@@ -76,7 +141,7 @@ double Walker::foot_lowest(const glm::dvec3& ankle, const glm::dquat& foot, doub
 // Stance: where the ankle must be this frame for the foot to roll without slipping. The foot pitch follows
 // the pattern, but while the heel is down it never pitches the toes into the floor, and once the pattern
 // lifts the heel it never comes down again in this stance.
-void Walker::stance_foot(int s) {
+void FootLockRun::stance_foot(int s) {
   FootLock& L = lock_[s];
   if (L.solved) return;
   L.solved = true;
@@ -85,7 +150,7 @@ void Walker::stance_foot(int s) {
   place_stance_foot(s, L.ball ? std::min(pattern_pitch, 0.0) : std::max(pattern_pitch, 0.0));
 }
 
-void Walker::place_stance_foot(int s, double pitch, double toe_roll) {
+void FootLockRun::place_stance_foot(int s, double pitch, double toe_roll) {
   FootLock& L = lock_[s];
   L.pitch = pitch;
   L.toe_roll = L.ball ? toe_roll : 0.0;
@@ -97,12 +162,12 @@ void Walker::place_stance_foot(int s, double pitch, double toe_roll) {
 // How far the stance ankle may depart from the pattern's pitch to fit the leg: nothing while the heel is
 // down, growing to kStanceAnkleRange as the pattern lifts it (so that nothing jumps when it does). A foot pitched nearly upright (some patterns raise the heel that far before toe off) is given none either:
 // raising its heel further barely brings the ankle nearer the hip, so the knee takes it.
-double Walker::ankle_range(double pattern_pitch) {
+double FootLockRun::ankle_range(double pattern_pitch) {
   return kStanceAnkleRange * smoothstep(0.0, 10.0, -pattern_pitch) * (1.0 - smoothstep(55.0, 70.0, -pattern_pitch));
 }
 
 // How far the toes may roll about their tip: nothing until the heel is well up, then up to kToeRollMax.
-double Walker::toe_roll_range(double pattern_pitch) {
+double FootLockRun::toe_roll_range(double pattern_pitch) {
   return kToeRollMax * smoothstep(kToeRollFrom, kToeRollFull, -pattern_pitch);
 }
 
@@ -138,7 +203,7 @@ double illinois(F f, double x0, double x1, double f0, double f1, double start) {
 // the heel rises or comes down (never below flat) until the hip-to-ankle distance is the pattern's, so
 // that the knee keeps the pattern's flexion and the ankle, which moves the hip least for a degree, takes
 // what the two legs of double support disagree on. On the heel the knee takes it (solve_leg).
-void Walker::reach(int s) {
+void FootLockRun::reach(int s) {
   FootLock& L = lock_[s];
   const glm::dvec3 hip = pose_.joint_position[kHip[s]];
   const double lmax = kReach * (body_.dims().thigh + body_.dims().shank);
@@ -220,7 +285,7 @@ void Walker::reach(int s) {
 }
 
 // Re-runs one leg's chain (hip, knee, ankle, midtarsal) after its local rotations changed.
-void Walker::leg_chain(int s) {
+void FootLockRun::leg_chain(int s) {
   Pose& P = pose_;
   for (int j : {kHip[s], kKnee[s], kAnkle[s], kMid[s]}) {
     const auto ju = static_cast<std::size_t>(j);
@@ -233,7 +298,7 @@ void Walker::leg_chain(int s) {
 // Swing: the pattern's joint angles carrying the toe-off correction, which fades out early in swing; late
 // in swing the leg reaches for the ground so that the foot's lowest point meets it at heel strike, and it
 // never goes below it. Corrections are blended in joint space, so no angle ever jumps.
-void Walker::swing_leg(int s, double tau) {
+void FootLockRun::swing_leg(int s, double tau) {
   Pose& P = pose_;
   FootLock& L = lock_[s];
   const glm::dquat identity(1, 0, 0, 0);
@@ -299,14 +364,14 @@ void Walker::swing_leg(int s, double tau) {
 }
 
 // Heel strike: the foot is planted where its swing brought it, on the point that touches first.
-void Walker::land(int s) {
+void FootLockRun::land(int s) {
   swing_leg(s, 1.0);
   plant(s, pose_.joint_position[kAnkle[s]], pose_.world_rotation[kAnkle[s]]);
 }
 
 // Plants a foot with its ankle at `ankle` and orientation `foot`: the floor reference under the ankle at
 // foot flat follows from the pitch.
-void Walker::plant(int s, const glm::dvec3& ankle, const glm::dquat& foot) {
+void FootLockRun::plant(int s, const glm::dvec3& ankle, const glm::dquat& foot) {
   FootLock& L = lock_[s];
   L.landing = foot;
   L.landing_pitch = pitch_of(foot);
@@ -328,7 +393,7 @@ void Walker::plant(int s, const glm::dvec3& ankle, const glm::dquat& foot) {
 // orientation `foot` in the world. Soft: close to full extension the reach is compressed smoothly towards
 // the leg length, so the knee never snaps straight (the singularity of two-bone IK); stance targets are
 // kept within reach by the foot roll instead, and solved exactly.
-void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, double softness, double max_length,
+void FootLockRun::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, double softness, double max_length,
                        double twist) {
   Pose& P = pose_;
   const double l1 = body_.dims().thigh, l2 = body_.dims().shank;
@@ -356,24 +421,22 @@ void Walker::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, d
   leg_chain(s);
 }
 
-void Walker::compute_sites() {
+void FootLockRun::compute_sites() {
   Pose& P = pose_;
   SitesJob{&body_, {&P.world_rotation, 1}, {&P.joint_position, 1}, {&P.site_position, 1}}.run();
 }
 
 // Plants both feet where the pattern puts them, for the first frame.
-void Walker::plant_feet() {
+void FootLockRun::plant_feet() {
   Pose& P = pose_;
-  pattern_kinematics();  // the root at height 0: only where the feet are on the ground matters here
   for (int s = 0; s < 2; ++s) {
     lock_[s] = FootLock{};
     plant(s, P.joint_position[kAnkle[s]], pattern_foot_[s]);
   }
 }
 
-void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::array<bool, 2>& lifted) {
+void FootLockRun::forward_kinematics(const std::array<bool, 2>& struck, const std::array<bool, 2>& lifted) {
   Pose& P = pose_;
-  pattern_kinematics();
   lock_[0].solved = lock_[1].solved = false;
   // The root is carried by the stance foot: placed so that the planted point is where the pattern's pose
   // puts it relative to the root; across double support it passes smoothly from the trailing foot to the
@@ -470,7 +533,7 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
       if (c > 0) y_legs -= c * kLetDown * smooth_positive(y_legs - landing_now_.height);
     }
     legs_height_ = y_legs;
-    const glm::dvec2 from = options_.path.point(s_), to = options_.path.point(x);
+    const glm::dvec2 from = path_.point(s_), to = path_.point(x);
     const glm::dvec3 shift(to.x - from.x, 0.0, to.y - from.y);
     s_ = x;
     P.root_position += shift;
@@ -533,7 +596,28 @@ void Walker::forward_kinematics(const std::array<bool, 2>& struck, const std::ar
     }
   }
   compute_sites();
-  heading_ = options_.path.heading(s_);
+  heading_ = path_.heading(s_);
+}
+
+// The swing leg lands with its knee bent at least kLandingKnee.
+double landing_leg_length(const Body& body) {
+  const double l1 = body.dims().thigh, l2 = body.dims().shank;
+  return std::sqrt(l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kLandingKnee * kDeg));
+}
+
+std::string FootLockJob::validate() const {
+  if (!body || !path || !pattern || !progress || !heading || !state || !pose) return "a body, path, pattern, progress, heading, state and pose are required";
+  if (!(dt >= 0)) return "dt must be >= 0";
+  if (!std::isfinite(*progress)) return "the progress must be finite";
+  return "";
+}
+
+bool FootLockJob::run() const {
+  if (!validate().empty()) return false;
+  FootLockRun r(*this);
+  if (plant) r.plant_feet();
+  r.forward_kinematics(struck, lifted);
+  return true;
 }
 
 }  // namespace agewalk
