@@ -490,15 +490,20 @@ void FootLockRun::forward_kinematics(const std::array<bool, 2>& struck, const st
     } else if (carries[0] || carries[1]) {
       x = x_from[carries[0] ? 0 : 1];
     }
-    // The height passes from the trailing leg to the leading one over double support (kHeightHandover).
+    // The height passes from the trailing leg to the leading one early in double support (over
+    // kHeightHandover of it, eased out): the leading leg, which lands nearly straight, carries the body up as
+    // the hip passes over its heel, so that its knee does not snap further and back.
     
     if (carries[0] && carries[1]) {
       const double phase_of[2] = {P.phase, wrap01(P.phase + 0.5)};
       const int lead = phase_of[0] < phase_of[1] ? 0 : 1;
-      const double wy = smoothstep(0.0, kHeightHandover, phase_of[lead] / std::max(P.stance_fraction - 0.5, 1e-6));
+      const double ty = std::clamp(phase_of[lead] / std::max(P.stance_fraction - 0.5, 1e-6) / kHeightHandover, 0.0, 1.0);
+      const double wy = 1.0 - (1.0 - ty) * (1.0 - ty);
       const double trail = height_from(1 - lead, x);
       const double landed = trail - kLetDown * smooth_positive(trail - landing_now_.height);
-      const double lead_height = height_from(lead, x);
+      // The leading leg keeps at least the knee it landed with (a straighter pattern knee is let into
+      // over loading response as the pattern's own flexion passes it).
+      const double lead_height = height_over(lead, x, lock_[lead].ankle, std::min(pattern_leg_[lead], landing_leg_length()));
       y_legs = (1.0 - wy) * landed + wy * lead_height;
       // Above what the trailing leg reaches with its heel raised as far as reach() lets the ankle go, the
       // two legs share the difference: the leading leg's knee flexes more (loading response), the trailing
