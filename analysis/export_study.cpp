@@ -103,7 +103,7 @@ std::vector<ExportedFile> export_study(const StudyResult& study, const std::stri
                                 : format == "mot" ? mot(s)
                                 : format == "grf" ? grf_mot(s)
                                                   : c3d(s));
-    written.push_back({paths[i], s.trial.frames(), ""});
+    written.push_back({paths[i], s.trial.frames(), "", s.subject.subject.label});
   }
   for (std::size_t i = 0; i < study.subjects.size(); ++i)
     if (std::find(exported.begin(), exported.end(), i) == exported.end())

@@ -26,6 +26,7 @@ struct ExportedFile {
   std::string path;
   std::size_t frames = 0;  // 0 for the metrics file
   std::string note;        // for a subject left out (path empty): why
+  std::string label;       // the subject written (empty for the metrics file)
 };
 
 // Writes the study in `format` to `path` (temporary file, then rename, for each file). Throws LoadError

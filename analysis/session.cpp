@@ -254,6 +254,50 @@ void check_named(const std::string& file, const std::string& key, const std::str
 
 }  // namespace
 
+void check_pattern_name(const std::string& source, const std::string& key, const std::string& name) {
+  check_named<Pattern>(source, key, name);
+}
+void check_speed_law_name(const std::string& source, const std::string& key, const std::string& name) {
+  check_named<SpeedLaw>(source, key, name);
+}
+void check_gait_name(const std::string& source, const std::string& key, const std::string& name) {
+  check_named<Profile>(source, key, name);
+}
+
+void check_gait_angles(const std::string& source, const std::string& key, const std::string& pattern,
+                       const std::string& gait) {
+  check_gait_angles(source, key, Pattern::named_or_file(pattern), pattern, Profile::named_or_file(gait), gait);
+}
+
+void check_gait_angles(const std::string& source, const std::string& key, const Pattern& p,
+                       const std::string& pattern, const Profile& profile, const std::string& gait) {
+  struct Range {
+    Dof dof;
+    const char* name;
+    double lo, hi;  // deg
+  };
+  // Generous bounds of the sagittal joints in walking (a knee may hyperextend a few degrees, not bend back).
+  static const Range ranges[] = {{Dof::HipFlexion, "hip flexion", -40.0, 90.0},
+                                 {Dof::KneeFlexion, "knee flexion", -10.0, 110.0},
+                                 {Dof::AnkleFlexion, "ankle dorsiflexion", -50.0, 40.0}};
+  for (const ProfileKey& k : profile.keys()) {
+    const double rv = std::clamp(k.rv, 0.05, p.laws().rv_max);
+    Personification pers;
+    profile.at(rv, pers);
+    const double rds = p.laws().relative_support(p.laws().cycle_duration(rv));
+    for (const Range& r : ranges) {
+      for (int i = 0; i < 100; ++i) {
+        const double a = pers.apply(r.dof, p.evaluate(r.dof, rv, rds, i / 100.0));
+        if (a >= r.lo && a <= r.hi) continue;
+        char b[200];
+        std::snprintf(b, sizeof b, " makes the %s %.1f deg at %d %% of the cycle at RV %.2f%s with the ", r.name, a, i, k.rv,
+                      r.dof == Dof::KneeFlexion && a < r.lo ? " (the knee bent backwards)" : "");
+        throw LoadError(source, key, gait + b + pattern + " pattern; it must stay within " + range(r.lo, r.hi) + " deg");
+      }
+    }
+  }
+}
+
 Session Session::load(const std::string& path) {
   Session s = from_json_text(read_text_file(path), path);
   const auto slash = path.find_last_of('/');
@@ -277,7 +321,10 @@ Session Session::load(const std::string& path) {
     const Subject& sub = s.subjects[i];
     const std::string where = "subjects[" + std::to_string(i) + "].";
     if (!sub.pattern.empty()) check_named<Pattern>(path, where + "pattern", sub.pattern);
-    if (!sub.gait.empty()) check_named<Profile>(path, where + "gait", sub.gait);
+    if (!sub.gait.empty()) {
+      check_named<Profile>(path, where + "gait", sub.gait);
+      check_gait_angles(path, where + "gait", sub.pattern.empty() ? s.pattern : sub.pattern, sub.gait);
+    }
   }
   return s;
 }

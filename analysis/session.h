@@ -2,6 +2,7 @@
 // refuses the whole file on the first error, so a bad file never replaces a good session.
 #pragma once
 
+#include "engine/pattern.h"
 #include "engine/subject.h"
 
 #include <array>
@@ -62,6 +63,20 @@ struct Session {
   std::string to_json_text() const;
   void save(const std::string& path) const;  // atomic
 };
+
+// That a pattern, speed law or gait (a built-in name or a file) loads; else a LoadError naming `source` (a
+// session file or a command-line option) and `key`, saying what is wrong with it.
+void check_pattern_name(const std::string& source, const std::string& key, const std::string& name);
+void check_speed_law_name(const std::string& source, const std::string& key, const std::string& name);
+void check_gait_name(const std::string& source, const std::string& key, const std::string& name);
+// That a gait, personifying a pattern, keeps the hip, knee and ankle within what a body can do at each of its
+// key speeds (the knee, say, never bent backwards beyond 10 deg); else a LoadError naming `source` and `key`
+// with the angle, where in the cycle and the allowed range.
+void check_gait_angles(const std::string& source, const std::string& key, const std::string& pattern,
+                       const std::string& gait);
+// The same for a loaded pattern and gait; `gait_name` and `pattern_name` are how the message names them.
+void check_gait_angles(const std::string& source, const std::string& key, const Pattern& pattern,
+                       const std::string& pattern_name, const Profile& gait, const std::string& gait_name);
 
 // Each subject's "match" names a recorded subject (one with a "trial") of the same list; else LoadError naming
 // the file and the subject's key.

@@ -126,7 +126,10 @@ Subject parse_subject(const std::string& spec, int n) {
     else if (k == "leg_length") s.leg_length = parse_number(spec, k, v, L::kLegMin, L::kLegMax);
     else if (k == "mass") s.mass = parse_number(spec, k, v, L::kMassMin, L::kMassMax);
     else if (k == "speed") s.speed = parse_speed_spec(v, "--subject " + spec, k);
-    else if (k == "gait") s.gait = v;
+    else if (k == "gait") {
+      check_gait_name("--subject " + spec, k, v);
+      s.gait = v;
+    }
     else if (k == "trial") s.trial = v;
     else if (k == "match") s.match = v;
     else if (k == "path") path_spec = v;
@@ -219,6 +222,7 @@ Session build_session(const CommonArgs& o) {
     d.label = "subject1";
     s.subjects.push_back(d);
   }
+  const std::size_t first_given = s.subjects.size();
   for (std::size_t i = 0; i < o.subjects.size(); ++i)
     s.subjects.push_back(parse_subject(o.subjects[i], static_cast<int>(s.subjects.size() + 1)));
   if (s.subjects.size() > static_cast<std::size_t>(SubjectLimits::kSubjectsMax))
@@ -241,9 +245,20 @@ Session build_session(const CommonArgs& o) {
       if (q.trial.empty() && q.match.empty()) s.title += " (" + format_number(q.age) + " y)";
     }
   }
-  if (!o.pattern.empty()) s.pattern = o.pattern;
-  if (!o.speed_law.empty()) s.speed_law = o.speed_law;
+  if (!o.pattern.empty()) {
+    check_pattern_name("--pattern", "", o.pattern);
+    s.pattern = o.pattern;
+  }
+  if (!o.speed_law.empty()) {
+    check_speed_law_name("--speed-law", "", o.speed_law);
+    s.speed_law = o.speed_law;
+  }
   if (o.match_speed > 0) s.match_speed = o.match_speed;
+  // A gait given on the command line, with the pattern it personifies (the session's or --pattern).
+  for (std::size_t i = first_given; i < s.subjects.size(); ++i)
+    if (!s.subjects[i].gait.empty())
+      check_gait_angles("--subject " + o.subjects[i - first_given], "gait",
+                        s.subjects[i].pattern.empty() ? s.pattern : s.subjects[i].pattern, s.subjects[i].gait);
   return s;
 }
 
@@ -276,12 +291,21 @@ RenderOptions view_options(const Session& session, const ViewArgs& v, int width,
   RenderOptions ropt = render_options(session);
   ropt.width = width;
   ropt.height = height;
-  if (!v.layout.empty()) ropt.layout = parse_layout(v.layout);
-  if (!v.camera.empty()) ropt.camera = parse_camera(v.camera);
+  // A name the views do not know is said with the option that gave it.
+  auto option = [](const char* name, auto parse) {
+    try {
+      return parse();
+    } catch (const std::invalid_argument& e) {
+      throw LoadError(name, "", e.what());
+    }
+  };
+  if (!v.layout.empty()) ropt.layout = option("--layout", [&] { return parse_layout(v.layout); });
+  if (!v.camera.empty()) ropt.camera = option("--camera", [&] { return parse_camera(v.camera); });
   ropt.style.phases = v.phases;
-  if (!v.body.empty()) ropt.style.body = parse_body_look(v.body);
+  if (!v.body.empty()) ropt.style.body = option("--body", [&] { return parse_body_look(v.body); });
   if (v.forces) ropt.style.forces = true;
-  if (!v.charts.empty()) ropt.charts = v.charts == "none" ? std::vector<ChartKind>{} : parse_charts(split_list(v.charts));
+  if (!v.charts.empty())
+    ropt.charts = v.charts == "none" ? std::vector<ChartKind>{} : option("--charts", [&] { return parse_charts(split_list(v.charts)); });
   return ropt;
 }
 

@@ -128,6 +128,7 @@ int export_command(const ExportArgs& a, std::ostream& out) {
     if (s.trial.recorded) resample(s, rate);
   for (const ExportedFile& f : export_study(r, a.to, a.output)) {
     if (!f.note.empty()) print(out, "%s\n", f.note.c_str());
+    else if (f.frames > 0 && !f.label.empty()) print(out, "wrote %s (%s, %zu frames)\n", f.path.c_str(), f.label.c_str(), f.frames);
     else if (f.frames > 0) print(out, "wrote %s (%zu frames)\n", f.path.c_str(), f.frames);
     else print(out, "wrote %s\n", f.path.c_str());
   }
@@ -316,7 +317,8 @@ int snapshot_command(const SnapshotArgs& a, std::ostream& out) {
   StudyOptions opt;
   opt.strides = a.common.strides;
   const StudyResult study = run_study_for_clock(session, opt, a.time + 0.5);
-  const RenderOptions ropt = view_options(session, a.views, a.width, a.height);
+  const RenderOptions ropt = view_options(session, a.views, a.width > 0 ? a.width : session.video.width,
+                                          a.height > 0 ? a.height : session.video.height);
   Renderer renderer(study, ropt);
   renderer.draw(a.time);
   renderer.save_png(a.output);
@@ -472,8 +474,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   add_common(snapshot, sa.common);
   snapshot->add_option("--time", sa.time, "Time on the session's clock (s)")->check(in_range(0.0, 3600.0))->required();
   snapshot->add_option("--output", sa.output, "PNG file")->required();
-  snapshot->add_option("--width", sa.width, "Image width")->check(in_range(320, 3840))->capture_default_str();
-  snapshot->add_option("--height", sa.height, "Image height")->check(in_range(240, 2160))->capture_default_str();
+  snapshot->add_option("--width", sa.width, "Image width (default: the session's video width)")->check(in_range(320, 3840));
+  snapshot->add_option("--height", sa.height, "Image height (default: the session's video height)")->check(in_range(240, 2160));
   add_views(snapshot, sa.views);
 
   std::string check_path;

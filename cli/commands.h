@@ -94,7 +94,7 @@ struct SnapshotArgs {
   ViewArgs views;
   std::string output;
   double time = 1.0;
-  int width = 1280, height = 720;
+  int width = 0, height = 0;  // 0: the session's video size
 };
 struct ReferenceArgs {
   std::string winter, fukuchi;  // calibration data files

@@ -239,7 +239,18 @@ void Document::remove_subject(std::size_t i) {
   emit studyChanged();
 }
 
+void Document::check_profile(std::size_t i, const Profile& p) const {
+  if (!pattern_) return;
+  const Subject& sub = session_.subjects.at(i);
+  const std::string pattern = sub.pattern.empty() ? session_.pattern : sub.pattern;
+  check_gait_angles(sub.label, "gait", sub.pattern.empty() ? *pattern_ : Pattern::named_or_file(sub.pattern), pattern, p,
+                    p.name());
+}
+
 void Document::set_profile(std::size_t i, std::optional<Profile> p) {
+  // A gait that would bend a joint beyond what a body can (the knee backwards, say) is refused, and the
+  // subject keeps the one it had.
+  if (p) check_profile(i, *p);
   overrides_.at(i) = std::move(p);
   subject_changed(i);
 }

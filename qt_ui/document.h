@@ -47,6 +47,8 @@ class Document : public QObject {
   // A label for a new subject, unlike every other: `wanted`, else `wanted 2`, `wanted 3` ...
   std::string free_label(const std::string& wanted) const;
   // An edited profile for subject i (replaces its age profile or gait file), or back to it (nullopt).
+  // Throws LoadError when the gait would bend one of subject i's joints beyond what a body can.
+  void check_profile(std::size_t i, const Profile& p) const;
   void set_profile(std::size_t i, std::optional<Profile> p);
   const std::optional<Profile>& edited_profile(std::size_t i) const { return overrides_.at(i); }
 

@@ -247,6 +247,14 @@ void ProfileEditor::cell_edited(int, int) {
     return;
   }
   p.set_name(p.name() + (p.name().find("edited") == std::string::npos ? " (edited)" : ""));
+  try {
+    // Refused when it would bend a joint beyond what a body can: the subject keeps its gait.
+    doc_.check_profile(static_cast<std::size_t>(i), p);
+  } catch (const std::exception& e) {
+    hooks_.show_error("Profile editor", e.what());
+    refresh();
+    return;
+  }
   if (hooks_.edit_started) hooks_.edit_started(edit);  // an edit refused above is not timed: nothing would replot it
   doc_.set_profile(static_cast<std::size_t>(i), p);
 }

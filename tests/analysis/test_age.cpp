@@ -1,6 +1,8 @@
 // The age model against what it must show: docs/MODEL.md section 4 and the calibration data.
+#include "analysis/session.h"
 #include "analysis/study.h"
 #include "engine/age_model.h"
+#include "engine/error.h"
 
 #include <gtest/gtest.h>
 
@@ -160,4 +162,38 @@ TEST(Trial, CyclesAreNormalisedTo101SamplesPerSide) {
   EXPECT_GT(r.subjects[0].metrics.knee_flexion_stance_max, 8);
   EXPECT_GT(c.toe_off_pct[0], 60);
   EXPECT_LT(c.toe_off_pct[0], 70);
+}
+
+// A gait may personify a pattern only within what a body can do: every built-in gait and every stage of the
+// age model passes with both patterns; a knee offset of -30 deg (the knee bent backwards) or a hip scaled
+// threefold is refused, naming where, the angle, the place in the cycle and the allowed range.
+TEST(AgeModel, AGaitThatBendsAJointBeyondABodysRangeIsRefused) {
+  for (const char* pattern : {"normative", "classic"}) {
+    for (const std::string& gait : Profile::builtin_names()) EXPECT_NO_THROW(check_gait_angles("s", "gait", pattern, gait)) << gait;
+    for (double age : {20.0, 50.0, 66.0, 80.0, 95.0}) {
+      const Profile p = AgeModel::builtin().profile_for(age);
+      EXPECT_NO_THROW(check_gait_angles("s", "gait", Pattern::builtin(pattern), pattern, p, p.name())) << age;
+    }
+  }
+  auto with = [](Dof d, double scale, double offset) {
+    ProfileKey k;
+    k.values.scale[index(d)] = scale;
+    k.values.offset[index(d)] = offset;
+    Profile p;
+    p.set_name("odd");
+    p.set_keys({k});
+    return p;
+  };
+  try {
+    check_gait_angles("s.agewalk.json", "subjects[0].gait", Pattern::builtin("normative"), "normative",
+                      with(Dof::KneeFlexion, 1.0, -30.0), "odd.gait.json");
+    ADD_FAILURE() << "a knee bent backwards was taken";
+  } catch (const LoadError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("s.agewalk.json: key 'subjects[0].gait': odd.gait.json makes the knee flexion -"), std::string::npos) << m;
+    EXPECT_NE(m.find("(the knee bent backwards)"), std::string::npos) << m;
+    EXPECT_NE(m.find("[-10, 110] deg"), std::string::npos) << m;
+  }
+  EXPECT_THROW(check_gait_angles("s", "gait", Pattern::builtin("normative"), "normative", with(Dof::HipFlexion, 4.0, 0.0), "hip"),
+               LoadError);
 }

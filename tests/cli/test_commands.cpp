@@ -239,6 +239,7 @@ TEST(Commands, ARecordedTrialIsASubjectBesideItsAgeMatchedModel) {
   const CliResult some = run({"export", session, "--to", "bvh", "--output", bvh});
   ASSERT_EQ(some.code, cli::kOk) << some.err;
   EXPECT_NE(some.out.find("lab is a recorded trial: not written as bvh"), std::string::npos) << some.out;
+  EXPECT_NE(some.out.find("(model, "), std::string::npos) << some.out;  // which subject the file holds
   EXPECT_TRUE(std::filesystem::exists(bvh));  // one subject written: the name given
   {
     std::ifstream in(bvh);
@@ -255,6 +256,11 @@ TEST(Commands, ARecordedTrialIsASubjectBesideItsAgeMatchedModel) {
   const CliResult shot = run({"snapshot", session, "--time", "0.8", "--output", png});
   ASSERT_EQ(shot.code, cli::kOk) << shot.err;
   EXPECT_TRUE(std::filesystem::exists(png));
+  // At the session's video size unless --width and --height say otherwise.
+  const std::string sample = std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json";
+  const CliResult big = run({"snapshot", sample, "--time", "0.8", "--output", png});
+  ASSERT_EQ(big.code, cli::kOk) << big.err;
+  EXPECT_NE(big.out.find("(1920x1080"), std::string::npos) << big.out;
 }
 
 // population: a small cohort as JSON (model output, said so), one row per decade and sex; bad ages refused

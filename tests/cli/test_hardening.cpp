@@ -106,6 +106,11 @@ TEST(BadInput, EachIsRefusedWithOneClearMessage) {
   }
   ASSERT_EQ(::truncate(big.c_str(), 100ll << 20), 0);
   ::mkdir((dir() + "/folder.agewalk.json").c_str(), 0755);
+  {
+    std::ofstream out(dir() + "/backwards.gait.json");
+    out << R"({"format": "agewalk-gait/1", "name": "backwards", "description": "the knee bent back",
+               "keys": [{"rv": 1.0, "dofs": {"knee_flexion": {"scale": 1, "offset": -30}}}]})";
+  }
   const std::vector<Case> cases = {
       {"wrong type", session(R"({"age": "old"})"), "", {"subjects[0].age", "must be a number"}},
       {"missing key", R"({"format": "agewalk-session/1"})", "", {"subjects", "missing"}},
@@ -171,6 +176,12 @@ TEST(BadInput, EachIsRefusedWithOneClearMessage) {
       // Names and keys a session gets wrong, said with the session's file and key.
       {"unknown pattern", R"({"format": "agewalk-session/1", "pattern": "weird", "subjects": [{"age": 30}]})", "",
        {".agewalk.json: key 'pattern'", "no built-in pattern named 'weird'", "classic, normative"}},
+      {"unknown --pattern", "", "metrics --pattern weird", {"--pattern: no built-in pattern named 'weird'", "classic, normative"}},
+      {"unknown --speed-law", "", "metrics --speed-law weird", {"--speed-law: no built-in speed law named 'weird'"}},
+      {"unknown gait in --subject", "", "metrics --subject age=30,gait=weird",
+       {"--subject age=30,gait=weird: key 'gait'", "no built-in profile named 'weird'"}},
+      {"a gait that bends the knee backwards", session(R"({"age": 30, "gait": ")" + dir() + R"(/backwards.gait.json"})"), "",
+       {"key 'subjects[0].gait'", "backwards.gait.json makes the knee flexion", "the knee bent backwards", "[-10, 110] deg"}},
       {"unknown speed law", R"({"format": "agewalk-session/1", "speed_law": "fast", "subjects": [{"age": 30}]})", "",
        {"key 'speed_law'", "no built-in speed law named 'fast'"}},
       {"missing gait file", session(R"({"age": 30, "gait": "nothere.gait.json"})"), "",
