@@ -8,6 +8,7 @@
 #include "qt_ui/subjects_panel.h"
 #include "qt_ui/transport_bar.h"
 #include "qt_ui/vtk_panel.h"
+#include "viz/chart_kind.h"
 #include "viz/renderer.h"
 #include "viz/strobe.h"
 #include "viz/video.h"
@@ -433,8 +434,8 @@ void MainWindow::refresh_metrics() {
   metrics_->clear();
   metrics_->setColumnCount(5);
   metrics_->setRowCount(static_cast<int>(rows.size()));
-  metrics_->setHorizontalHeaderLabels({"metric", QString::fromStdString(A.subject.subject.label),
-                                       QString::fromStdString(B.subject.subject.label), "B - A", "%"});
+  metrics_->setHorizontalHeaderLabels({"metric", QString::fromStdString(short_label(A.subject.subject.label, kLegendLabel)),
+                                       QString::fromStdString(short_label(B.subject.subject.label, kLegendLabel)), "B - A", "%"});
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const MetricDifference& m = rows[r];
     const MetricInfo* info = find_metric(m.name);

@@ -170,13 +170,22 @@ void add_row(vtkTable* t, double x, double y) {
 }
 
 std::string short_label(const std::string& label, std::size_t n) {
-  if (label.size() <= n) return label;
+  // Counted in characters, not bytes (a label may be in any script), and never cut inside one.
+  auto start = [&](std::size_t i) { return (static_cast<unsigned char>(label[i]) & 0xC0) != 0x80; };
+  auto offset_of = [&](std::size_t k) {  // bytes of the first k characters
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < label.size(); ++i)
+      if (start(i) && c++ == k) return i;
+    return label.size();
+  };
+  if (offset_of(n) >= label.size()) return label;
+  const std::size_t cut = offset_of(n);
   // A parenthesis that does not fit goes whole ("65 y (stage 1)" -> "65 y").
-  const auto paren = label.rfind(" (", n);
+  const auto paren = label.rfind(" (", cut);
   if (paren != std::string::npos && paren > 0) return label.substr(0, paren);
-  const auto space = label.rfind(' ', n);
+  const auto space = label.rfind(' ', cut);
   if (space != std::string::npos && space > 0) return label.substr(0, space);
-  return label.substr(0, n - 1) + ".";
+  return label.substr(0, offset_of(n - 1)) + ".";
 }
 
 }  // namespace agewalk

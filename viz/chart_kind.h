@@ -58,6 +58,10 @@ void add_row(vtkTable* t, double x, double y);
 // A subject's label in at most n characters: whole words while they fit ("65 y (stage 1)" -> "65 y"), else
 // cut with a full stop.
 std::string short_label(const std::string& label, std::size_t n);
+// The longest a subject's label runs in a chart's legend (characters).
+inline constexpr std::size_t kLegendLabel = 20;
+// ... and in a view's label over its walkers.
+inline constexpr std::size_t kViewLabel = 32;
 
 // For each subject with a trial: f(subject index, its result, its frame at time t).
 template <typename F>

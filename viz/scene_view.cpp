@@ -6,6 +6,7 @@
 #include "analysis/format.h"
 #include "viz/side_key.h"
 #include "viz/body_figure.h"
+#include "viz/chart_kind.h"
 #include "viz/fonts.h"
 #include "viz/skeleton_figure.h"
 
@@ -418,7 +419,7 @@ struct SceneView::Impl {
   std::string label_text(std::size_t i, double t = 0) const {
     const SubjectResult& s = study->subjects[i];
     const ResolvedSubject& r = s.subject;
-    std::string text = r.subject.label;
+    std::string text = short_label(r.subject.label, kViewLabel);
     if (layout == Layout::Ghost && i > 0) text += " (translucent)";
     text += "\n" + format_number("%.0f", r.subject.age) + " years, " + std::string(name(r.subject.sex)) + ", " +
             format_number("%.2f m", r.subject.height) + "\n";
@@ -466,8 +467,9 @@ struct SceneView::Impl {
         if (!stacked) continue;
         auto tag = vtkSmartPointer<vtkTextActor>::New();
         walkers[i].tag = tag;
-        tag->SetInput(study->subjects[i].subject.subject.label.c_str());
-        use_font_for(tag->GetTextProperty(), study->subjects[i].subject.subject.label);
+        const std::string tag_text = short_label(study->subjects[i].subject.subject.label, kLegendLabel);
+        tag->SetInput(tag_text.c_str());
+        use_font_for(tag->GetTextProperty(), tag_text);
         tag->GetTextProperty()->SetFontSize(std::max(10, font * 3 / 4));
         tag->GetTextProperty()->SetBold(1);
         tag->GetTextProperty()->SetColor(0.6 * c.r / 255.0, 0.6 * c.g / 255.0, 0.6 * c.b / 255.0);

@@ -1,5 +1,7 @@
 #include "viz/strobe.h"
 
+#include "viz/chart_kind.h"
+
 #include "viz/png.h"
 
 #include "engine/atomic_file.h"
@@ -146,7 +148,7 @@ std::string strobe_png(const StudyResult& study, const StrobeOptions& o) {
   for (const SubjectResult& s : study.subjects) {
     char text[240];
     std::snprintf(text, sizeof text, "%s: stride %d, a figure every %.0f %% of the cycle%s; %s, stride %.2f m",
-                  s.trial.label.c_str(), std::max(o.stride, 0) + 1, std::clamp(o.every_pct, 1.0, 50.0),
+                  short_label(s.trial.label, kViewLabel).c_str(), std::max(o.stride, 0) + 1, std::clamp(o.every_pct, 1.0, 50.0),
                   spread > 0 ? ", spread apart" : " on the floor where it stood", speed_description(s, study).c_str(),
                   s.metrics.stride_length_m);
     titles.push_back(text);

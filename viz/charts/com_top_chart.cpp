@@ -18,7 +18,7 @@ void fill(vtkChartXY* chart, const ChartCanvas& c) {
   double ext = 1;
   for (std::size_t i = 0; i < subjects.size(); ++i) {
     const SubjectResult& s = subjects[i];
-    auto t = xy_table("forward", s.subject.subject.label.c_str());
+    auto t = xy_table("forward", short_label(s.subject.subject.label, kLegendLabel).c_str());
     // Away from the trial's ends, where the moving average is one-sided (a short recorded trial: its middle).
     const auto stride = static_cast<std::size_t>(std::max(0.0, s.metrics.stride_time_s) * s.trial.rate);
     const std::size_t skip = s.trial.frames() >= 3 * stride ? stride : s.trial.frames() / 6;

@@ -17,7 +17,7 @@ void fill(vtkChartXY* chart, const ChartCanvas& c) {
   double lo = -1, hi = 1;
   for (std::size_t i = 0; i < subjects.size(); ++i) {
     const SubjectResult& s = subjects[i];
-    auto t = xy_table("t", s.subject.subject.label.c_str());
+    auto t = xy_table("t", short_label(s.subject.subject.label, kLegendLabel).c_str());
     for (std::size_t k = 0; k < s.trial.frames(); ++k) {
       const double tt = s.trial.time[k];
       if (tt < c.page - 0.05 || tt > c.page + kChartPage + 0.05) continue;
@@ -43,6 +43,7 @@ void cursors(const ChartCanvas& c, double t, CursorSink& out) {
 
 }  // namespace
 
-extern const ChartKindSpec kComVerticalChart{"Centre of mass, vertical (cm)", false, true, fill, nullptr, cursors};
+extern const ChartKindSpec kComVerticalChart{"Centre of mass, vertical (cm)", false, true, fill, nullptr, cursors,
+                                             "COM, vertical (cm)"};
 
 }  // namespace agewalk

@@ -122,7 +122,7 @@ void fill(vtkChartXY* chart, const ChartCanvas& c) {
         }
         c.band(chart, cycle, lower, upper, col, 60);
       }
-      auto t = xy_table("cycle", s.subject.subject.label.c_str());
+      auto t = xy_table("cycle", short_label(s.subject.subject.label, kLegendLabel).c_str());
       for (std::size_t k = 0; k <= 100; ++k) add_row(t, static_cast<double>(k), (*v.mean)[k]);
       vtkPlot* p = c.line(chart, t, col, v.primary ? 255 : 150, v.primary ? 2.5f : 1.5f);
       if (!v.primary) p->SetLegendVisibility(false);
@@ -169,17 +169,17 @@ extern const ChartKindSpec kPelvisRotationChart{"Pelvic rotation, forward (deg)"
 extern const ChartKindSpec kShoulderChart{"Shoulder flexion (deg)", true, false, fill, label_phases, cursors};
 extern const ChartKindSpec kElbowChart{"Elbow flexion (deg)", true, false, fill, label_phases, cursors};
 // Estimated from the motion (analysis/kinetics.h), right foot and leg.
-extern const ChartKindSpec kGrfChart{"Ground reaction force (BW): vertical, fore-aft thin", true, false, fill,
-                                     label_phases, cursors, "Ground force (BW)"};
-extern const ChartKindSpec kAnkleMomentChart{"Ankle moment, plantarflexor + (N m/kg)", true, false, fill, label_phases,
-                                             cursors, "Ankle moment (N m/kg)"};
-extern const ChartKindSpec kAnklePowerChart{"Ankle power, generation + (W/kg)", true, false, fill, label_phases, cursors,
-                                            "Ankle power (W/kg)"};
-extern const ChartKindSpec kKneePowerChart{"Knee power, generation + (W/kg)", true, false, fill, label_phases, cursors,
-                                           "Knee power (W/kg)"};
-extern const ChartKindSpec kHipPowerChart{"Hip power, generation + (W/kg)", true, false, fill, label_phases, cursors,
-                                          "Hip power (W/kg)"};
-extern const ChartKindSpec kHipAbductorMomentChart{"Hip abductor moment, frontal plane (N m/kg)", true, false, fill,
-                                                   label_phases, cursors, "Hip abductor (N m/kg)"};
+extern const ChartKindSpec kGrfChart{"Ground reaction force, est. (BW): vertical, fore-aft thin", true, false, fill,
+                                     label_phases, cursors, "Ground force, est. (BW)"};
+extern const ChartKindSpec kAnkleMomentChart{"Ankle moment, est., plantarflexor + (N m/kg)", true, false, fill, label_phases,
+                                             cursors, "Ankle moment, est. (N m/kg)"};
+extern const ChartKindSpec kAnklePowerChart{"Ankle power, est., generation + (W/kg)", true, false, fill, label_phases, cursors,
+                                            "Ankle power, est. (W/kg)"};
+extern const ChartKindSpec kKneePowerChart{"Knee power, est., generation + (W/kg)", true, false, fill, label_phases, cursors,
+                                           "Knee power, est. (W/kg)"};
+extern const ChartKindSpec kHipPowerChart{"Hip power, est., generation + (W/kg)", true, false, fill, label_phases, cursors,
+                                          "Hip power, est. (W/kg)"};
+extern const ChartKindSpec kHipAbductorMomentChart{"Hip abductor moment, est., frontal plane (N m/kg)", true, false, fill,
+                                                   label_phases, cursors, "Hip abductor, est. (N m/kg)"};
 
 }  // namespace agewalk

@@ -110,6 +110,6 @@ void cursors(const ChartCanvas&, double t, CursorSink& out) { out.line_at(t, Col
 }  // namespace
 
 extern const ChartKindSpec kGaitDiagramChart{"Stance bars, double support shaded", false, true, fill,
-                                             label_phases, cursors};
+                                             label_phases, cursors, "Stance, double support"};
 
 }  // namespace agewalk

@@ -69,7 +69,7 @@ void fill(vtkChartXY* chart, const ChartCanvas& c) {
   }
   for (std::size_t i = 0; i < c.study.subjects.size(); ++i) {
     const SubjectResult& s = c.study.subjects[i];
-    auto dot = xy_table("age", s.subject.subject.label.c_str());
+    auto dot = xy_table("age", short_label(s.subject.subject.label, kLegendLabel).c_str());
     add_row(dot, s.subject.subject.age, s.metrics.speed_mps);
     vtkPlot* p = chart->AddPlot(vtkChart::POINTS);
     p->SetInputData(dot, 0, 1);

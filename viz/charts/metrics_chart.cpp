@@ -66,6 +66,10 @@ bool draw(ChartCanvas& c) {
   for (std::size_t col = 1; col < ncols; ++col)
     fit = std::min(fit, 0.58 * c.width / static_cast<double>(ncols - 1) / (0.55 * widest_line(cols[col]) + 1.0));
   fs = std::max(7, std::min(fs, static_cast<int>(fit)));
+  // One face for every column (the one a subject's label in another script needs), so that their lines,
+  // spaced by the face's height, stay level with the metric names.
+  std::string every;
+  for (const std::string& col : cols) every += col;
   // Column positions: the names take the first 40 %, the numbers share the rest, right-aligned.
   for (std::size_t col = 0; col < ncols; ++col) {
     vtkNew<vtkTextActor> a;
@@ -75,7 +79,7 @@ bool draw(ChartCanvas& c) {
     tp->SetColor(0.12, 0.12, 0.15);
     tp->SetVerticalJustificationToTop();
     tp->SetLineSpacing(1.15);
-    use_font_for(tp, cols[col]);
+    use_font_for(tp, every);
     if (col >= 1 && col <= subjects.size()) {
       // Each subject's column in its own colour, wherever the comparison puts it.
       const Colour sc = c.subject_colour(static_cast<std::size_t>(subjects[col - 1] - c.study.subjects.data()));
