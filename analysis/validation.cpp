@@ -318,6 +318,21 @@ std::string validation_report(const std::string& winter_path, const std::string&
           format_number("%.1f", r.subjects[0].metrics.stride_time_cv_pct) + " % at 65 y, " + format_number("%.1f", r.subjects[1].metrics.stride_time_cv_pct) +
           " % at 92 y |\n";
   }
+  {
+    // At one speed, so that what changes is the age alone.
+    const SubjectResult y = walk(25, 1.70, 0.0, 1.2, "normative"), o = walk(80, 1.70, 0.0, 1.2, "normative");
+    md += "| peak hip extension, young vs older adults at the same speed (Kerrigan et al. 1998) | 3-5 deg less in old age | " +
+          format_number("%.1f", y.metrics.hip_extension_max) + " vs " + format_number("%.1f", o.metrics.hip_extension_max) +
+          " deg, 25 vs 80 y at 1.2 m/s (a known miss) |\n";
+    md += "| step width, young vs older adults (Hollman et al. 2011) | about the same, or wider in old age | " +
+          format_number("%.1f", 100 * y.metrics.step_width_m) + " vs " + format_number("%.1f", 100 * o.metrics.step_width_m) +
+          " cm, 25 vs 80 y at 1.2 m/s, 1.70 m (a known miss) |\n";
+    md += "\nKnown misses: the stage profiles give older adults less hip flexion but not less extension (their hip "
+          "excursion shrinks about its mean and the step-length correction lengthens it again at the same speed), and "
+          "a narrower step: their pelvis lists and sways more, and the legs, which hang from the hip joint centres, "
+          "land nearer the midline as the pelvis moves over each foot. Neither profile is fitted to a frontal-plane or "
+          "hip-extension source yet.\n";
+  }
   // 6. The realised walker: what a gait lab would measure of it, against the literature.
   md += "\n## 6. The realised walker against the literature\n\n"
         "A 1.70 m woman (the age model's profile for her age), measured after the foot lock. Literature for healthy "
