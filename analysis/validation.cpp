@@ -546,7 +546,8 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "(1996), step length in advanced age; Gabell A, Nayak USL (1984) J Gerontol 39:662-666; Orendurff MS et al. "
         "(2004) J Rehabil Res Dev 41:829-834; Winter DA (1992) Phys Ther 72:45-53; Bell AL, Pedersen DR, Brand RA (1990) J Biomech 23:617-621; Perry J, Burnfield JM (2010) "
         "Gait Analysis, 2nd ed.; Ren L, Jones RK, Howard D (2008) J Biomech 41:2750-2759; Franz JR, Kram R (2014) Gait Posture 39:27-31; DeVita P, "
-        "Hortobagyi T (2000) J Appl Physiol 88:1804-1811; the ISB inverse-dynamics test data (van den Bogert; "
+        "Hortobagyi T (2000) J Appl Physiol 88:1804-1811; Kerrigan DC et al. (1998) Arch Phys Med Rehabil 79:317-322; "
+        "Hollman JH, McDade EM, Petersen RC (2011) Gait Posture 34:111-118; the ISB inverse-dynamics test data (van den Bogert; "
         "copied from the BMClab BMC repository).\n";
   return md;
 }
