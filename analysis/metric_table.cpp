@@ -57,7 +57,7 @@ const std::vector<MetricInfo> kMetrics = {
     {"hip_flexion_max_deg", "peaks_deg", "hip_flexion_max", "peak hip flexion", "hip flex", "deg", 1,
      "Greatest hip flexion over the cycle (deg), late in swing.", &M::hip_flexion_max, 0},
     {"hip_extension_max_deg", "peaks_deg", "hip_extension_max", "peak hip extension", "hip ext", "deg", 1,
-     "Greatest hip extension over the cycle (deg), late in stance; less in old age.", &M::hip_extension_max, 0},
+     "Greatest hip extension over the cycle (deg), late in stance; less in old age in people (the model's stage profiles do not give it yet: VALIDATION.md section 5).", &M::hip_extension_max, 0},
     {"knee_flexion_stance_max_deg", "peaks_deg", "knee_flexion_stance_max", "peak knee flexion in stance", "knee st",
      "deg", 1, "Greatest knee flexion in stance (deg): the loading response.", &M::knee_flexion_stance_max, 0},
     {"knee_flexion_swing_max_deg", "peaks_deg", "knee_flexion_swing_max", "peak knee flexion in swing", "knee sw", "deg",

@@ -48,6 +48,13 @@ std::vector<int> frames_of(const std::vector<GaitEventRecord>& ev, Side side, bo
   return out;
 }
 
+// An event's own time (between frames, where its detection dated it), else its frame's.
+double event_time(const Trial& tr, Side side, bool heel_strike, int f) {
+  for (const GaitEventRecord& e : tr.events)
+    if (e.frame == f && e.side == side && e.heel_strike == heel_strike) return e.time;
+  return tr.time[static_cast<std::size_t>(f)];
+}
+
 int first_after(const std::vector<int>& v, int f) {
   for (int x : v)
     if (x > f) return x;
@@ -84,9 +91,11 @@ CycleCurves normalise(const Trial& tr) {
     std::vector<double> pct;
     for (std::size_t k = 0; k + 1 < hs[s].size(); ++k) {
       const int t = first_after(to[s], hs[s][k]);
+      // From the events' own times, as the metrics' stance is.
+      const Side side = static_cast<Side>(s);
       if (t > 0 && t < hs[s][k + 1])
-        pct.push_back(100.0 * (tr.time[static_cast<std::size_t>(t)] - tr.time[static_cast<std::size_t>(hs[s][k])]) /
-                      (tr.time[static_cast<std::size_t>(hs[s][k + 1])] - tr.time[static_cast<std::size_t>(hs[s][k])]));
+        pct.push_back(100.0 * (event_time(tr, side, false, t) - event_time(tr, side, true, hs[s][k])) /
+                      (event_time(tr, side, true, hs[s][k + 1]) - event_time(tr, side, true, hs[s][k])));
     }
     c.toe_off_pct[static_cast<std::size_t>(s)] = mean(pct);
   }
@@ -151,13 +160,8 @@ GaitMetrics compute_metrics(const Trial& tr, const CycleCurves& c) {
   GaitMetrics m;
   const std::vector<int> hs_r = frames_of(tr.events, Side::Right, true), hs_l = frames_of(tr.events, Side::Left, true);
   const std::vector<int> to_r = frames_of(tr.events, Side::Right, false), to_l = frames_of(tr.events, Side::Left, false);
-  auto T = [&](int f) { return tr.time[static_cast<std::size_t>(f)]; };
   // An event's own time (between frames, where its detection dated it).
-  auto when = [&](Side side, bool heel_strike, int f) {
-    for (const GaitEventRecord& e : tr.events)
-      if (e.frame == f && e.side == side && e.heel_strike == heel_strike) return e.time;
-    return T(f);
-  };
+  auto when = [&](Side side, bool heel_strike, int f) { return event_time(tr, side, heel_strike, f); };
   auto hsr = [&](int f) { return when(Side::Right, true, f); };
   auto hsl = [&](int f) { return when(Side::Left, true, f); };
   auto tor = [&](int f) { return when(Side::Right, false, f); };

@@ -166,7 +166,7 @@ std::vector<GaitEventRecord> detect_events(const Trial& tr) {
       if (!held) continue;
       planted = !planted;
       // Dated between frames where the speed crosses the threshold (linearly), as a gait lab dates events
-      // between its frames; half-way where the foot was out of the height on one side.
+      // between its frames; half-way where on one side no point was within the height and still or rising.
       const double a = slowest[f - 1], b = slowest[f];
       const double frac = a == none || b == none ? 0.5 : std::clamp((a - kStillSpeed) / (a - b), 0.0, 1.0);
       out.push_back({static_cast<Side>(s), planted, static_cast<int>(f), tr.time[f - 1] + frac * (tr.time[f] - tr.time[f - 1])});

@@ -254,11 +254,15 @@ Session build_session(const CommonArgs& o) {
     s.speed_law = o.speed_law;
   }
   if (o.match_speed > 0) s.match_speed = o.match_speed;
-  // A gait given on the command line, with the pattern it personifies (the session's or --pattern).
-  for (std::size_t i = first_given; i < s.subjects.size(); ++i)
-    if (!s.subjects[i].gait.empty())
-      check_gait_angles("--subject " + o.subjects[i - first_given], "gait",
-                        s.subjects[i].pattern.empty() ? s.pattern : s.subjects[i].pattern, s.subjects[i].gait);
+  // A gait given on the command line, with the pattern it personifies (the session's or --pattern); and the
+  // session's own gaits again when --pattern has changed what they personify.
+  for (std::size_t i = 0; i < s.subjects.size(); ++i) {
+    const Subject& q = s.subjects[i];
+    if (q.gait.empty() || (i < first_given && (o.pattern.empty() || !q.pattern.empty()))) continue;
+    const std::string source = i >= first_given ? "--subject " + o.subjects[i - first_given] : "--pattern " + o.pattern;
+    const std::string key = i >= first_given ? "gait" : "subjects[" + std::to_string(i) + "].gait";
+    check_gait_angles(source, key, q.pattern.empty() ? s.pattern : q.pattern, q.gait);
+  }
   return s;
 }
 

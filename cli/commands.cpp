@@ -269,6 +269,9 @@ int render_command(const RenderArgs& a, std::ostream& out, std::ostream& err) {
   check_extension(a.output, {".mp4", ".avi"}, "a video is written as *.mp4 (H.264) or *.avi (Motion-JPEG); name it so");
   check_writable_folder(a.output);
   const Session session = build_session(a.common);
+  // The views' names are checked before any walking is done.
+  const RenderOptions ropt = view_options(session, a.views, a.width > 0 ? a.width : session.video.width,
+                                          a.height > 0 ? a.height : session.video.height);
   require_x_display("render");
   StudyOptions opt;
   opt.strides = a.common.strides;
@@ -281,8 +284,6 @@ int render_command(const RenderArgs& a, std::ostream& out, std::ostream& err) {
   const bool recorded = std::any_of(study.subjects.begin(), study.subjects.end(), [](const SubjectResult& s) { return s.trial.recorded; });
   const double shown_clock = recorded && a.duration <= 0 && !by_strides ? std::min(clock, study_duration(study)) : clock;
   prefer_rendering_beside_encoding();
-  const RenderOptions ropt = view_options(session, a.views, a.width > 0 ? a.width : session.video.width,
-                                          a.height > 0 ? a.height : session.video.height);
   Renderer renderer(study, ropt);
   VideoOptions vo;
   vo.fps = a.fps > 0 ? a.fps : session.video.fps;
@@ -313,12 +314,12 @@ int snapshot_command(const SnapshotArgs& a, std::ostream& out) {
   if (a.time > session.duration)
     throw LoadError("--time", "", "must be within the session's clock, [0, " + format_number(session.duration) +
                                       "] s, got " + format_number(a.time));
+  const RenderOptions ropt = view_options(session, a.views, a.width > 0 ? a.width : session.video.width,
+                                          a.height > 0 ? a.height : session.video.height);
   require_x_display("snapshot");
   StudyOptions opt;
   opt.strides = a.common.strides;
   const StudyResult study = run_study_for_clock(session, opt, a.time + 0.5);
-  const RenderOptions ropt = view_options(session, a.views, a.width > 0 ? a.width : session.video.width,
-                                          a.height > 0 ? a.height : session.video.height);
   Renderer renderer(study, ropt);
   renderer.draw(a.time);
   renderer.save_png(a.output);

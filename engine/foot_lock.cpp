@@ -612,8 +612,9 @@ double landing_leg_length(const Body& body) {
 
 std::string FootLockJob::validate() const {
   if (!body || !path || !pattern || !progress || !heading || !state || !pose) return "a body, path, pattern, progress, heading, state and pose are required";
-  if (!(dt >= 0)) return "dt must be >= 0";
-  if (!std::isfinite(*progress)) return "the progress must be finite";
+  if (!(dt >= 0) || !std::isfinite(dt)) return "dt must be finite and >= 0";
+  if (!std::isfinite(*progress) || !std::isfinite(*heading)) return "the progress and the heading must be finite";
+  if (!std::isfinite(landing_height)) return "the landing height must be finite";
   return "";
 }
 

@@ -83,7 +83,7 @@ struct FootLockJob {
   std::array<bool, 2> struck{}, lifted{};  // [Side]: a heel strike, a toe off in this frame
   bool plant = false;         // the first frame: both feet planted where the pattern puts them
   double* progress = nullptr;  // in and out: the distance walked along the path, m
-  double* heading = nullptr;   // out: the path's heading there, rad
+  double* heading = nullptr;   // in and out: the path's heading at the progress, rad (the carry's direction)
   FootLockState* state = nullptr;  // in and out
   // In: the pattern's pose (phase, stance, speed, stance fraction, DOFs, local and world rotations, joint
   // positions, root). Out: the realised pose (root, legs, joints, sites).

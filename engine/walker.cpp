@@ -168,7 +168,7 @@ Walker::Landing Walker::landing(double gain) {
     const double fwd = glm::dot(leg_vector, ahead);
     const double side2 = std::max(glm::dot(leg_vector, leg_vector) - fwd * fwd - leg_vector.y * leg_vector.y, 0.0);
     const double down = -leg_vector.y + reach;
-    out.swing_back = fwd - std::sqrt(std::max(bent * bent - down * down - side2, 0.0));
+    out.swing_back = std::max(0.0, fwd - std::sqrt(std::max(bent * bent - down * down - side2, 0.0)));
   }
   pose_ = saved;
   hip_gain_ = gain_now;
@@ -182,9 +182,13 @@ Walker::Landing Walker::landing(double gain) {
 double Walker::step_gain(double want, Landing& landing_out) {
   double gain = hip_gain_for(want);
   Landing l = landing(gain);
-  for (int i = 0; i < 3 && l.swing_back > 1e-6; ++i) {
-    gain = hip_gain_for(want + l.swing_back);
+  // A fixed point: the swing back grows a little with the gain. Converged when the gain no longer moves.
+  for (int i = 0; i < 4; ++i) {
+    const double next = hip_gain_for(want + l.swing_back);
+    const bool settled = std::fabs(next - gain) < 1e-9;
+    gain = next;
     l = landing(gain);
+    if (settled) break;
   }
   landing_out = l;
   return gain;
@@ -321,7 +325,7 @@ void Walker::realise_pose(const std::array<bool, 2>& struck, const std::array<bo
   job.heading = &heading_;
   job.state = &feet_;
   job.pose = &pose_;
-  job.run();
+  job.run();  // the walker's own inputs, always valid
 }
 
 void Walker::compute_com() {

@@ -1,4 +1,4 @@
-// The walker's internal vocabulary, shared by walker.cpp (gait and clock) and walker_feet.cpp (the foot
+// The walker's internal vocabulary, shared by walker.cpp (gait and clock) and foot_lock.cpp (the foot
 // lock): its constants and small rotation helpers. Not part of the engine's interface.
 #pragma once
 

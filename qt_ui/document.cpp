@@ -137,16 +137,30 @@ void Document::set_modified(bool m) {
   emit modifiedChanged(m);
 }
 
+// A subject's gait file, or the profile edited in its place, against the pattern it personifies: refused (a
+// LoadError) when it would bend a joint beyond what a body can.
+void Document::check_subject(std::size_t i, const Pattern& session_pattern) const {
+  const Subject& sub = session_.subjects.at(i);
+  const std::string name = sub.pattern.empty() ? session_.pattern : sub.pattern;
+  const Pattern& p = sub.pattern.empty() ? session_pattern : Pattern::named_or_file(sub.pattern);
+  if (overrides_.at(i)) check_gait_angles(sub.label, "gait", p, name, *overrides_[i], overrides_[i]->name());
+  else if (!sub.gait.empty()) check_gait_angles(sub.label, "gait", p, name, Profile::named_or_file(sub.gait), sub.gait);
+}
+
 void Document::subject_changed(std::size_t i) {
+  if (pattern_) check_subject(i, *pattern_);
   recompute(i);
   set_modified(true);
   emit studyChanged();
 }
 
 void Document::session_changed() {
-  pattern_ = Pattern::named_or_file(session_.pattern);
-  law_ = SpeedLaw::named_or_file(session_.speed_law);
+  Pattern pattern = Pattern::named_or_file(session_.pattern);
+  SpeedLaw law = SpeedLaw::named_or_file(session_.speed_law);
   overrides_.resize(session_.subjects.size());
+  for (std::size_t i = 0; i < session_.subjects.size(); ++i) check_subject(i, pattern);
+  pattern_ = std::move(pattern);
+  law_ = std::move(law);
   recompute(std::nullopt);
   set_modified(true);
   emit studyChanged();

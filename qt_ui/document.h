@@ -49,6 +49,7 @@ class Document : public QObject {
   // An edited profile for subject i (replaces its age profile or gait file), or back to it (nullopt).
   // Throws LoadError when the gait would bend one of subject i's joints beyond what a body can.
   void check_profile(std::size_t i, const Profile& p) const;
+  void check_subject(std::size_t i, const Pattern& session_pattern) const;
   void set_profile(std::size_t i, std::optional<Profile> p);
   const std::optional<Profile>& edited_profile(std::size_t i) const { return overrides_.at(i); }
 

@@ -67,10 +67,22 @@ SubjectsPanel::SubjectsPanel(Document& doc, const Style& style, PanelHooks hooks
   auto session_edit = [this] {
     if (updating_) return;
     Session& s = doc_.edit_session();
+    const std::string old_pattern = s.pattern, old_law = s.speed_law;
     s.pattern = pattern_box_->currentText().toStdString();
     s.speed_law = law_box_->currentText().toStdString();
     s.match_speed = matched_->isChecked() ? std::optional<double>(matched_speed_->value()) : std::nullopt;
-    doc_.session_changed();
+    try {
+      doc_.session_changed();
+    } catch (const std::exception& e) {
+      // (A subject's gait that the new pattern would bend beyond a body's range, say.) The session keeps what
+      // it had, and the boxes show it.
+      s.pattern = old_pattern, s.speed_law = old_law;
+      doc_.session_changed();
+      const QSignalBlocker b1(pattern_box_), b2(law_box_);
+      pattern_box_->setCurrentText(QString::fromStdString(old_pattern));
+      law_box_->setCurrentText(QString::fromStdString(old_law));
+      hooks_.show_error("Session", e.what());
+    }
   };
   connect(pattern_box_, &QComboBox::currentTextChanged, this, session_edit);
   connect(law_box_, &QComboBox::currentTextChanged, this, session_edit);

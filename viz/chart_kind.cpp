@@ -179,10 +179,12 @@ std::string short_label(const std::string& label, std::size_t n) {
     return label.size();
   };
   if (offset_of(n) >= label.size()) return label;
+  if (n == 0) return "";
   const std::size_t cut = offset_of(n);
   // A parenthesis that does not fit goes whole ("65 y (stage 1)" -> "65 y").
   const auto paren = label.rfind(" (", cut);
-  if (paren != std::string::npos && paren > 0) return label.substr(0, paren);
+  const auto close = paren == std::string::npos ? std::string::npos : label.find(')', paren);
+  if (paren != std::string::npos && paren > 0 && (close == std::string::npos || close >= cut)) return label.substr(0, paren);
   const auto space = label.rfind(' ', cut);
   if (space != std::string::npos && space > 0) return label.substr(0, space);
   return label.substr(0, offset_of(n - 1)) + ".";

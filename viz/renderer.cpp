@@ -61,14 +61,10 @@ struct Renderer::Impl {
       use_font_for(title->GetTextProperty(), study.title);
       // As large as a thirty-second of the height, and small enough that a long title fits across (a
       // character is about 0.55 of the font size wide; wider in CJK).
-      std::size_t chars = 0;
-      bool wide = false;
-      for (unsigned char ch : study.title) {
-        if ((ch & 0xC0) != 0x80) ++chars;
-        wide = wide || ch >= 0xE3;
-      }
-      const double per_char = wide ? 0.8 : 0.55;
-      const int fitting = static_cast<int>(0.94 * o.width / (per_char * static_cast<double>(std::max<std::size_t>(chars, 1))));
+      double ems = 0;  // the title's width in font sizes: about 0.55 a character, 1 for a CJK or emoji one
+      for (unsigned char ch : study.title)
+        if ((ch & 0xC0) != 0x80) ems += ch >= 0xE3 ? 1.0 : 0.55;
+      const int fitting = static_cast<int>(0.94 * o.width / std::max(ems, 1.0));
       title->GetTextProperty()->SetFontSize(std::max(8, std::min(std::max(12, o.height / 32), fitting)));
       title->GetTextProperty()->SetColor(1, 1, 1);
       title->GetTextProperty()->SetJustificationToCentered();

@@ -1,6 +1,7 @@
 // The views on one clock: charts draw their image once and only move cursors; scrubbing maps a click
 // back to the clock; a canvas hands its picture over top row first; layouts and cameras give different pictures; names parse or fail clearly.
 #include "viz/canvas.h"
+#include "viz/chart_kind.h"
 #include "viz/fonts.h"
 #include "viz/renderer.h"
 #include "tests/support/sample_study.h"
@@ -593,4 +594,17 @@ TEST(Views, EveryLayoutFromEveryCameraShowsBothSolidBodiesAt1280x720) {
       EXPECT_GT(orange, 1500u) << file;
       EXPECT_GT(green, 150u) << file;
     }
+}
+
+// A label too long for a legend or a view is shortened by characters in any script, never cut inside one:
+// at a space or before a parenthesis that does not fit, else with a full stop.
+TEST(Views, ShortLabelsAreCutByCharactersAtAWordOrAParenthesis) {
+  EXPECT_EQ(short_label("young", 20), "young");
+  EXPECT_EQ(short_label("65 y (stage 1)", 8), "65 y");
+  EXPECT_EQ(short_label("a (b) cdefghijklmnopqrstu", 12), "a (b)");
+  EXPECT_EQ(short_label("abcdefghijklmnop", 6), "abcde.");
+  EXPECT_EQ(short_label("张伟张伟张伟张伟张伟", 4), "张伟张.");  // 3 bytes a character
+  EXPECT_EQ(short_label("Ελένη Ольга Oma", 12), "Ελένη Ольга");
+  EXPECT_EQ(short_label("张伟张伟张伟张伟张伟", 10), "张伟张伟张伟张伟张伟");
+  EXPECT_EQ(short_label("anything", 0), "");
 }

@@ -55,12 +55,13 @@ bool draw(ChartCanvas& c) {
   // The font also fits the widest line of each column into its share of the width (a character is about
   // 0.55 of the font size wide), so that columns never run into one another.
   auto widest_line = [](const std::string& col) {
-    std::size_t w = 0, run = 0;
+    double w = 0, run = 0;
     for (char ch : col) {
+      const auto u = static_cast<unsigned char>(ch);
       if (ch == '\n') w = std::max(w, run), run = 0;
-      else if ((static_cast<unsigned char>(ch) & 0xC0) != 0x80) ++run;  // UTF-8: count characters
+      else if ((u & 0xC0) != 0x80) run += u >= 0xE3 ? 2.0 : 1.0;  // UTF-8: characters, a CJK one two wide
     }
-    return static_cast<double>(std::max(w, run));
+    return std::max(w, run);
   };
   double fit = 0.37 * c.width / (0.55 * std::max(1.0, widest_line(cols[0])));
   for (std::size_t col = 1; col < ncols; ++col)
