@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -23,17 +24,31 @@ const cv::Scalar kRight(60, 170, 40), kLeft(50, 50, 210), kFloor(120, 120, 120),
 
 
 // Draws into the cell's own part of the sheet, so that nothing spills into the next cell.
-void draw_cell(cv::Mat& sheet, const cv::Rect& area, const Trial& t, std::size_t f, double pct) {
+// The foot points' forward extent in frame f (heels, balls and toe tips of both feet), m; false when none
+// is known (a recorded trial's unseen markers).
+bool feet_extent(const Trial& t, std::size_t f, double& lo, double& hi) {
+  lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (Site k : {Site::RHeel, Site::RBall, Site::RToe, Site::LHeel, Site::LBall, Site::LToe}) {
+    const double x = t.sites[f][index(k)].x;
+    if (!std::isfinite(x)) continue;
+    lo = std::min(lo, x), hi = std::max(hi, x);
+  }
+  return lo <= hi;
+}
+
+void draw_cell(cv::Mat& sheet, const cv::Rect& area, const Trial& t, std::size_t f, double pct, double span) {
   cv::Mat img = sheet(area);
   const cv::Rect cell(0, 0, area.width, area.height);
   cv::rectangle(img, cell, cv::Scalar(255, 255, 255), cv::FILLED);
   cv::rectangle(img, cell, cv::Scalar(215, 215, 215), 1);
   const auto& J = t.joints[f];
   const auto& S = t.sites[f];
-  // Side on, centred on the midpoint of the ankles, 0.95 m wide, the floor 22 px above the cell's bottom.
-  double cx = 0.5 * (J[index(Joint::RAnkle)].x + J[index(Joint::LAnkle)].x);
+  // Side on, centred on the feet, `span` m wide (both feet fit in every frame of the stride), the floor 22 px
+  // above the cell's bottom.
+  double lo = 0, hi = 0;
+  double cx = feet_extent(t, f, lo, hi) ? 0.5 * (lo + hi) : 0.5 * (J[index(Joint::RAnkle)].x + J[index(Joint::LAnkle)].x);
   if (!std::isfinite(cx)) cx = J[index(Joint::HumanoidRoot)].x;
-  const double scale = cell.width / 0.95;
+  const double scale = cell.width / span;
   const int floor_y = cell.y + cell.height - 22;
   auto px = [&](const glm::dvec3& p) {
     return cv::Point(cell.x + cell.width / 2 + static_cast<int>(std::lround((p.x - cx) * scale)),
@@ -89,11 +104,17 @@ std::string contact_sheet_png(const StudyResult& study, const ContactSheetOption
     std::snprintf(title, sizeof title, "%s: one stride from right heel strike (%.2f s), %d frames; dots: foot points within 5 mm of the floor",
                   t.label.c_str(), t.time[static_cast<std::size_t>(f1)] - t.time[static_cast<std::size_t>(f0)], n);
     cv::putText(img, title, cv::Point(8, y0 + 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, kInk, 1, cv::LINE_AA);
+    // One scale for the whole stride: its widest stance of the feet, with a margin, and at least 0.95 m.
+    double span = 0.95;
+    for (int f = f0; f <= f1; ++f) {
+      double lo = 0, hi = 0;
+      if (feet_extent(t, static_cast<std::size_t>(f), lo, hi)) span = std::max(span, hi - lo + 0.12);
+    }
     for (int i = 0; i < n; ++i) {
       const double pct = 100.0 * i / n;
       const auto f = static_cast<std::size_t>(std::lround(f0 + (f1 - f0) * pct / 100.0));
       const cv::Rect cell((i % cols) * o.cell_width, y0 + title_h + (i / cols) * o.cell_height, o.cell_width, o.cell_height);
-      draw_cell(img, cell, t, f, pct);
+      draw_cell(img, cell, t, f, pct, span);
     }
     y0 += title_h + rows_per * o.cell_height;
   }
