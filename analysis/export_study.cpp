@@ -78,7 +78,7 @@ std::vector<ExportedFile> export_study(const StudyResult& study, const std::stri
     throw LoadError(path, "", "is a ." + ext + " name for a " + format + " export: name it *." + own);
   if (format == "json") {
     write_file_atomic(path, metrics_json(study));
-    return {{path, 0, ""}};
+    return {{path, 0, "", ""}};
   }
   // A recorded trial holds markers, not a skeleton's rotations, and forces only where a foot is on a plate:
   // BVH, C3D and the external loads are written for the simulated subjects only (a recorded one's file is the
@@ -107,7 +107,7 @@ std::vector<ExportedFile> export_study(const StudyResult& study, const std::stri
   }
   for (std::size_t i = 0; i < study.subjects.size(); ++i)
     if (std::find(exported.begin(), exported.end(), i) == exported.end())
-      written.push_back({"", 0, study.subjects[i].subject.subject.label + " is a recorded trial: not written as " + format});
+      written.push_back({"", 0, study.subjects[i].subject.subject.label + " is a recorded trial: not written as " + format, ""});
   return written;
 }
 

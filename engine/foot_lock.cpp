@@ -347,10 +347,7 @@ void FootLockRun::swing_leg(int s, double tau) {
     // The landing leg's share of what the two legs of double support disagree on (see landing()): out
     // of the bent leg's reach, it swings back (the hip flexes less) until the foot reaches the floor.
     const glm::dvec3 ahead = forward_dir();
-    const glm::dvec3 d = target - P.joint_position[kHip[s]];
-    const double fwd = glm::dot(d, ahead);
-    const double rest = max_len * max_len - (glm::dot(d, d) - fwd * fwd);
-    if (fwd > 0 && fwd * fwd > rest && rest > 0) target -= (fwd - std::sqrt(rest)) * ahead;
+    target -= swing_back_to_reach(target - P.joint_position[kHip[s]], ahead, max_len) * ahead;
   }
   // The soft reach comes in over early swing, so that a leg that leaves stance nearly straight is not
   // squeezed into a bent knee at once.
@@ -608,6 +605,12 @@ void FootLockRun::forward_kinematics(const std::array<bool, 2>& struck, const st
 double landing_leg_length(const Body& body) {
   const double l1 = body.dims().thigh, l2 = body.dims().shank;
   return std::sqrt(l1 * l1 + l2 * l2 + 2 * l1 * l2 * std::cos(kLandingKnee * kDeg));
+}
+
+double swing_back_to_reach(const glm::dvec3& d, const glm::dvec3& ahead, double reach) {
+  const double fwd = glm::dot(d, ahead);
+  const double rest = reach * reach - (glm::dot(d, d) - fwd * fwd);  // what the forward part may be, squared
+  return fwd > 0 && fwd * fwd > rest && rest > 0 ? fwd - std::sqrt(rest) : 0.0;
 }
 
 std::string FootLockJob::validate() const {

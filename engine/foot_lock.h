@@ -72,6 +72,10 @@ glm::dvec2 ankle_over_floor(const Body& body, double pitch);
 double foot_lowest(const Body& body, const glm::dvec3& ankle, const glm::dquat& foot, double toe_bend);
 // The hip-to-ankle distance of a leg with the knee bent the least it lands with (m).
 double landing_leg_length(const Body& body);
+// How far back along `ahead` (horizontal, unit) an ankle at `hip_to_ankle` from the hip must move, keeping
+// its height and its sideways place, to be within `reach` of the hip (m; 0 when it is, or when no such place
+// exists or it is not ahead of the hip): how far the landing leg swings back on its hip.
+double swing_back_to_reach(const glm::dvec3& hip_to_ankle, const glm::dvec3& ahead, double reach);
 
 // One frame of the foot lock for one walker.
 struct FootLockJob {

@@ -146,8 +146,7 @@ Walker::Landing Walker::landing(double gain) {
   // lower): at full extension the leg cannot shorten smoothly as the body rolls over the heel, and
   // people land with the knee a few degrees flexed. The landing approach's smoothing keeps half a
   // millimetre above its target.
-  const glm::dvec3 hip_at = pose_.joint_position[kHip[0]];
-  glm::dvec3 leg_vector = pose_.joint_position[kAnkle[0]] - hip_at;
+  glm::dvec3 leg_vector = pose_.joint_position[kAnkle[0]] - pose_.joint_position[kHip[0]];
   const double leg_length = glm::length(leg_vector);
   const double bent = landing_leg_length(body_);
   if (leg_length > bent) {
@@ -163,19 +162,12 @@ Walker::Landing Walker::landing(double gain) {
                        pose_.dof[0][index(Dof::BodyVertical)] - legs_.vertical;
   const double gap = trail - out.height;
   const double reach = gap - kLetDown * smooth_positive(gap) - 0.0005;
-  if (reach > 0) {
-    const glm::dvec3 ahead = forward_dir();
-    const double fwd = glm::dot(leg_vector, ahead);
-    const double side2 = std::max(glm::dot(leg_vector, leg_vector) - fwd * fwd - leg_vector.y * leg_vector.y, 0.0);
-    const double down = -leg_vector.y + reach;
-    out.swing_back = std::max(0.0, fwd - std::sqrt(std::max(bent * bent - down * down - side2, 0.0)));
-  }
+  if (reach > 0) out.swing_back = swing_back_to_reach(leg_vector - glm::dvec3(0, reach, 0), forward_dir(), bent);
   pose_ = saved;
   hip_gain_ = gain_now;
   legs_ = legs;
   return out;
 }
-
 
 // The hip gain with which one step travels `want` m, the landing leg's swing back included (it shortens
 // the step by as much), and the landing height at that gain.

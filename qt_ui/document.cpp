@@ -147,8 +147,11 @@ void Document::check_subject(std::size_t i, const Pattern& session_pattern) cons
   else if (!sub.gait.empty()) check_gait_angles(sub.label, "gait", p, name, Profile::named_or_file(sub.gait), sub.gait);
 }
 
-void Document::subject_changed(std::size_t i) {
+void Document::check_gait(std::size_t i) const {
   if (pattern_) check_subject(i, *pattern_);
+}
+
+void Document::subject_changed(std::size_t i) {
   recompute(i);
   set_modified(true);
   emit studyChanged();

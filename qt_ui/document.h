@@ -50,6 +50,8 @@ class Document : public QObject {
   // Throws LoadError when the gait would bend one of subject i's joints beyond what a body can.
   void check_profile(std::size_t i, const Profile& p) const;
   void check_subject(std::size_t i, const Pattern& session_pattern) const;
+  // The same for subject i's gait file as it stands, with the session's pattern (throws LoadError).
+  void check_gait(std::size_t i) const;
   void set_profile(std::size_t i, std::optional<Profile> p);
   const std::optional<Profile>& edited_profile(std::size_t i) const { return overrides_.at(i); }
 

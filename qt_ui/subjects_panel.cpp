@@ -288,6 +288,7 @@ void SubjectsPanel::add_row(std::size_t i) {
     const std::string old = doc_.subject(i).gait;
     doc_.subject(i).gait = gait->text().toStdString();
     try {
+      doc_.check_gait(i);  // a gait that would bend a joint beyond a body's range is refused
       edited();
     } catch (const std::exception& e) {
       doc_.subject(i).gait = old;
