@@ -40,8 +40,9 @@ class FootLockRun {
   // max_length > 0: the hip-to-ankle distance the leg reaches at most (else kReach of its length).
   // twist (rad): the leg turned about its hip-to-ankle line, so that a stance leg's knee follows its foot
   // when the body has turned since it landed.
+  // keep_length > 0: the soft reach shortens the leg no further than this (the pattern's own length).
   void solve_leg(int side, const glm::dvec3& ankle, const glm::dquat& foot, double softness, double max_length = 0,
-                 double twist = 0);
+                 double twist = 0, double keep_length = 0);
   void leg_chain(int side);
   void plant(int side, const glm::dvec3& ankle, const glm::dquat& foot);
   void place_stance_foot(int side, double pitch, double toe_roll = 0);
@@ -350,8 +351,11 @@ void FootLockRun::swing_leg(int s, double tau) {
     target -= swing_back_to_reach(target - P.joint_position[kHip[s]], ahead, max_len) * ahead;
   }
   // The soft reach comes in over early swing, so that a leg that leaves stance nearly straight is not
-  // squeezed into a bent knee at once.
-  solve_leg(s, target, foot, (1.0 - seek) * smoothstep(0.0, kLiftBlendEnd, tau), max_len);
+  // squeezed into a bent knee at once; it never bends the knee past the pattern's own, which is smooth, when
+  // the correction only holds the foot where the pattern has it (a slow walker's foot skims the clearance
+  // margin through late swing).
+  solve_leg(s, target, foot, (1.0 - seek) * smoothstep(0.0, kLiftBlendEnd, tau), max_len, 0.0,
+            glm::length(ankle - P.joint_position[kHip[s]]));
   if (w < 1.0) {
     P.local_rotation[kHip[s]] = nlerp(hip0, P.local_rotation[kHip[s]], w);
     P.local_rotation[kKnee[s]] = nlerp(knee0, P.local_rotation[kKnee[s]], w);
@@ -391,7 +395,7 @@ void FootLockRun::plant(int s, const glm::dvec3& ankle, const glm::dquat& foot) 
 // the leg length, so the knee never snaps straight (the singularity of two-bone IK); stance targets are
 // kept within reach by the foot roll instead, and solved exactly.
 void FootLockRun::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& foot, double softness, double max_length,
-                       double twist) {
+                       double twist, double keep_length) {
   Pose& P = pose_;
   const double l1 = body_.dims().thigh, l2 = body_.dims().shank;
   const glm::dvec3 hip = P.joint_position[kHip[s]];
@@ -399,7 +403,10 @@ void FootLockRun::solve_leg(int s, const glm::dvec3& ankle, const glm::dquat& fo
   const double full = l1 + l2;
   double dist = glm::length(d);
   const double start = kSoftStart * full, band = kReach * full - start;
-  if (softness > 0 && dist > start) dist -= softness * (dist - (start + band * (1.0 - std::exp(-(dist - start) / band))));
+  if (softness > 0 && dist > start) {
+    const double soft = dist - softness * (dist - (start + band * (1.0 - std::exp(-(dist - start) / band))));
+    dist = std::max(soft, std::min(keep_length, dist));
+  }
   dist = std::clamp(dist, std::fabs(l1 - l2) + 1e-6, max_length > 0 ? std::min(max_length, kReach * full) : kReach * full);
   const double cos_inner = std::clamp((l1 * l1 + l2 * l2 - dist * dist) / (2 * l1 * l2), -1.0, 1.0);
   // Knee flexion = pi - inner angle; its half-angle rotation follows from cos(inner) without trig.

@@ -153,9 +153,9 @@ TEST(RealisedGait, FootLockIsAResidualCorrectionAtNaturalSpeeds) {
     for (double speed : {1.3, 1.6}) {
       Walker walker(rs.body, Pattern::builtin("normative"), rs.profile);
       const PatternFidelity f = measure_pattern_fidelity(walker, speed);
-      EXPECT_LT(f.hip_rms_deg, 2.0) << age << " y at " << speed << " m/s";
-      EXPECT_LT(f.knee_rms_deg, 2.7) << age << " y at " << speed << " m/s";
-      EXPECT_LT(f.ankle_rms_deg, 2.4) << age << " y at " << speed << " m/s";
+      EXPECT_LT(f.hip_rms_deg, 1.0) << age << " y at " << speed << " m/s";
+      EXPECT_LT(f.knee_rms_deg, 2.2) << age << " y at " << speed << " m/s";
+      EXPECT_LT(f.ankle_rms_deg, 2.1) << age << " y at " << speed << " m/s";
     }
   }
 }
