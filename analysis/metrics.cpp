@@ -112,15 +112,20 @@ CycleCurves normalise(const Trial& tr) {
 CycleSampler::CycleSampler(const Trial& tr, Side side) {
   const std::vector<int> strikes = frames_of(tr.events, side, true);
   strides_.reserve(strikes.size());
+  if (tr.frames() < 2) return;
+  const std::size_t last = tr.frames() - 1;
   for (std::size_t k = 0; k + 1 < strikes.size(); ++k) {
-    const auto f0 = static_cast<std::size_t>(strikes[k]), f1 = static_cast<std::size_t>(strikes[k + 1]);
-    const double t0 = tr.time[f0], t1 = tr.time[f1];
+    // From heel strike to heel strike at the events' own times (between frames), as the stance and the toe
+    // off are measured, so that 0 % is the heel strike itself rather than the frame after it.
+    const auto f0 = static_cast<std::size_t>(strikes[k]);
+    const double t0 = event_time(tr, side, true, strikes[k]), t1 = event_time(tr, side, true, strikes[k + 1]);
     std::array<At, 101> at{};
-    std::size_t f = f0;
+    std::size_t f = f0 > 0 ? f0 - 1 : 0;
     for (int i = 0; i <= 100; ++i) {
       const double t = t0 + (t1 - t0) * i / 100.0;
-      while (f + 1 < f1 && tr.time[f + 1] < t) ++f;
-      at[static_cast<std::size_t>(i)] = {f, (t - tr.time[f]) / (tr.time[f + 1] - tr.time[f])};
+      while (f + 1 < last && tr.time[f + 1] <= t) ++f;
+      const double w = (t - tr.time[f]) / (tr.time[f + 1] - tr.time[f]);
+      at[static_cast<std::size_t>(i)] = {f, std::clamp(w, 0.0, 1.0)};
     }
     strides_.push_back(at);
   }
