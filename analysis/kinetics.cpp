@@ -311,6 +311,18 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
   const double per_weight = 1.0 / kGravity;  // N/kg to body weights (a product: a division per value is slow)
   const StanceFrames st[2] = {stance_frames(tr, Side::Right), stance_frames(tr, Side::Left)};
   std::vector<glm::dvec3> foot_force[2] = {std::vector<glm::dvec3>(n, glm::dvec3(0)), std::vector<glm::dvec3>(n, glm::dvec3(0))};
+  // The trial's double supports seen whole (a heel strike, then the other foot's toe off), for the one under
+  // way when the trial starts: it is taken to have begun that long before its toe off.
+  const double start = tr.time.front(), stop = tr.time.back();
+  double whole_sum = 0;
+  int whole_n = 0;
+  for (int lead = 0; lead < 2; ++lead)
+    for (const TimeInterval& L : st[lead].spans) {
+      if (L.begin <= start + 1e-9) continue;
+      for (const TimeInterval& T : st[1 - lead].spans)
+        if (T.begin < L.begin && T.end > L.begin && T.end < stop - 1e-9) whole_sum += T.end - L.begin, ++whole_n;
+    }
+  const double whole_ds = whole_n > 0 ? whole_sum / whole_n : 0.0;
   for (std::size_t f = 0; f < n; ++f) {
     const int r = st[0].interval[f], l = st[1].interval[f];
     if (r < 0 && l < 0) continue;  // flight: no foot carries anything
@@ -318,18 +330,25 @@ Kinetics compute_kinetics(const Trial& tr, const SegmentMass& mass, const Kineti
       foot_force[r >= 0 ? 0 : 1][f] = total[f];
       continue;
     }
-    // Double support: the foot whose stance began first trails.
+    // Double support: the foot whose stance began first trails; where both were down when the trial
+    // started, the one that lifts first.
     const TimeInterval& R = st[0].spans[static_cast<std::size_t>(r)];
     const TimeInterval& L = st[1].spans[static_cast<std::size_t>(l)];
-    const int trail = R.begin <= L.begin ? 0 : 1;
+    const bool both_from_start = R.begin <= start + 1e-9 && L.begin <= start + 1e-9;
+    const int trail = both_from_start ? (R.end <= L.end ? 0 : 1) : (R.begin <= L.begin ? 0 : 1);
     const TimeInterval& lead_span = trail == 0 ? L : R;
     const TimeInterval& trail_span = trail == 0 ? R : L;
-    // A double support already under way when the trial starts, or standing on both feet: halves.
-    if (lead_span.begin <= tr.time.front() + 1e-9) {
-      foot_force[0][f] = foot_force[1][f] = 0.5 * total[f];
-      continue;
+    double t0 = lead_span.begin;
+    if (t0 <= start + 1e-9) {
+      // Under way when the trial starts: begun a whole double support before the trailing foot's toe off.
+      // Standing on both feet, or with no whole double support to go by: halves.
+      if (!(whole_ds > 0) || trail_span.end >= stop - 1e-9) {
+        foot_force[0][f] = foot_force[1][f] = 0.5 * total[f];
+        continue;
+      }
+      t0 = trail_span.end - whole_ds;
     }
-    const double t0 = lead_span.begin, t1 = std::max(trail_span.end, t0 + 1e-6);
+    const double t1 = std::max(trail_span.end, t0 + 1e-6);
     // Ren et al. let the trailing foot's own force decay from its value at heel strike; here its share of the
     // whole body's force does (the same where the total is steady), so that neither foot pulls on the floor
     // where the total falls just after heel strike, when the body is caught.

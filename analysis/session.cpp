@@ -150,7 +150,11 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
     sub.sex_given = !given_by_other || q.has("sex");
     sub.height = given_by_other ? (q.has("height") ? q.at("height").number(L::kHeightMin, L::kHeightMax) : 0.0)
                                 : q.number_or("height", sub.height, L::kHeightMin, L::kHeightMax);
-    if (q.has("leg_length")) sub.leg_length = q.at("leg_length").number(L::kLegMin, L::kLegMax);
+    if (q.has("leg_length")) {
+      sub.leg_length = q.at("leg_length").number(L::kLegMin, L::kLegMax);
+      if (const std::string problem = leg_length_problem(sub.leg_length, sub.height); !problem.empty())
+        q.at("leg_length").fail(problem);
+    }
     if (q.has("mass")) sub.mass = q.at("mass").number(L::kMassMin, L::kMassMax);
     if (q.has("speed")) {
       const JsonReader sp = q.at("speed");
@@ -214,6 +218,10 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
     v.allow_only({"width", "height", "fps", "layout", "playback_speed", "camera", "body", "forces"});
     s.video.width = v.has("width") ? v.integer("width", 320, 7680) : s.video.width;
     s.video.height = v.has("height") ? v.integer("height", 240, 4320) : s.video.height;
+    // H.264 codes whole 2x2 blocks of colour: the video's sides must be even.
+    for (const char* side : {"width", "height"})
+      if (v.has(side) && v.integer(side, 0, 1 << 20) % 2 != 0)
+        v.at(side).fail("must be even (H.264 video), got " + std::to_string(v.integer(side, 0, 1 << 20)));
     s.video.fps = v.number_or("fps", s.video.fps, 1, 240);
     s.video.layout = v.string_or("layout", s.video.layout);
     if (!one_of(kLayoutNames, s.video.layout))

@@ -77,6 +77,21 @@ CLI::Validator in_range(double lo, double hi) {
       "[" + format_number(lo) + ", " + format_number(hi) + "]");
 }
 
+// An even whole number in range (a video's sides: H.264 codes 2x2 blocks of colour).
+CLI::Validator even_in_range(int lo, int hi) {
+  const CLI::Validator range = in_range(lo, hi);
+  return CLI::Validator(
+      [range](std::string& text) -> std::string {
+        std::string copy = text;
+        const std::string out = range(copy);
+        if (!out.empty()) return out;
+        const double v = std::strtod(text.c_str(), nullptr);
+        if (v != std::floor(v) || static_cast<long long>(v) % 2 != 0) return "must be even (H.264 video), got " + text;
+        return std::string();
+      },
+      "even, [" + format_number(lo) + ", " + format_number(hi) + "]");
+}
+
 // The folder a file is to be written in must exist and be writable: said up front, with the real cause.
 void check_writable_folder(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -169,6 +184,9 @@ Subject parse_subject(const std::string& spec, int n) {
   for (const char* k : {"age", "sex", "height", "speed"})
     if (!s.match.empty() && given(k))
       throw LoadError("--subject " + spec, k, "comes from the matched trial's person (match=" + s.match + ")");
+  if (s.match.empty())
+    if (const std::string problem = leg_length_problem(s.leg_length, s.height); !problem.empty())
+      throw LoadError("--subject " + spec, "leg_length", problem);
   if (!s.trial.empty() || !s.match.empty()) {
     if (!given("age")) s.age = 0;
     if (!given("height")) s.height = 0;

@@ -456,8 +456,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   CLI::App* render = app.add_subcommand("render", "Render the session as a side-by-side comparison video (needs an X server)");
   add_common(render, ra.common);
   render->add_option("--output", ra.output, "Video file (.mp4: H.264; MJPG .avi when H.264 is not available)")->required();
-  render->add_option("--width", ra.width, "Frame width (even)")->check(in_range(320, 3840));
-  render->add_option("--height", ra.height, "Frame height (even)")->check(in_range(240, 2160));
+  render->add_option("--width", ra.width, "Frame width")->check(even_in_range(320, 3840));
+  render->add_option("--height", ra.height, "Frame height")->check(even_in_range(240, 2160));
   render->add_option("--fps", ra.fps, "Frames per second")->check(in_range(1.0, 120.0));
   render->add_option("--duration", ra.duration, "Seconds of the session's clock")->check(in_range(0.1, 3600.0));
   render->add_option("--speed", ra.speed, "Playback speed: 0.5 writes slow motion")->check(in_range(0.05, 4.0));

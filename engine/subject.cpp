@@ -21,17 +21,19 @@ double ResolvedSubject::speed_at(double t) const {
   return preferred_speed;
 }
 
+std::string leg_length_problem(double leg_length, double height) {
+  if (!(leg_length > 0) || !(height > 0)) return "";
+  const double ratio = leg_length / height;
+  if (ratio >= SubjectLimits::kLegRatioMin && ratio <= SubjectLimits::kLegRatioMax) return "";
+  char b[192];
+  std::snprintf(b, sizeof b, "a leg length of %.2f m is %.0f %% of the height %.2f m; adults' legs are %.0f-%.0f %% of their height",
+                leg_length, 100 * ratio, height, 100 * SubjectLimits::kLegRatioMin, 100 * SubjectLimits::kLegRatioMax);
+  return b;
+}
+
 ResolvedSubject resolve(const Subject& s, const SpeedLaw& law) {
-  if (s.leg_length > 0) {
-    const double ratio = s.leg_length / s.height;
-    if (ratio < SubjectLimits::kLegRatioMin || ratio > SubjectLimits::kLegRatioMax) {
-      char b[256];
-      std::snprintf(b, sizeof b, "subject '%s': a leg length of %.2f m is %.0f %% of the height %.2f m; adults' legs are %.0f-%.0f %% of their height",
-                    s.label.c_str(), s.leg_length, 100 * ratio, s.height, 100 * SubjectLimits::kLegRatioMin,
-                    100 * SubjectLimits::kLegRatioMax);
-      throw std::invalid_argument(b);
-    }
-  }
+  if (const std::string problem = leg_length_problem(s.leg_length, s.height); !problem.empty())
+    throw std::invalid_argument("subject '" + s.label + "': " + problem);
   ResolvedSubject r{s, Body::from_height(s.height, s.leg_length), Profile::identity(), "", 0, law.name()};
   r.preferred_speed = law.speed(s.age, s.sex);
   if (s.gait.empty()) {

@@ -75,6 +75,9 @@ double body_mass(const Subject& s);
 std::string label_problem(const std::string& label);
 
 // Throws LoadError (from the gait file) or std::invalid_argument for impossible bodies.
+// What is wrong with a leg length for a height (as a sentence, naming both and the adult range), or "".
+std::string leg_length_problem(double leg_length, double height);
+
 ResolvedSubject resolve(const Subject& s, const SpeedLaw& law);
 
 }  // namespace agewalk

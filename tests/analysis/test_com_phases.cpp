@@ -86,6 +86,17 @@ TEST(SessionViews, UnknownChartCameraLayoutOrBodyNamesAreRefusedNamingTheKey) {
   fails(with("video", {{"body", "fur"}}), "video.body", "\"solid\" or \"both\"");
   fails(with("video", {{"forces", "yes"}}), "video.forces", "true or false");
   fails(with("charts", {"grf", "knee-moment"}), "charts[1]", "ankle-power");
+  // A video's sides must be even (H.264), said by the loader rather than when the video is written.
+  fails(with("video", {{"width", 1921}}), "video.width", "must be even");
+  fails(with("video", {{"height", 721}}), "video.height", "must be even");
+  // A leg length out of proportion with the height, named as a key of the file (it was said, without the
+  // file and the key, when the subject was walked).
+  {
+    nlohmann::json legs = nlohmann::json::parse(sample);
+    legs["subjects"][0]["height"] = 1.65;
+    legs["subjects"][0]["leg_length"] = 1.2;
+    fails(legs.dump(), "subjects[0].leg_length", "45-58 %");
+  }
   nlohmann::json j = nlohmann::json::parse(sample);
   j["charts"] = {"metrics", "com-top", "grf", "hip-power"};
   j["video"] = {{"layout", "lanes"}, {"body", "both"}, {"forces", true}};

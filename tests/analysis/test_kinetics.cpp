@@ -172,6 +172,32 @@ TEST(Kinetics, OverWholeStridesTheFeetCarryTheBodyWeightAndNoNetForwardForce) {
   EXPECT_GT(vr[30], 0.5);
 }
 
+// The trial starts at a right heel strike, in the double support the left foot ends at its toe off: the
+// right foot takes the body's weight over it from nothing, as at every later heel strike, and neither foot's
+// force jumps when the left one lifts (the two used to share it half and half until then).
+TEST(Kinetics, TheDoubleSupportUnderWayAtTheTrialStartPassesTheLoadSmoothly) {
+  const SubjectResult& r = young();
+  const Trial& t = r.trial;
+  const auto& k = r.kinetics;
+  int left_off = -1;
+  for (const GaitEventRecord& e : t.events)
+    if (e.side == Side::Left && !e.heel_strike) {
+      left_off = e.frame;
+      break;
+    }
+  ASSERT_GT(left_off, 3);
+  const std::vector<double>& right = k.frame[index(Kinetic::GrfVerticalR)];
+  const std::vector<double>& left = k.frame[index(Kinetic::GrfVerticalL)];
+  EXPECT_LT(right[0], 0.1 * k.total_vertical[0]);  // the right foot has just landed
+  EXPECT_GT(left[0], 0.9 * k.total_vertical[0]);
+  for (int f = 1; f <= left_off + 2; ++f) {
+    const auto i = static_cast<std::size_t>(f);
+    EXPECT_LT(std::fabs(right[i] - right[i - 1]), 0.2) << "frame " << f;  // body weights per 10 ms frame
+    EXPECT_LT(std::fabs(left[i] - left[i - 1]), 0.2) << "frame " << f;
+  }
+  EXPECT_NEAR(left[static_cast<std::size_t>(left_off)], 0.0, 0.02);
+}
+
 // The power the ground forces put into the centre of mass equals the rate of change of its kinetic plus
 // potential energy (per kg).
 TEST(Kinetics, ComPowerFromTheForcesIsTheRateOfChangeOfTheComEnergy) {

@@ -55,6 +55,19 @@ TEST(Cli, OutOfRangeSpeedNamesTheRange) {
   EXPECT_NE(r.out.find("[0.3, 2.5]"), std::string::npos) << r.out;
 }
 
+// A leg length out of proportion names the option and the key; an odd video side is refused by its
+// option, before any walking, not by the video writer at the end.
+TEST(Cli, LegLengthAndVideoSizeErrorsNameTheOption) {
+  const CliRun legs = run("metrics --subject label=a,age=30,height=1.65,leg_length=1.2");
+  EXPECT_EQ(legs.code, 2);
+  EXPECT_NE(legs.out.find("--subject label=a"), std::string::npos) << legs.out;
+  EXPECT_NE(legs.out.find("key 'leg_length'"), std::string::npos) << legs.out;
+  EXPECT_NE(legs.out.find("45-58 %"), std::string::npos) << legs.out;
+  const CliRun odd = run("render --subject age=30 --width 1281 --output " + ::testing::TempDir() + "/odd.mp4");
+  EXPECT_EQ(odd.code, 2);
+  EXPECT_NE(odd.out.find("--width: must be even"), std::string::npos) << odd.out;
+}
+
 TEST(Cli, CheckValidatesGaitFiles) {
   const CliRun good = run("check " + kSrc + "/sample_sessions/reduced-hip.gait.json");
   EXPECT_EQ(good.code, 0) << good.out;
