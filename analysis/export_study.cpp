@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <set>
 
 namespace agewalk {
@@ -94,16 +95,34 @@ std::vector<ExportedFile> export_study(const StudyResult& study, const std::stri
   std::vector<std::string> labels;
   for (std::size_t i : exported) labels.push_back(study.subjects[i].subject.subject.label);
   const std::vector<std::string> paths = export_paths(path, labels);
-  std::vector<ExportedFile> written;
+  // One file per subject, as a set: every file's content is made and every name checked before the first
+  // is written, and if one cannot be written, those this export created are taken away again, so that a
+  // failed export does not leave some subjects' files beside stale ones of the others.
+  for (const std::string& p : paths)
+    if (::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+      throw WriteError(p + ": cannot write the file: a folder of that name is in the way (nothing was written)");
+  std::vector<std::string> contents;
   for (std::size_t k = 0; k < exported.size(); ++k) {
-    const std::size_t i = k;
     const SubjectResult& s = study.subjects[exported[k]];
-    write_file_atomic(paths[i], format == "csv"   ? timeseries_csv(s)
-                                : format == "bvh" ? bvh(s)
-                                : format == "mot" ? mot(s)
-                                : format == "grf" ? grf_mot(s)
-                                                  : c3d(s));
-    written.push_back({paths[i], s.trial.frames(), "", s.subject.subject.label});
+    contents.push_back(format == "csv"   ? timeseries_csv(s)
+                       : format == "bvh" ? bvh(s)
+                       : format == "mot" ? mot(s)
+                       : format == "grf" ? grf_mot(s)
+                                         : c3d(s));
+  }
+  std::vector<ExportedFile> written;
+  std::vector<std::string> created;
+  for (std::size_t k = 0; k < exported.size(); ++k) {
+    const SubjectResult& s = study.subjects[exported[k]];
+    const bool existed = ::stat(paths[k].c_str(), &st) == 0;
+    try {
+      write_file_atomic(paths[k], contents[k]);
+    } catch (const WriteError&) {
+      for (const std::string& c : created) ::unlink(c.c_str());
+      throw;
+    }
+    if (!existed) created.push_back(paths[k]);
+    written.push_back({paths[k], s.trial.frames(), "", s.subject.subject.label});
   }
   for (std::size_t i = 0; i < study.subjects.size(); ++i)
     if (std::find(exported.begin(), exported.end(), i) == exported.end())

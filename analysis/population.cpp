@@ -298,15 +298,17 @@ std::string population_json(const PopulationResult& r) {
   return j.dump(2) + "\n";
 }
 
+// Every row says it is model output (a column rather than a comment line, which CSV readers do not all
+// skip): the walkers are simulated, not measured.
 std::string population_csv(const PopulationResult& r) {
-  std::string out = "decade,sex,subjects,metric,mean,sd,p5,p95\n";
+  std::string out = "decade,sex,subjects,metric,mean,sd,p5,p95,source\n";
   const auto& table = metric_table();
   for (const CohortRow& row : r.rows)
     for (std::size_t m = 0; m < table.size(); ++m) {
       const MetricSummary& s = row.metrics[m];
       out += decade_name(row.decade) + "," + std::string(name(row.sex)) + "," + std::to_string(row.subjects) + "," + table[m].csv + "," +
              csv_number("%.6g", s.mean) + "," + csv_number("%.6g", s.sd) + "," + csv_number("%.6g", s.p5) + "," +
-             csv_number("%.6g", s.p95) + "\n";
+             csv_number("%.6g", s.p95) + ",model\n";
     }
   return out;
 }

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -372,6 +373,22 @@ TEST(Export, WritersWriteAtomically) {
   std::getline(in, first);
   EXPECT_EQ(first, "HIERARCHY");
   std::remove(path.c_str());
+}
+
+// One file per subject is written as a set: a name that cannot be written (a folder of that name is in
+// the way) is found before anything is written, so that no subject's file is left beside the failure.
+TEST(ExportStudy, ASetOfFilesIsWrittenWholeOrNotAtAll) {
+  const std::string dir = ::testing::TempDir() + "/agewalk-export-set";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/t-old.csv");
+  EXPECT_THROW(export_study(result(), "csv", dir + "/t.csv"), WriteError);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/t-young.csv"));
+  std::filesystem::remove_all(dir + "/t-old.csv");
+  const std::vector<ExportedFile> w = export_study(result(), "csv", dir + "/t.csv");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/t-young.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/t-old.csv"));
+  EXPECT_EQ(w.size(), 2u);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Session, RoundTripsAndRefusesBadFiles) {

@@ -123,6 +123,17 @@ TEST(Population, ADecadeOfOnePersonHoldsNoEmptyRow) {
   ASSERT_EQ(r.rows.size(), 1u);
   EXPECT_EQ(r.rows[0].sex, Sex::Female);
   EXPECT_EQ(population_csv(r).find("nan"), std::string::npos);
+  // Every format says it is model output; in CSV, every row.
+  const std::string csv = population_csv(r);
+  EXPECT_EQ(csv.rfind("decade,sex,subjects,metric,mean,sd,p5,p95,source\n", 0), 0u);
+  std::size_t rows = 0, model = 0;
+  for (std::size_t at = csv.find('\n'); at != std::string::npos && at + 1 < csv.size(); at = csv.find('\n', at + 1)) {
+    ++rows;
+    const std::size_t end = csv.find('\n', at + 1);
+    if (csv.compare(end - 6, 6, ",model") == 0) ++model;
+  }
+  EXPECT_GT(rows, 0u);
+  EXPECT_EQ(model, rows);
 }
 
 TEST(Population, OptionsOutsideTheirRangesAreRefusedNamingTheOption) {
