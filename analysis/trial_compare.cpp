@@ -133,7 +133,7 @@ std::string trial_comparison_table(const TrialComparison& c) {
   std::string out = c.trial.path + " beside the model of the same person: " + format_number("%.0f", c.person.age) + " years" +
                     from(c.age_from) + ", " + std::string(name(*c.person.sex)) + from(c.sex_from) + ", " +
                     format_number("%.2f m", c.person.height) + from(c.height_from) + ", at the trial's " +
-                    format_number("%.2f m/s", c.model.metrics.speed_mps) + "\n";
+                    format_number("%.2f m/s", c.model.subject.subject.speed.value) + "\n";
   char line[200];
   std::snprintf(line, sizeof line, "  %-22s %10s %10s %10s  %s\n", "metric", "this trial", "model", "trial-model", "unit");
   out += line;

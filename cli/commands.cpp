@@ -328,6 +328,7 @@ int snapshot_command(const SnapshotArgs& a, std::ostream& out) {
 }
 
 int fit_normative_command(const ReferenceArgs& a, std::ostream& out) {
+  check_writable_folder(a.output);  // run outside the source tree, its default folder is not there: said first
   const NormativeFitReport rep = fit_normative_pattern(a.winter, a.fukuchi);
   print(out, "Winter's stride: RV %.3f, stance %.1f %%\n", rep.winter_rv, 100 * rep.winter_stance);
   print(out, "stride law refitted to %d young-adult trials: RLc = %.4f RV^%.4f (RMS %.1f %%)\n", rep.stride_law.n,
@@ -339,6 +340,8 @@ int fit_normative_command(const ReferenceArgs& a, std::ostream& out) {
 }
 
 int validate_command(const ReferenceArgs& a, std::ostream& out) {
+  // The report's folder must be there (only the figures' folder beside it is created).
+  check_writable_folder(a.output);
   const WinterComparison comparison = compare_with_winter(a.winter);
   const std::string report = validation_report(a.winter, a.fukuchi, comparison);
   std::string folder = a.figures;

@@ -36,6 +36,20 @@ bool feet_extent(const Trial& t, std::size_t f, double& lo, double& hi) {
   return lo <= hi;
 }
 
+// Whether a foot is in stance at a frame by the events detected from the feet, which cut the sheet's stride
+// (an event's frame is the first of its new state), so that the 0 % frame of a stride from right heel strike
+// reads "R stance". Before a side's first event, the state that event ends.
+bool detected_stance(const Trial& t, int side, std::size_t f) {
+  bool seen = false, stance = false;
+  for (const GaitEventRecord& e : t.events) {
+    if (static_cast<int>(e.side) != side) continue;
+    if (static_cast<std::size_t>(e.frame) > f) return seen ? stance : !e.heel_strike;
+    stance = e.heel_strike;
+    seen = true;
+  }
+  return seen ? stance : t.engine_stance[f][static_cast<std::size_t>(side)];
+}
+
 void draw_cell(cv::Mat& sheet, const cv::Rect& area, const Trial& t, std::size_t f, double pct, double span) {
   cv::Mat img = sheet(area);
   const cv::Rect cell(0, 0, area.width, area.height);
@@ -58,7 +72,7 @@ void draw_cell(cv::Mat& sheet, const cv::Rect& area, const Trial& t, std::size_t
                 cv::Point(cell.x + cell.width - 2, floor_y), cv::Scalar(235, 235, 235), cv::FILLED);
   cv::line(img, cv::Point(cell.x + 1, floor_y), cv::Point(cell.x + cell.width - 2, floor_y), kFloor, 1, cv::LINE_AA);
   struct Leg { Joint knee, ankle, mid; Site heel, ball, toe; cv::Scalar colour; bool stance; };
-  const bool r_st = t.engine_stance[f][0], l_st = t.engine_stance[f][1];
+  const bool r_st = detected_stance(t, 0, f), l_st = detected_stance(t, 1, f);
   const Leg legs[2] = {{Joint::LKnee, Joint::LAnkle, Joint::LMidtarsal, Site::LHeel, Site::LBall, Site::LToe, kLeft, l_st},
                        {Joint::RKnee, Joint::RAnkle, Joint::RMidtarsal, Site::RHeel, Site::RBall, Site::RToe, kRight, r_st}};
   // A recorded trial's points are NaN where its markers were not seen: those segments are not drawn.
