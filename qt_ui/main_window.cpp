@@ -427,7 +427,18 @@ void MainWindow::refresh_after_study() {
 
 void MainWindow::refresh_metrics() {
   const auto& s = doc_.study().subjects;
-  if (s.size() < 2) return;
+  if (s.size() < 2) {
+    // Nothing to compare: said in the table, rather than an empty one (or the last session's numbers).
+    metrics_->clear();
+    metrics_->setColumnCount(1);
+    metrics_->setRowCount(1);
+    metrics_->setHorizontalHeaderLabels({"A versus B"});
+    auto* item = new QTableWidgetItem("Needs two subjects: \"Add subject\" in the Subjects panel");
+    item->setToolTip("The table sets the first two subjects' metrics side by side, with their difference");
+    metrics_->setItem(0, 0, item);
+    metrics_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    return;
+  }
   const ComparedPair pair = compared_pair(doc_.study());
   const SubjectResult &A = s[pair.a], &B = s[pair.b];
   const std::vector<MetricDifference> rows = compare(A.metrics, B.metrics);

@@ -159,7 +159,8 @@ void SubjectsPanel::add_row(std::size_t i) {
     // A ramp (set in the session file) is shown as such, not as one speed; the box stays off so that no edit
     // replaces it by accident (ticking "preferred" does, on purpose).
     char text[64];
-    std::snprintf(text, sizeof text, "ramp %.1f-%.1f m/s", sub.speed.from, sub.speed.to);
+    // Short, so that the subject card keeps its width (the tooltip and the 3D label say it is a ramp).
+    std::snprintf(text, sizeof text, "%.1f-%.1f m/s", sub.speed.from, sub.speed.to);
     speed->setRange(0.0, L::kSpeedMax);
     speed->setSpecialValueText(text);
     speed->setValue(0.0);

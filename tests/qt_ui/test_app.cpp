@@ -577,9 +577,11 @@ TEST(App, ASpeedRampIsShownAsARampAndKeptUntilReplaced) {
   QDoubleSpinBox* box = app.w.subjects()->speed_box(0);
   ASSERT_NE(box, nullptr);
   EXPECT_FALSE(box->isEnabled());
-  EXPECT_EQ(box->text(), "ramp 0.6-1.6 m/s");
+  // Short, so that the subject card keeps its width at 1366x768; the tooltip says it is a ramp.
+  EXPECT_EQ(box->text(), "0.6-1.6 m/s");
+  EXPECT_TRUE(box->toolTip().contains("ramps from 0.60 to 1.60 m/s"));
   app.w.subjects()->age_box(1)->setValue(70);  // the study recomputed: the ramp is still shown
-  EXPECT_EQ(app.w.subjects()->speed_box(0)->text(), "ramp 0.6-1.6 m/s");
+  EXPECT_EQ(app.w.subjects()->speed_box(0)->text(), "0.6-1.6 m/s");
   EXPECT_EQ(app.w.document().session().subjects[0].speed.kind, SpeedSpec::Kind::Ramp);
 }
 
@@ -712,6 +714,26 @@ TEST(App, TheViewMenuShowsTheGroundReactionForces) {
   EXPECT_LT(yellow(), 5);
   EXPECT_DOUBLE_EQ(app.w.document().time(), 2.0);
   app.w.set_forces_shown(before);
+}
+
+// A session of one subject: the A-versus-B table says it needs two, instead of staying empty (or keeping
+// the previous session's numbers); with a second subject it compares them again.
+TEST(App, TheComparisonTableSaysItNeedsTwoSubjects) {
+  App app;
+  ASSERT_NE(app.w.metrics_table()->rowCount(), 0);  // the default session: two subjects compared
+  const std::string path = temp("one.agewalk.json");
+  {
+    std::ofstream f(path);
+    f << R"({"format": "agewalk-session/1", "subjects": [{"label": "solo", "age": 40}]})";
+  }
+  ASSERT_TRUE(app.w.open_session(QString::fromStdString(path)));
+  QTableWidget* table = app.w.metrics_table();
+  ASSERT_EQ(table->rowCount(), 1);
+  ASSERT_NE(table->item(0, 0), nullptr);
+  EXPECT_TRUE(table->item(0, 0)->text().startsWith("Needs two subjects")) << table->item(0, 0)->text().toStdString();
+  ASSERT_TRUE(app.w.open_session(AGEWALK_SOURCE_DIR "/sample_sessions/young-vs-elderly.agewalk.json"));
+  EXPECT_GT(app.w.metrics_table()->rowCount(), 10);
+  EXPECT_EQ(app.w.metrics_table()->columnCount(), 5);
 }
 
 // A subject called "Oma 👵" keeps its emoji in the A-versus-B table's header: every character of the label
