@@ -46,12 +46,38 @@ std::size_t chart_kind_count() { return sizeof(kRegistry) / sizeof(kRegistry[0])
 
 int ChartCanvas::font() const { return std::max(9, style.font_px); }
 
+namespace {
+
+// How wide a text is, in widths of a Latin letter: wide (CJK and similar) characters count about two.
+double text_chars(const std::string& t) {
+  double n = 0;
+  for (std::size_t i = 0; i < t.size();) {
+    const auto c = static_cast<unsigned char>(t[i]);
+    const std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : 4;
+    n += len >= 3 ? 1.8 : 1.0;
+    i += len;
+  }
+  return n;
+}
+
+}  // namespace
+
 void ChartCanvas::style_chart(vtkChartXY* chart, const char* x_title, const char* y_title) const {
   // The title fits the picture's width: a chart too narrow for its readable title at the full size takes its
   // short title (so that the charts of one grid keep one size), then a smaller font (bold text is about 0.6
   // of its size wide per character), never below 9 px.
   const ChartKindSpec& spec = chart_kind_spec(kind);
-  auto fitting = [&](const char* t) { return 0.92 * width / (0.6 * static_cast<double>(std::strlen(t))); };
+  // VTK centres the title over the plot, right of the left axis's labels, so it must also fit the plot's
+  // width: most charts' labels are a few digits (the 0.92 leaves room for them), the gait diagram's are the
+  // subjects' names (about 0.55 of the font wide per character; the title's face about 0.5 of its size).
+  double plot = width;
+  if (kind == ChartKind::GaitDiagram)
+    for (const SubjectResult& s : study.subjects)
+      plot = std::min(plot, width - 8.0 - 0.55 * font() * text_chars(short_label(s.subject.subject.label, kRowLabel) + " R"));
+  auto fitting = [&](const char* t) {
+    const double n = static_cast<double>(std::strlen(t));
+    return std::min(0.92 * width / (0.6 * n), 0.95 * std::max(plot, 0.3 * width) / (0.5 * n));
+  };
   const char* title = spec.short_title && fitting(spec.title) < font() + 2 ? spec.short_title : spec.title;
   chart->SetTitle(title);
   const double fit = fitting(title);

@@ -62,6 +62,8 @@ std::string short_label(const std::string& label, std::size_t n);
 inline constexpr std::size_t kLegendLabel = 20;
 // ... and in a view's label over its walkers.
 inline constexpr std::size_t kViewLabel = 32;
+// The gait diagram's rows: a subject's label, then R or L.
+inline constexpr std::size_t kRowLabel = 14;
 
 // For each subject with a trial: f(subject index, its result, its frame at time t).
 template <typename F>

@@ -9,6 +9,7 @@
 #include "viz/x_display.h"
 
 #include <gtest/gtest.h>
+#include <vtkChartXY.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -607,4 +608,22 @@ TEST(Views, ShortLabelsAreCutByCharactersAtAWordOrAParenthesis) {
   EXPECT_EQ(short_label("Ελένη Ольга Oma", 12), "Ελένη Ольга");
   EXPECT_EQ(short_label("张伟张伟张伟张伟张伟", 10), "张伟张伟张伟张伟张伟");
   EXPECT_EQ(short_label("anything", 0), "");
+}
+
+// VTK centres a chart's title over its plot, right of the left axis's labels: the gait diagram's rows are
+// named after the subjects, so with long names its title must fit what is left (it ran off the chart's
+// right edge at 1280x720 with a 张伟 Ελένη Ольга label) and falls back to its short title.
+TEST(Views, TheGaitDiagramsTitleFitsBesideLongRowNames) {
+  StudyResult study = agewalk::test::sample_study(2.0);
+  Style style;
+  style.font_px = 12;
+  auto title = [&](const StudyResult& s) {
+    vtkNew<vtkChartXY> chart;
+    ChartCanvas canvas{s, style, ChartKind::GaitDiagram, 320, 240};
+    canvas.style_chart(chart, "time (s)", "");
+    return std::string(chart->GetTitle());
+  };
+  EXPECT_EQ(title(study), "Stance bars, double support shaded");  // short names: the full title fits
+  study.subjects[0].subject.subject.label = "张伟 Ελένη Ольга Oma";
+  EXPECT_EQ(title(study), "Stance, double support");
 }

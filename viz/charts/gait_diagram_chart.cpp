@@ -34,7 +34,7 @@ void fill(vtkChartXY* chart, const ChartCanvas& c) {
   for (std::size_t i = 0; i < n; ++i)
     for (int side = 0; side < 2; ++side) {
       ticks->InsertNextValue(row_y(i, side));
-      labels->InsertNextValue(short_label(subjects[i].subject.subject.label, 14) + (side == 0 ? " R" : " L"));
+      labels->InsertNextValue(short_label(subjects[i].subject.subject.label, kRowLabel) + (side == 0 ? " R" : " L"));
     }
   chart->GetAxis(vtkAxis::LEFT)->SetCustomTickPositions(ticks, labels);
   chart->GetAxis(vtkAxis::LEFT)->SetGridVisible(false);
