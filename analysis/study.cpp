@@ -107,7 +107,17 @@ StudyResult run_study_for_clock(const Session& session, StudyOptions options, do
   StudyResult study = run_study(session, options);
   if (clock_s > study_duration(study)) {
     options.duration = clock_s;
-    study = run_study(session, options);
+    StudyResult longer = run_study(session, options);
+    // The longer walk's first strides are the same walk (same start and seed); its measures stay those of
+    // options.strides strides, so that the app, a video and `metrics` give one set of numbers.
+    for (std::size_t i = 0; i < longer.subjects.size() && i < study.subjects.size(); ++i) {
+      SubjectResult& l = longer.subjects[i];
+      SubjectResult& m = study.subjects[i];
+      l.metrics = m.metrics;
+      l.curves = m.curves;
+      l.kinetics.curve = m.kinetics.curve;
+    }
+    study = std::move(longer);
   }
   return study;
 }

@@ -99,15 +99,21 @@ void Document::step_strides(int n) {
   set_time(t_ + n * (s.empty() ? 1.0 : s[0].metrics.stride_time_s));
 }
 
-// A subject over the session's clock; over whole strides when that clock is too short to measure one (a
-// session as long as a recorded trial of a few steps), so that its metrics and curves are a gait lab's.
+// A subject over the session's clock, measured as `metrics` measures it: over options.strides strides (the
+// same walk's first ones: same start and seed), so that the app, a video and the command line give one set
+// of numbers; over those strides alone when the clock is too short to measure one (a session as long as a
+// recorded trial of a few steps).
 SubjectResult Document::walk(std::size_t i, StudyOptions o) const {
   const Profile* own = overrides_[i] ? &*overrides_[i] : nullptr;
   SubjectResult r = run_subject(session_, i, *pattern_, *law_, o, own);
-  if (r.metrics.strides < 2 && !r.trial.recorded) {
-    o.duration = 0;
-    r = run_subject(session_, i, *pattern_, *law_, o, own);
-  }
+  if (r.trial.recorded) return r;
+  StudyOptions measured = o;
+  measured.duration = 0;
+  SubjectResult m = run_subject(session_, i, *pattern_, *law_, measured, own);
+  if (r.metrics.strides < 2 || m.trial.time.back() >= r.trial.time.back()) return m;
+  r.metrics = m.metrics;
+  r.curves = m.curves;
+  r.kinetics.curve = m.kinetics.curve;
   return r;
 }
 

@@ -716,6 +716,23 @@ TEST(App, TheViewMenuShowsTheGroundReactionForces) {
   app.w.set_forces_shown(before);
 }
 
+// The app measures each subject as `agewalk-cli metrics` does (10 strides of the same walk), though its
+// trial runs the session's 12 s clock: one set of numbers everywhere (they differed in the last digit).
+TEST(App, TheTableShowsTheNumbersTheCommandLineGives) {
+  App app;
+  ASSERT_TRUE(app.w.open_session(AGEWALK_SOURCE_DIR "/sample_sessions/young-vs-elderly.agewalk.json"));
+  const StudyResult cli = run_study(app.w.document().session(), StudyOptions{});
+  const StudyResult& shown = app.w.document().study();
+  ASSERT_EQ(shown.subjects.size(), cli.subjects.size());
+  for (std::size_t i = 0; i < cli.subjects.size(); ++i) {
+    EXPECT_GT(shown.subjects[i].trial.time.back(), cli.subjects[i].trial.time.back());  // the clock's longer walk
+    EXPECT_DOUBLE_EQ(shown.subjects[i].metrics.speed_mps, cli.subjects[i].metrics.speed_mps);
+    EXPECT_DOUBLE_EQ(shown.subjects[i].metrics.cadence_spm, cli.subjects[i].metrics.cadence_spm);
+    EXPECT_DOUBLE_EQ(shown.subjects[i].metrics.step_width_m, cli.subjects[i].metrics.step_width_m);
+  }
+  EXPECT_EQ(app.w.metrics_table()->item(0, 2)->text(), QString::number(cli.subjects[1].metrics.speed_mps, 'f', 3));
+}
+
 // A session of one subject: the A-versus-B table says it needs two, instead of staying empty (or keeping
 // the previous session's numbers); with a second subject it compares them again.
 TEST(App, TheComparisonTableSaysItNeedsTwoSubjects) {
