@@ -117,7 +117,7 @@ bool given_key(const std::vector<std::string>& keys, const char* k) {
 Subject parse_subject(const std::string& spec, int n) {
   using L = SubjectLimits;
   Subject s;
-  s.label = "subject" + std::to_string(n);
+  s.label = "subject " + std::to_string(n);  // as a session names an unlabelled subject
   std::stringstream ss(spec);
   std::string item;
   std::vector<std::string> keys;
@@ -237,7 +237,7 @@ Session build_session(const CommonArgs& o) {
   if (!o.session_file.empty()) s = Session::load(o.session_file);
   if (o.session_file.empty() && o.subjects.empty()) {
     Subject d;
-    d.label = "subject1";
+    d.label = "subject 1";
     s.subjects.push_back(d);
   }
   const std::size_t first_given = s.subjects.size();
