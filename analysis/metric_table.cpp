@@ -75,7 +75,9 @@ const std::vector<MetricInfo> kMetrics = {
      "Worst travel of a planted foot point along the floor in stance (m): 0 for a foot that stays put.", &M::foot_slip_m,
      0},
     {"min_toe_clearance_m", "", "min_toe_clearance_m", "min toe clearance", "MTC", "m", 3,
-     "Least height of the swing foot's lowest point in mid-swing (m; Winter 1992: 0.013).", &M::min_toe_clearance_m, C},
+     "Least height of the swing foot's lowest point in mid-swing (m; Winter 1992: 0.013). The walker holds its swing foot "
+     "at least 0.012 m up, so a model subject reads about that unless its pattern lifts the foot higher.",
+     &M::min_toe_clearance_m, C},
     {"foot_drag_m", "", "foot_drag_m", "foot drag", "drag", "m", 4,
      "Worst travel of a heel, ball or toe point within 5 mm of the floor beyond 1 cm (m): 0 when no foot drags.",
      &M::foot_drag_m, 0},
