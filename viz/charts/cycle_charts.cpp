@@ -168,18 +168,19 @@ extern const ChartKindSpec kPelvisRotationChart{"Pelvic rotation, forward (deg)"
                                                 label_phases, cursors};
 extern const ChartKindSpec kShoulderChart{"Shoulder flexion (deg)", true, false, fill, label_phases, cursors};
 extern const ChartKindSpec kElbowChart{"Elbow flexion (deg)", true, false, fill, label_phases, cursors};
-// Estimated from the motion (analysis/kinetics.h), right foot and leg.
+// Estimated from the motion (analysis/kinetics.h), right foot and leg. The short titles (narrow charts, as
+// in the app's Kinetics tab) leave the unit to the value axis's title, so that the six keep one font size.
 extern const ChartKindSpec kGrfChart{"Ground reaction force, est. (BW): vertical, fore-aft thin", true, false, fill,
-                                     label_phases, cursors, "Ground force, est. (BW)"};
+                                     label_phases, cursors, "Ground force, est."};
 extern const ChartKindSpec kAnkleMomentChart{"Ankle moment, est., plantarflexor + (N m/kg)", true, false, fill, label_phases,
-                                             cursors, "Ankle moment, est. (N m/kg)"};
+                                             cursors, "Ankle moment, est."};
 extern const ChartKindSpec kAnklePowerChart{"Ankle power, est., generation + (W/kg)", true, false, fill, label_phases, cursors,
-                                            "Ankle power, est. (W/kg)"};
+                                            "Ankle power, est."};
 extern const ChartKindSpec kKneePowerChart{"Knee power, est., generation + (W/kg)", true, false, fill, label_phases, cursors,
-                                           "Knee power, est. (W/kg)"};
+                                           "Knee power, est."};
 extern const ChartKindSpec kHipPowerChart{"Hip power, est., generation + (W/kg)", true, false, fill, label_phases, cursors,
-                                          "Hip power, est. (W/kg)"};
+                                          "Hip power, est."};
 extern const ChartKindSpec kHipAbductorMomentChart{"Hip abductor moment, est., frontal plane (N m/kg)", true, false, fill,
-                                                   label_phases, cursors, "Hip abductor, est. (N m/kg)"};
+                                                   label_phases, cursors, "Hip abductors, est."};
 
 }  // namespace agewalk
