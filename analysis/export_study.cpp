@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cctype>
 #include <sys/stat.h>
-#include <unistd.h>
 #include <set>
 
 namespace agewalk {
@@ -95,35 +94,24 @@ std::vector<ExportedFile> export_study(const StudyResult& study, const std::stri
   std::vector<std::string> labels;
   for (std::size_t i : exported) labels.push_back(study.subjects[i].subject.subject.label);
   const std::vector<std::string> paths = export_paths(path, labels);
-  // One file per subject, as a set: every file's content is made and every name checked before the first
-  // is written, and if one cannot be written, those this export created are taken away again, so that a
-  // failed export does not leave some subjects' files beside stale ones of the others.
+  // One file per subject, as a set (write_files_atomic): all are written to temporary files, then renamed
+  // into place together, so that a failed export leaves every subject's file as it was rather than some new
+  // beside others stale. A folder in the way is said before anything is written.
   for (const std::string& p : paths)
     if (::stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
       throw WriteError(p + ": cannot write the file: a folder of that name is in the way (nothing was written)");
-  std::vector<std::string> contents;
-  for (std::size_t k = 0; k < exported.size(); ++k) {
-    const SubjectResult& s = study.subjects[exported[k]];
-    contents.push_back(format == "csv"   ? timeseries_csv(s)
-                       : format == "bvh" ? bvh(s)
-                       : format == "mot" ? mot(s)
-                       : format == "grf" ? grf_mot(s)
-                                         : c3d(s));
-  }
+  std::vector<std::pair<std::string, std::string>> files;
   std::vector<ExportedFile> written;
-  std::vector<std::string> created;
   for (std::size_t k = 0; k < exported.size(); ++k) {
     const SubjectResult& s = study.subjects[exported[k]];
-    const bool existed = ::stat(paths[k].c_str(), &st) == 0;
-    try {
-      write_file_atomic(paths[k], contents[k]);
-    } catch (const WriteError&) {
-      for (const std::string& c : created) ::unlink(c.c_str());
-      throw;
-    }
-    if (!existed) created.push_back(paths[k]);
+    files.emplace_back(paths[k], format == "csv"   ? timeseries_csv(s)
+                                 : format == "bvh" ? bvh(s)
+                                 : format == "mot" ? mot(s)
+                                 : format == "grf" ? grf_mot(s)
+                                                   : c3d(s));
     written.push_back({paths[k], s.trial.frames(), "", s.subject.subject.label});
   }
+  write_files_atomic(files);
   for (std::size_t i = 0; i < study.subjects.size(); ++i)
     if (std::find(exported.begin(), exported.end(), i) == exported.end())
       written.push_back({"", 0, study.subjects[i].subject.subject.label + " is a recorded trial: not written as " + format, ""});

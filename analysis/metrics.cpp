@@ -139,7 +139,10 @@ CycleCurve CycleSampler::operator()(const std::vector<double>& y) const {
   // stride's value (shifted, so that the difference loses no precision). Stride by stride, each along its
   // 101 samples.
   const double* v = y.data();
-  auto value = [v](const At& a) { return v[a.frame] + a.weight * (v[a.frame + 1] - v[a.frame]); };
+  // A sample on a frame reads that frame alone (a recorded trial's next one may be a gap, NaN).
+  auto value = [v](const At& a) {
+    return a.weight <= 0 ? v[a.frame] : a.weight >= 1 ? v[a.frame + 1] : v[a.frame] + a.weight * (v[a.frame + 1] - v[a.frame]);
+  };
   std::array<double, 101> shift{}, sum{}, ss{};
   for (std::size_t i = 0; i <= 100; ++i) shift[i] = value(strides_[0][i]);
   for (std::size_t k = 1; k < strides_.size(); ++k) {

@@ -138,7 +138,7 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
     for (const char* key : {"speed", "gait", "pattern", "leg_length", "path", "turn_radius", "steps"})
       if (!sub.trial.empty() && q.has(key))
         throw LoadError(file, where + "." + key, "does not apply to a recorded trial (\"trial\"), which walks as it was measured");
-    for (const char* key : {"age", "sex", "height", "speed"})
+    for (const char* key : {"age", "sex", "height", "speed", "leg_length"})
       if (!sub.match.empty() && q.has(key))
         throw LoadError(file, where + "." + key, "comes from the matched trial's person (\"match\": \"" + sub.match + "\")");
     const bool given_by_other = !sub.trial.empty() || !sub.match.empty();
@@ -153,7 +153,7 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
     if (q.has("leg_length")) {
       sub.leg_length = q.at("leg_length").number(L::kLegMin, L::kLegMax);
       if (const std::string problem = leg_length_problem(sub.leg_length, sub.height); !problem.empty())
-        q.at("leg_length").fail(problem);
+        q.at("leg_length").fail(problem + (q.has("height") ? "" : " (no \"height\" given: the default)"));
     }
     if (q.has("mass")) sub.mass = q.at("mass").number(L::kMassMin, L::kMassMax);
     if (q.has("speed")) {

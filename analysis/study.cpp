@@ -108,7 +108,7 @@ StudyResult run_study_for_clock(const Session& session, StudyOptions options, do
   if (clock_s > study_duration(study)) {
     options.duration = clock_s;
     StudyResult longer = run_study(session, options);
-    // The longer walk's first strides are the same walk (same start and seed); its measures stay those of
+    // The longer walk's first strides are the same walk (same warm-up, start and seed); its measures stay those of
     // options.strides strides, so that the app, a video and `metrics` give one set of numbers.
     for (std::size_t i = 0; i < longer.subjects.size() && i < study.subjects.size(); ++i) {
       SubjectResult& l = longer.subjects[i];

@@ -25,7 +25,9 @@ int angle_side(Angle a) {
 Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const RecordOptions& o) {
   // The trial is what follows the warm-up: a session's step 1 is the first step recorded, and a walk along a
   // path starts its warm-up that far before the path's first point, so that the recorded walk starts on it.
-  const int warm = o.duration > 0 ? 0 : o.warmup_strides;
+  // A walk of a set duration (a clock's, a ramp's) is warmed up as a walk of a set number of strides is, so
+  // that it is the same walk recorded for longer: its first strides are the ones `metrics` measures.
+  const int warm = o.warmup_strides;
   WalkerOptions walk(o.seed);
   walk.path = subject.subject.path;
   for (StepOverride s : subject.subject.steps) {
@@ -50,12 +52,10 @@ Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const
   // Warm up (not recorded) so the trial starts in steady gait.
   int strikes = 0;
   double t = 0;
-  if (o.duration <= 0) {
-    while (strikes < o.warmup_strides && t < 120) {
-      t += dt;
-      w.step(dt, subject.speed_at(0.0));
-      if (w.pose().events & kRightHeelStrike) ++strikes;
-    }
+  while (strikes < warm && t < 120) {
+    t += dt;
+    w.step(dt, subject.speed_at(0.0));
+    if (w.pose().events & kRightHeelStrike) ++strikes;
   }
   const double t_start = w.pose().time;
   strikes = 0;

@@ -65,7 +65,7 @@ struct RecordOptions {
   int strides = 10;           // right strides recorded after the warm-up
   int warmup_strides = 2;
   double rate = 100;          // Hz
-  double duration = 0;        // s; if > 0, record this long instead of counting strides
+  double duration = 0;        // s; if > 0, record this long (after the same warm-up) instead of counting strides
   std::uint32_t seed = 1;
   double path_start = 0;      // m along the subject's path where the recorded walk starts (with a path)
 };

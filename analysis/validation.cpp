@@ -515,8 +515,8 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "changes (the pattern is relabelled to what the walker already does). Passing the carry from the trailing "
         "foot to the leading one over the whole of double support instead of its first third shares the "
         "disagreement between the legs (0.5 m/s: 4.0, 6.0 and 4.1 deg when it was tried, from 4.5, 6.7 and 4.4) but "
-        "raised the vertical force's second peak (section 7) from 1.86 to 1.95 BW (25 y at 1.3 m/s), so it is not in "
-        "either. The fix belongs in the pattern's "
+        "raised the vertical force's second peak (section 7) from 1.86 to 1.95 BW (a 25-year-old woman of 1.70 m at "
+        "1.3 m/s, when it was tried), so it is not in either. The fix belongs in the pattern's "
         "speed scaling: slow-walking joint angles measured in people (none by speed are in data/reference).\n"
         "- **Double support at 1.3 m/s, 25 years**: " + format_number("%.1f", natural.metrics.double_support_pct) +
         " % (stance " + format_number("%.1f", natural.metrics.stance_pct) + " %), just above the 18-25 % set for the "

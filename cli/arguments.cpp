@@ -181,12 +181,12 @@ Subject parse_subject(const std::string& spec, int n) {
   for (const char* k : {"speed", "gait", "leg_length", "path", "turn_radius", "steps"})
     if (!s.trial.empty() && given(k))
       throw LoadError("--subject " + spec, k, "does not apply to a recorded trial (trial=), which walks as it was measured");
-  for (const char* k : {"age", "sex", "height", "speed"})
+  for (const char* k : {"age", "sex", "height", "speed", "leg_length"})
     if (!s.match.empty() && given(k))
       throw LoadError("--subject " + spec, k, "comes from the matched trial's person (match=" + s.match + ")");
   if (s.match.empty())
     if (const std::string problem = leg_length_problem(s.leg_length, s.height); !problem.empty())
-      throw LoadError("--subject " + spec, "leg_length", problem);
+      throw LoadError("--subject " + spec, "leg_length", problem + (given("height") ? "" : " (no height= given: the default)"));
   if (!s.trial.empty() || !s.match.empty()) {
     if (!given("age")) s.age = 0;
     if (!given("height")) s.height = 0;

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-// Interrupted (Ctrl-C, SIGTERM): remove a half-written temporary file, so that only the previous file or
+// Interrupted (Ctrl-C, SIGTERM): remove the half-written temporary files, so that only the previous file or
 // none is ever found under the final name, and exit at once.
 extern "C" void on_interrupt(int sig) {
-  if (const char* tmp = agewalk::atomic_write_in_progress()) ::unlink(tmp);
+  agewalk::remove_temporary_files();
   ::_exit(128 + sig);
 }
 

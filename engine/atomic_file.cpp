@@ -5,31 +5,53 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <memory>
 #include <unistd.h>
 
 namespace agewalk {
 
 namespace {
-char g_tmp[4096];
-volatile std::sig_atomic_t g_active = 0;
+// The temporary files being written or waiting to be renamed into place (a set of files is renamed only
+// once all of them are written), for the interrupt handler.
+constexpr int kSlots = 8;
+char g_tmp[kSlots][4096];
+volatile std::sig_atomic_t g_active[kSlots] = {};
 
 }  // namespace
 
-const char* atomic_write_in_progress() { return g_active ? g_tmp : nullptr; }
+const char* atomic_write_in_progress() {
+  for (int i = 0; i < kSlots; ++i)
+    if (g_active[i]) return g_tmp[i];
+  return nullptr;
+}
+
+void remove_temporary_files() {
+  for (int i = 0; i < kSlots; ++i)
+    if (g_active[i]) ::unlink(g_tmp[i]);
+}
 
 TemporaryFileMark::TemporaryFileMark(const std::string& tmp) {
-  const std::size_t n = std::min(tmp.size(), sizeof g_tmp - 1);
-  std::memcpy(g_tmp, tmp.data(), n);
-  g_tmp[n] = '\0';
-  g_active = 1;
+  for (int i = 0; i < kSlots; ++i)
+    if (!g_active[i]) {
+      const std::size_t n = std::min(tmp.size(), sizeof g_tmp[i] - 1);
+      std::memcpy(g_tmp[i], tmp.data(), n);
+      g_tmp[i][n] = '\0';
+      g_active[i] = 1;
+      slot_ = i;
+      return;
+    }
 }
-TemporaryFileMark::~TemporaryFileMark() { g_active = 0; }
+TemporaryFileMark::~TemporaryFileMark() {
+  if (slot_ >= 0) g_active[slot_] = 0;
+}
 
 WriteError::~WriteError() = default;
 
-void write_file_atomic(const std::string& path, std::string_view content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const TemporaryFileMark marker(tmp);
+namespace {
+
+// Writes content to tmp and flushes it to disk; throws WriteError naming `path` (the file it stands for),
+// the temporary file removed.
+void write_temporary(const std::string& tmp, const std::string& path, std::string_view content) {
   auto fail = [&](const char* what) {
     const int e = errno;
     ::unlink(tmp.c_str());
@@ -57,7 +79,48 @@ void write_file_atomic(const std::string& path, std::string_view content) {
     fail("flush to disk");
   }
   if (::close(fd) != 0) fail("close");
-  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("rename the temporary file into place");
+}
+
+std::string temporary_name(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, std::string_view content) {
+  const std::string tmp = temporary_name(path);
+  const TemporaryFileMark marker(tmp);
+  write_temporary(tmp, path, content);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    throw WriteError(path + ": cannot rename the temporary file into place: " + std::strerror(e));
+  }
+}
+
+void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {
+  if (files.size() > static_cast<std::size_t>(kSlots)) throw WriteError("at most 8 files are written as one set");
+  std::vector<std::string> tmps;
+  std::vector<std::unique_ptr<TemporaryFileMark>> marks;
+  auto drop = [&](std::size_t from) {
+    for (std::size_t k = from; k < tmps.size(); ++k) ::unlink(tmps[k].c_str());
+  };
+  for (const auto& [path, content] : files) {
+    tmps.push_back(temporary_name(path));
+    marks.push_back(std::make_unique<TemporaryFileMark>(tmps.back()));
+    try {
+      write_temporary(tmps.back(), path, content);
+    } catch (const WriteError&) {
+      tmps.pop_back();  // write_temporary removed it
+      drop(0);
+      throw;
+    }
+  }
+  for (std::size_t k = 0; k < files.size(); ++k)
+    if (::rename(tmps[k].c_str(), files[k].first.c_str()) != 0) {
+      const int e = errno;
+      drop(k);
+      throw WriteError(files[k].first + ": cannot rename the temporary file into place: " + std::strerror(e) +
+                       (k > 0 ? " (the set's files before it were written)" : ""));
+    }
 }
 
 }  // namespace agewalk

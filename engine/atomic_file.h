@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace agewalk {
 
@@ -17,10 +19,17 @@ class WriteError : public std::runtime_error {
 
 // Throws WriteError naming the file and the reason on failure.
 void write_file_atomic(const std::string& path, std::string_view content);
+// A set of files (path, content; at most 8) written together: every one goes to its temporary file first,
+// and only when all are written are they renamed into place, so that a failed write (no space, a folder in
+// the way) leaves every target as it was. Throws WriteError naming the file that failed.
+void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files);
 
 // The temporary file of the write under way, or nullptr. Async-signal-safe, so that a SIGINT/SIGTERM
 // handler can unlink it before the program exits.
 const char* atomic_write_in_progress();
+// Removes every temporary file being written or waiting to be renamed (async-signal-safe), for an interrupt
+// handler.
+void remove_temporary_files();
 
 // For writers that fill a temporary file themselves (video): marks it as the write in progress for its
 // lifetime, so that the same handler removes it.
@@ -30,6 +39,9 @@ class TemporaryFileMark {
   ~TemporaryFileMark();
   TemporaryFileMark(const TemporaryFileMark&) = delete;
   TemporaryFileMark& operator=(const TemporaryFileMark&) = delete;
+
+ private:
+  int slot_ = -1;
 };
 
 }  // namespace agewalk

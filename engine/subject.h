@@ -74,10 +74,10 @@ double body_mass(const Subject& s);
 // hold no control characters (a line break would break every table it is shown in).
 std::string label_problem(const std::string& label);
 
-// Throws LoadError (from the gait file) or std::invalid_argument for impossible bodies.
 // What is wrong with a leg length for a height (as a sentence, naming both and the adult range), or "".
 std::string leg_length_problem(double leg_length, double height);
 
+// Throws LoadError (from the gait file) or std::invalid_argument for impossible bodies.
 ResolvedSubject resolve(const Subject& s, const SpeedLaw& law);
 
 }  // namespace agewalk

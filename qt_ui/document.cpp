@@ -100,7 +100,7 @@ void Document::step_strides(int n) {
 }
 
 // A subject over the session's clock, measured as `metrics` measures it: over options.strides strides (the
-// same walk's first ones: same start and seed), so that the app, a video and the command line give one set
+// same walk's first ones: same warm-up, start and seed), so that the app, a video and the command line give one set
 // of numbers; over those strides alone when the clock is too short to measure one (a session as long as a
 // recorded trial of a few steps).
 SubjectResult Document::walk(std::size_t i, StudyOptions o) const {

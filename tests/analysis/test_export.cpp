@@ -391,6 +391,31 @@ TEST(ExportStudy, ASetOfFilesIsWrittenWholeOrNotAtAll) {
   std::filesystem::remove_all(dir);
 }
 
+// A set of files is renamed into place only once every one is written: when one cannot be (here its folder
+// is missing), the others keep their old content, and no temporary file is left behind.
+TEST(Export, ASetOfFilesLeavesEveryTargetAsItWasWhenOneCannotBeWritten) {
+  const std::string dir = ::testing::TempDir() + "/agewalk-file-set";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string a = dir + "/a.csv";
+  write_file_atomic(a, "old\n");
+  EXPECT_THROW(write_files_atomic({{a, "new\n"}, {dir + "/missing/b.csv", "new\n"}}), WriteError);
+  std::ifstream in(a);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "old");
+  std::size_t entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) entries += e.path() != a;
+  EXPECT_EQ(entries, 0u);  // no temporary file
+  EXPECT_EQ(atomic_write_in_progress(), nullptr);
+  write_files_atomic({{a, "new\n"}, {dir + "/b.csv", "b\n"}});
+  std::ifstream again(a);
+  std::getline(again, line);
+  EXPECT_EQ(line, "new");
+  EXPECT_TRUE(std::filesystem::exists(dir + "/b.csv"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Session, RoundTripsAndRefusesBadFiles) {
   Session s;
   s.title = "t";
@@ -440,6 +465,29 @@ TEST(ExportStudy, FileNamesKeepLettersOfAnyScriptAndNeverCollide) {
   EXPECT_EQ(p, std::vector<std::string>({"out/x-a.csv", "out/x-a-2.csv", "out/x-a_.csv", "out/x-a_-2.csv", "out/x-b.csv"}));
   const std::vector<std::string> bare = export_paths("out/x", {"a", "b"});
   EXPECT_EQ(bare, std::vector<std::string>({"out/x-a", "out/x-b"}));
+}
+
+// A video's or the app's walk runs the session's clock (12 s), longer than the 10 strides `metrics`
+// measures; it is the same walk recorded for longer (the same warm-up, start and seed), so its first frames
+// are the strides walk's frame for frame, and it carries that walk's metrics.
+TEST(StudyClock, TheClocksWalkIsTheMeasuredWalkRecordedForLonger) {
+  const Session session = Session::load(std::string(AGEWALK_SOURCE_DIR) + "/sample_sessions/young-vs-elderly.agewalk.json");
+  const StudyResult measured = run_study(session, StudyOptions{});
+  const StudyResult clock = run_study_for_clock(session, StudyOptions{}, 12.0);
+  ASSERT_EQ(clock.subjects.size(), measured.subjects.size());
+  for (std::size_t i = 0; i < measured.subjects.size(); ++i) {
+    const Trial& a = measured.subjects[i].trial;
+    const Trial& b = clock.subjects[i].trial;
+    ASSERT_GT(b.frames(), a.frames());
+    double worst = 0;
+    for (std::size_t f = 0; f < a.frames(); ++f) {
+      EXPECT_DOUBLE_EQ(a.time[f], b.time[f]);
+      for (std::size_t j = 0; j < a.joints[f].size(); ++j) worst = std::max(worst, glm::length(a.joints[f][j] - b.joints[f][j]));
+    }
+    EXPECT_LT(worst, 1e-9) << measured.subjects[i].subject.subject.label;
+    EXPECT_DOUBLE_EQ(clock.subjects[i].metrics.speed_mps, measured.subjects[i].metrics.speed_mps);
+    EXPECT_DOUBLE_EQ(clock.subjects[i].metrics.stride_time_cv_pct, measured.subjects[i].metrics.stride_time_cv_pct);
+  }
 }
 
 // The study's clock: it runs to the end of the longest trial, and a time maps to the nearest frame, clamped.

@@ -150,11 +150,11 @@ TEST(RealisedGait, FootLockIsAResidualCorrectionAtNaturalSpeeds) {
     sub.age = age;
     sub.height = 1.70;
     const ResolvedSubject rs = resolve(sub, law);
-    for (double speed : {1.3, 1.6}) {
+    for (double speed : {1.3, 1.6, 2.0}) {
       Walker walker(rs.body, Pattern::builtin("normative"), rs.profile);
       const PatternFidelity f = measure_pattern_fidelity(walker, speed);
-      EXPECT_LT(f.hip_rms_deg, 1.0) << age << " y at " << speed << " m/s";
-      EXPECT_LT(f.knee_rms_deg, 2.2) << age << " y at " << speed << " m/s";
+      EXPECT_LT(f.hip_rms_deg, 1.3) << age << " y at " << speed << " m/s";
+      EXPECT_LT(f.knee_rms_deg, 2.1) << age << " y at " << speed << " m/s";
       EXPECT_LT(f.ankle_rms_deg, 2.1) << age << " y at " << speed << " m/s";
     }
   }

@@ -1,4 +1,5 @@
 #include "analysis/spatiotemporal.h"
+#include "analysis/metrics.h"
 
 #include <gtest/gtest.h>
 
@@ -26,4 +27,26 @@ TEST(SpatioTemporal, MeasuresTheClassicLawsFromFootprintsAndEvents) {
   // Measured from the events of both feet; for a symmetric gait it comes out as 2 (stance - 50 %).
   EXPECT_NEAR(m.double_support_pct, 2 * (100 * (0.752 * dc - 0.143) / dc - 50), 2.0);
   EXPECT_LT(m.foot_slip_m, 0.01);
+}
+
+// Cycle curves run from heel strike to heel strike at the events' own times. A recorded trial's events can
+// fall exactly on a frame: the 100 % sample then reads the closing strike's frame alone, so that a gap (NaN)
+// in the frame after it does not spoil the curve.
+TEST(CycleCurves, ASampleOnAFrameDoesNotReadTheNextOne) {
+  agewalk::Trial t;
+  t.rate = 100;
+  for (int f = 0; f < 200; ++f) t.time.push_back(f / 100.0);
+  t.events = {{agewalk::Side::Right, true, 50, 0.50}, {agewalk::Side::Right, true, 150, 1.50}};
+  std::vector<double> y(200);
+  for (int f = 0; f < 200; ++f) y[static_cast<std::size_t>(f)] = f;
+  y[151] = std::nan("");
+  const agewalk::CycleCurve c = agewalk::normalise_series(t, y, agewalk::Side::Right);
+  ASSERT_EQ(c.strides, 1);
+  EXPECT_DOUBLE_EQ(c.mean[0], 50.0);
+  EXPECT_DOUBLE_EQ(c.mean[50], 100.0);
+  EXPECT_DOUBLE_EQ(c.mean[100], 150.0);
+  // Between frames, an event's own time: a strike dated 2.5 ms before its frame starts the curve there.
+  t.events[0].time = 0.4975;
+  const agewalk::CycleCurve d = agewalk::normalise_series(t, y, agewalk::Side::Right);
+  EXPECT_NEAR(d.mean[0], 49.75, 1e-9);
 }
