@@ -376,11 +376,11 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   curves->add_option("--format", ca.format, "Output format")->check(CLI::IsMember({"csv", "json"}))->capture_default_str();
 
   ExportArgs ea;
-  CLI::App* exp = app.add_subcommand("export", "Export trials as CSV, JSON, BVH, OpenSim .mot (motion, or external loads with --to grf) or C3D");
+  CLI::App* exp = app.add_subcommand("export", "Export each subject's trial as CSV time series, BVH, OpenSim .mot (motion, or external loads with --to grf) or C3D; or the study's metrics as JSON");
   add_common(exp, ea.common);
-  exp->add_option("--to", ea.to, "Export format")->required()->check(CLI::IsMember(export_formats()));
+  exp->add_option("--to", ea.to, "Export format (json: the metrics, as metrics --format json)")->required()->check(CLI::IsMember(export_formats()));
   exp->add_option("--output", ea.output, "Output file (one per subject, named after it, when there are several)")->required();
-  exp->add_option("--fps", ea.fps, "Frames per second of time series")->check(in_range(1.0, 1000.0))->capture_default_str();
+  exp->add_option("--fps", ea.fps, "Frames per second of the time series (csv, bvh, mot, grf, c3d)")->check(in_range(1.0, 1000.0))->capture_default_str();
 
   ContactSheetArgs csa;
   CLI::App* sheet = app.add_subcommand("contact-sheet", "Draw one stride of each subject's feet frame by frame as PNG (no X server needed)");
