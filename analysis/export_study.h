@@ -29,7 +29,8 @@ struct ExportedFile {
   std::string label;       // the subject written (empty for the metrics file)
 };
 
-// Writes the study in `format` to `path` (temporary file, then rename, for each file). Throws LoadError
+// Writes the study in `format` to `path` (one file per subject as a set: all to temporary files, then all
+// renamed into place, see write_files_atomic). Throws LoadError
 // for an unknown format, or a file name whose extension names another format (a CSV is never written
 // under a .json name); write errors name the file and the reason.
 std::vector<ExportedFile> export_study(const StudyResult& study, const std::string& format, const std::string& path);

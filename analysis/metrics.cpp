@@ -122,10 +122,14 @@ CycleSampler::CycleSampler(const Trial& tr, Side side) {
     std::array<At, 101> at{};
     std::size_t f = f0 > 0 ? f0 - 1 : 0;
     for (int i = 0; i <= 100; ++i) {
-      const double t = t0 + (t1 - t0) * i / 100.0;
+      // (The last sample is the closing strike's own time, not one rounding step past it.)
+      const double t = i == 100 ? t1 : t0 + (t1 - t0) * i / 100.0;
       while (f + 1 < last && tr.time[f + 1] <= t) ++f;
-      const double w = (t - tr.time[f]) / (tr.time[f + 1] - tr.time[f]);
-      at[static_cast<std::size_t>(i)] = {f, std::clamp(w, 0.0, 1.0)};
+      double w = std::clamp((t - tr.time[f]) / (tr.time[f + 1] - tr.time[f]), 0.0, 1.0);
+      // Within a rounding step of a frame, the sample is that frame's (value() then reads it alone).
+      if (w < 1e-9) w = 0.0;
+      if (w > 1.0 - 1e-9) w = 1.0;
+      at[static_cast<std::size_t>(i)] = {f, w};
     }
     strides_.push_back(at);
   }

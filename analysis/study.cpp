@@ -105,21 +105,29 @@ SubjectResult walk_at(double age, double speed, const std::string& pattern, doub
 StudyResult run_study_for_clock(const Session& session, StudyOptions options, double clock_s) {
   options.duration = 0;
   StudyResult study = run_study(session, options);
-  if (clock_s > study_duration(study)) {
-    options.duration = clock_s;
-    StudyResult longer = run_study(session, options);
-    // The longer walk's first strides are the same walk (same warm-up, start and seed); its measures stay those of
-    // options.strides strides, so that the app, a video and `metrics` give one set of numbers.
-    for (std::size_t i = 0; i < longer.subjects.size() && i < study.subjects.size(); ++i) {
-      SubjectResult& l = longer.subjects[i];
-      SubjectResult& m = study.subjects[i];
-      l.metrics = m.metrics;
-      l.curves = m.curves;
-      l.kinetics.curve = m.kinetics.curve;
+  // Subject by subject, as the app does (Document::walk): a simulated walk shorter than the clock is walked
+  // again to the clock's end. The longer walk's first strides are the same walk (same warm-up, start and
+  // seed); its measures stay those of the walk `metrics` measures, so that the app, a video and `metrics`
+  // give one set of numbers.
+  const double clock = std::max(clock_s, study_duration(study));
+  auto is_short = [&](const SubjectResult& s) {
+    return !s.trial.recorded && !s.trial.time.empty() && s.trial.time.back() < clock - 1e-9;
+  };
+  if (std::none_of(study.subjects.begin(), study.subjects.end(), is_short)) return study;
+  options.duration = clock;
+  StudyResult longer = run_study(session, options);
+  for (std::size_t i = 0; i < longer.subjects.size() && i < study.subjects.size(); ++i) {
+    SubjectResult& m = study.subjects[i];
+    if (!is_short(m)) {
+      longer.subjects[i] = std::move(m);
+      continue;
     }
-    study = std::move(longer);
+    SubjectResult& l = longer.subjects[i];
+    l.metrics = m.metrics;
+    l.curves = m.curves;
+    l.kinetics.curve = m.kinetics.curve;
   }
-  return study;
+  return longer;
 }
 
 double study_duration(const StudyResult& study) {

@@ -67,9 +67,9 @@ SubjectResult walk_at(double age, double speed_mps, const std::string& pattern =
 
 // A study to be shown on a clock running to `clock_s` (a video, a snapshot): each subject's whole trial of
 // options.strides strides, as `metrics` measures it, and longer only if the clock needs more, so that a
-// clip shorter than a stride still shows whole cycles and measured speeds. A longer trial keeps the
-// measures (metrics, cycle curves) of its first options.strides strides, as `metrics` gives them.
-// options.duration is ignored.
+// clip shorter than a stride still shows whole cycles and measured speeds. A subject walked longer keeps the
+// measures (metrics, cycle curves) of the walk `metrics` measures (options.strides strides, or a ramp's
+// whole duration), of which its walk is the continuation. options.duration is ignored.
 StudyResult run_study_for_clock(const Session& session, StudyOptions options, double clock_s);
 
 // The study's clock: it runs to the end of the longest trial (with recorded trials, the longest recorded one:

@@ -4,8 +4,11 @@
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <atomic>
 #include <fcntl.h>
+#include <filesystem>
 #include <memory>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace agewalk {
@@ -30,12 +33,15 @@ void remove_temporary_files() {
     if (g_active[i]) ::unlink(g_tmp[i]);
 }
 
+// A name too long for a slot, or a ninth mark at once, is not marked (rather than a shortened name unlinked):
+// that file is then left behind by an interrupt, never one under its final name.
 TemporaryFileMark::TemporaryFileMark(const std::string& tmp) {
+  if (tmp.size() >= sizeof g_tmp[0]) return;
   for (int i = 0; i < kSlots; ++i)
     if (!g_active[i]) {
-      const std::size_t n = std::min(tmp.size(), sizeof g_tmp[i] - 1);
-      std::memcpy(g_tmp[i], tmp.data(), n);
-      g_tmp[i][n] = '\0';
+      std::memcpy(g_tmp[i], tmp.data(), tmp.size());
+      g_tmp[i][tmp.size()] = '\0';
+      std::atomic_signal_fence(std::memory_order_seq_cst);  // the name is in place before the flag is seen
       g_active[i] = 1;
       slot_ = i;
       return;
@@ -98,29 +104,35 @@ void write_file_atomic(const std::string& path, std::string_view content) {
 
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {
   if (files.size() > static_cast<std::size_t>(kSlots)) throw WriteError("at most 8 files are written as one set");
-  std::vector<std::string> tmps;
-  std::vector<std::unique_ptr<TemporaryFileMark>> marks;
-  auto drop = [&](std::size_t from) {
-    for (std::size_t k = from; k < tmps.size(); ++k) ::unlink(tmps[k].c_str());
-  };
-  for (const auto& [path, content] : files) {
-    tmps.push_back(temporary_name(path));
-    marks.push_back(std::make_unique<TemporaryFileMark>(tmps.back()));
-    try {
-      write_temporary(tmps.back(), path, content);
-    } catch (const WriteError&) {
-      tmps.pop_back();  // write_temporary removed it
-      drop(0);
-      throw;
-    }
+  // Said before anything is written: a name given twice, and a folder where a file is to go (which only the
+  // rename, after the others' renames, would find).
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    for (std::size_t j = 0; j < k; ++j)
+      if (std::filesystem::path(files[k].first).lexically_normal() == std::filesystem::path(files[j].first).lexically_normal())
+        throw WriteError(files[k].first + ": named twice in one set of files");
+    struct stat st {};
+    if (::lstat(files[k].first.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+      throw WriteError(files[k].first + ": cannot write the file: a folder of that name is in the way (nothing was written)");
   }
-  for (std::size_t k = 0; k < files.size(); ++k)
-    if (::rename(tmps[k].c_str(), files[k].first.c_str()) != 0) {
-      const int e = errno;
-      drop(k);
-      throw WriteError(files[k].first + ": cannot rename the temporary file into place: " + std::strerror(e) +
-                       (k > 0 ? " (the set's files before it were written)" : ""));
+  std::vector<std::string> tmps;  // written and not yet renamed into place
+  std::vector<std::unique_ptr<TemporaryFileMark>> marks;
+  std::size_t renamed = 0;
+  try {
+    for (const auto& [path, content] : files) {
+      tmps.push_back(temporary_name(path));
+      marks.push_back(std::make_unique<TemporaryFileMark>(tmps.back()));
+      write_temporary(tmps.back(), path, content);
     }
+    for (; renamed < files.size(); ++renamed)
+      if (::rename(tmps[renamed].c_str(), files[renamed].first.c_str()) != 0) {
+        const int e = errno;
+        throw WriteError(files[renamed].first + ": cannot rename the temporary file into place: " + std::strerror(e) +
+                         (renamed > 0 ? " (the set's files before it were written)" : ""));
+      }
+  } catch (...) {
+    for (std::size_t k = renamed; k < tmps.size(); ++k) ::unlink(tmps[k].c_str());  // (a removed one: no harm)
+    throw;
+  }
 }
 
 }  // namespace agewalk

@@ -19,13 +19,14 @@ class WriteError : public std::runtime_error {
 
 // Throws WriteError naming the file and the reason on failure.
 void write_file_atomic(const std::string& path, std::string_view content);
-// A set of files (path, content; at most 8) written together: every one goes to its temporary file first,
-// and only when all are written are they renamed into place, so that a failed write (no space, a folder in
-// the way) leaves every target as it was. Throws WriteError naming the file that failed.
+// A set of files (path, content; at most 8) written together: a name given twice or a folder in a file's
+// place is refused before anything is written; every file goes to its temporary file first, and only when
+// all are written are they renamed into place, so that a failed write (no space) leaves every target as it
+// was. Throws WriteError naming the file that failed.
 void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files);
 
-// The temporary file of the write under way, or nullptr. Async-signal-safe, so that a SIGINT/SIGTERM
-// handler can unlink it before the program exits.
+// A temporary file being written or waiting to be renamed (the first, when a set is), or nullptr.
+// Async-signal-safe.
 const char* atomic_write_in_progress();
 // Removes every temporary file being written or waiting to be renamed (async-signal-safe), for an interrupt
 // handler.

@@ -99,10 +99,10 @@ void Document::step_strides(int n) {
   set_time(t_ + n * (s.empty() ? 1.0 : s[0].metrics.stride_time_s));
 }
 
-// A subject over the session's clock, measured as `metrics` measures it: over options.strides strides (the
-// same walk's first ones: same warm-up, start and seed), so that the app, a video and the command line give one set
-// of numbers; over those strides alone when the clock is too short to measure one (a session as long as a
-// recorded trial of a few steps).
+// A subject over the session's clock, measured as `metrics` measures it (options.strides strides, or a
+// ramp's whole duration: the same walk's beginning, with the same warm-up, start and seed), so that the app,
+// a video and the command line give one set of numbers; that walk alone when it is as long as the clock or
+// the clock is too short to measure a stride (a session as long as a recorded trial of a few steps).
 SubjectResult Document::walk(std::size_t i, StudyOptions o) const {
   const Profile* own = overrides_[i] ? &*overrides_[i] : nullptr;
   SubjectResult r = run_subject(session_, i, *pattern_, *law_, o, own);

@@ -408,6 +408,14 @@ TEST(Export, ASetOfFilesLeavesEveryTargetAsItWasWhenOneCannotBeWritten) {
   for (const auto& e : std::filesystem::directory_iterator(dir)) entries += e.path() != a;
   EXPECT_EQ(entries, 0u);  // no temporary file
   EXPECT_EQ(atomic_write_in_progress(), nullptr);
+  // A name given twice, or a folder where a file is to go, is refused before anything is written.
+  EXPECT_THROW(write_files_atomic({{a, "x\n"}, {dir + "/./a.csv", "y\n"}}), WriteError);
+  std::filesystem::create_directories(dir + "/c.csv");
+  EXPECT_THROW(write_files_atomic({{a, "x\n"}, {dir + "/c.csv", "y\n"}}), WriteError);
+  std::filesystem::remove(dir + "/c.csv");
+  std::ifstream still(a);
+  std::getline(still, line);
+  EXPECT_EQ(line, "old");
   write_files_atomic({{a, "new\n"}, {dir + "/b.csv", "b\n"}});
   std::ifstream again(a);
   std::getline(again, line);

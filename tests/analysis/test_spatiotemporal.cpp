@@ -45,6 +45,13 @@ TEST(CycleCurves, ASampleOnAFrameDoesNotReadTheNextOne) {
   EXPECT_DOUBLE_EQ(c.mean[0], 50.0);
   EXPECT_DOUBLE_EQ(c.mean[50], 100.0);
   EXPECT_DOUBLE_EQ(c.mean[100], 150.0);
+  // Strikes on frames whose times are not exact in binary (0.01 and 0.82 s): the last sample is the closing
+  // strike's own time, not one rounding step past it into the gap.
+  t.events = {{agewalk::Side::Right, true, 1, t.time[1]}, {agewalk::Side::Right, true, 82, t.time[82]}};
+  y[83] = std::nan("");
+  const agewalk::CycleCurve r = agewalk::normalise_series(t, y, agewalk::Side::Right);
+  EXPECT_DOUBLE_EQ(r.mean[100], 82.0);
+  t.events = {{agewalk::Side::Right, true, 50, 0.50}, {agewalk::Side::Right, true, 150, 1.50}};
   // Between frames, an event's own time: a strike dated 2.5 ms before its frame starts the curve there.
   t.events[0].time = 0.4975;
   const agewalk::CycleCurve d = agewalk::normalise_series(t, y, agewalk::Side::Right);
