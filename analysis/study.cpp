@@ -122,12 +122,15 @@ StudyResult run_study_for_clock(const Session& session, StudyOptions options, do
       longer.subjects[i] = std::move(m);
       continue;
     }
-    SubjectResult& l = longer.subjects[i];
-    l.metrics = m.metrics;
-    l.curves = m.curves;
-    l.kinetics.curve = m.kinetics.curve;
+    keep_measures_of(longer.subjects[i], m);
   }
   return longer;
+}
+
+void keep_measures_of(SubjectResult& longer, const SubjectResult& measured) {
+  longer.metrics = measured.metrics;
+  longer.curves = measured.curves;
+  longer.kinetics.curve = measured.kinetics.curve;
 }
 
 double study_duration(const StudyResult& study) {

@@ -72,6 +72,10 @@ SubjectResult walk_at(double age, double speed_mps, const std::string& pattern =
 // whole duration), of which its walk is the continuation. options.duration is ignored.
 StudyResult run_study_for_clock(const Session& session, StudyOptions options, double clock_s);
 
+// A walk longer than the one `metrics` measures (its continuation) takes that walk's measures: the metrics
+// and the cycle curves, angles' and forces'.
+void keep_measures_of(SubjectResult& longer, const SubjectResult& measured);
+
 // The study's clock: it runs to the end of the longest trial (with recorded trials, the longest recorded one:
 // a walk of a few steps is not left standing while the models walk on); the frame of a trial nearest to time t,
 // clamped to the trial. Every view and every front end reads the time line through these.

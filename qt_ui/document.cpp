@@ -111,9 +111,7 @@ SubjectResult Document::walk(std::size_t i, StudyOptions o) const {
   measured.duration = 0;
   SubjectResult m = run_subject(session_, i, *pattern_, *law_, measured, own);
   if (r.metrics.strides < 2 || m.trial.time.back() >= r.trial.time.back()) return m;
-  r.metrics = m.metrics;
-  r.curves = m.curves;
-  r.kinetics.curve = m.kinetics.curve;
+  keep_measures_of(r, m);
   return r;
 }
 
