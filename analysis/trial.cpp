@@ -144,6 +144,7 @@ std::vector<GaitEventRecord> detect_events(const Trial& tr) {
     // down (a heel still coming down, however slowly, has not landed). Still coming into the frame or going
     // out of it: the frame a foot lands on is still after it, the frame it leaves from before it.
     std::vector<double> slowest(tr.frames(), none);
+    std::vector<std::size_t> slowest_point(tr.frames(), heel[s]);
     auto speed = [&](const glm::dvec3& from, const glm::dvec3& to) {
       return (to.y - from.y) / dt < -kDescending ? none : glm::length(to - from) / dt;
     };
@@ -153,9 +154,28 @@ std::vector<GaitEventRecord> detect_events(const Trial& tr) {
         if (at.y >= kPlantedHeight) continue;
         const double out_of = speed(at, tr.sites[f + 1][k]);
         const double into = f > 0 ? speed(tr.sites[f - 1][k], at) : out_of;
-        slowest[f] = std::min(slowest[f], std::min(into, out_of));
+        if (std::min(into, out_of) < slowest[f]) slowest[f] = std::min(into, out_of), slowest_point[f] = k;
       }
     }
+    // A landing point's speed over frame interval i (from frame i to i + 1), whichever way it moves.
+    auto travel = [&](std::size_t i, std::size_t k) { return glm::length(tr.sites[i + 1][k] - tr.sites[i][k]) / dt; };
+    // When a foot lands: the point that is still comes to rest within the last interval it moves in (the
+    // one before the slowest it then makes, within two frames); it moved until then at about the speed it
+    // had over the interval before (a little faster where it was speeding up), so the share of the interval
+    // it moved is the ratio of the speeds. The speed threshold alone dates a landing up to a frame early (a
+    // heel let down slowly is under it before it touches) or late.
+    auto landed_at = [&](std::size_t f) -> double {
+      const std::size_t k = slowest_point[f];
+      if (f < 2 || f + 3 >= tr.frames()) return -1.0;
+      std::size_t rest = f;
+      for (std::size_t r = f + 1; r <= f + 2; ++r)
+        if (travel(r, k) < travel(rest, k) - 1e-3) rest = r;  // 1 mm/s: the earliest of equals
+      const std::size_t j = rest - 1;
+      const double before = travel(j - 1, k), within = travel(j, k);
+      if (before < kStillSpeed || travel(rest, k) >= kStillSpeed) return -1.0;
+      const double speed = within > before ? within + 0.5 * (within - before) : before;
+      return tr.time[j] + (within / speed) * (tr.time[j + 1] - tr.time[j]);
+    };
     if (tr.frames() > 1) slowest[tr.frames() - 1] = slowest[tr.frames() - 2];
     auto still = [&](std::size_t f) { return slowest[f] < kStillSpeed; };
     bool planted = tr.frames() > 0 && still(0);
@@ -169,7 +189,16 @@ std::vector<GaitEventRecord> detect_events(const Trial& tr) {
       // between its frames; half-way where on one side no point was within the height and still or rising.
       const double a = slowest[f - 1], b = slowest[f];
       const double frac = a == none || b == none ? 0.5 : std::clamp((a - kStillSpeed) / (a - b), 0.0, 1.0);
-      out.push_back({static_cast<Side>(s), planted, static_cast<int>(f), tr.time[f - 1] + frac * (tr.time[f] - tr.time[f - 1])});
+      double when = tr.time[f - 1] + frac * (tr.time[f] - tr.time[f - 1]);
+      std::size_t first = f;  // the first frame of the new state, the one at or after the event
+      if (planted) {
+        const double landed = landed_at(f);
+        if (landed > tr.time[f - 1] && landed <= tr.time[std::min(f + 1, tr.frames() - 1)]) {
+          when = landed;
+          if (landed > tr.time[f]) ++first;
+        }
+      }
+      out.push_back({static_cast<Side>(s), planted, static_cast<int>(first), when});
     }
   }
   std::sort(out.begin(), out.end(), [](const GaitEventRecord& a, const GaitEventRecord& b) { return a.frame < b.frame; });

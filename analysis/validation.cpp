@@ -344,6 +344,7 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "about 5-12 cm (the person of the Qualisys sample trial, measured by `trial info`: 10 cm).\n\n"
         "| age | speed m/s | stance % | double support % | COM vertical cm | COM lateral cm | step width cm | min toe clearance cm | foot drag mm | stance slip mm |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n";
+  double ds_natural = 0, ds_law = 0;
   for (double age : {25.0, 80.0})
     for (double speed : {0.8, 1.3, 1.6}) {
       const SubjectResult r = walk(age, 1.70, 0.0, speed, "normative");
@@ -353,7 +354,18 @@ std::string validation_report(const std::string& winter_path, const std::string&
             format_number("%.1f", 100 * m.com_lateral_excursion_m) + " | " + format_number("%.1f", 100 * m.step_width_m) + " | " +
             format_number("%.2f", 100 * m.min_toe_clearance_m) + " | " +
             format_number("%.1f", 1000 * m.foot_drag_m) + " | " + format_number("%.1f", 1000 * m.foot_slip_m) + " |\n";
+      if (age == 25.0 && speed == 1.3) {
+        ds_natural = m.double_support_pct;
+        ds_law = 200.0 * (Walker(r.subject.body, normative, r.subject.profile).solve(speed).stance_fraction - 0.5);
+      }
     }
+  md += "\nThe events are dated within their frames, as a force plate would date them: a toe off where the foot's "
+        "slowest point passes 0.2 m/s, a heel strike where the landing point comes to rest (from its speed over the "
+        "frames before), within 1.5 ms of the walker's own contacts on average and 7 ms at most (tests in "
+        "tests/analysis/test_realised_gait.cpp). So the 25-year-old's double support at 1.3 m/s, " +
+        format_number("%.1f", ds_natural) + " %, is the support law's " + format_number("%.1f", ds_law) +
+        " %. (Dated by the speed threshold alone, a heel let down slowly was under it before it touched, up to "
+        "8 ms early, and double support read 25.3 %.)\n";
   // Realised against personified angles.
   md += "\nThe realised hip, knee and ankle flexion against the subject's own personified pattern (RMS over both "
         "sides and 6 s of walking, deg; the pattern's as the walker asks it of each joint before the foot lock): what the foot lock changes.\n\n"
@@ -425,8 +437,6 @@ std::string validation_report(const std::string& winter_path, const std::string&
     }
     if (n > 0) let_down_fall /= n;
   }
-  const double law_double_support =
-      200.0 * (Walker(natural.subject.body, Pattern::builtin("normative"), natural.subject.profile).solve(1.3).stance_fraction - 0.5);
   // The pelvis (root joint) over the same trials, after the first stride.
   auto root_range = [](const Trial& t) {
     double lo = 1e9, hi = -1e9;
@@ -518,13 +528,6 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "raised the vertical force's second peak (section 7) from 1.86 to 1.95 BW (a 25-year-old woman of 1.70 m at "
         "1.3 m/s, when it was tried), so it is not in either. The fix belongs in the pattern's "
         "speed scaling: slow-walking joint angles measured in people (none by speed are in data/reference).\n"
-        "- **Double support at 1.3 m/s, 25 years**: " + format_number("%.1f", natural.metrics.double_support_pct) +
-        " % (stance " + format_number("%.1f", natural.metrics.stance_pct) + " %), just above the 18-25 % set for the "
-        "model (people: about 20-24 % at natural speed). The support law, passed through Winter's stance at his "
-        "speed with the classic slope, gives this woman " + format_number("%.1f", law_double_support) +
-        " %; her events, dated between the 100 Hz frames, add the rest. A law fitted to more people than Winter's "
-        "one subject would settle it; no table of stance times by speed is in data/reference. (Dated to the last frame "
-        "on the floor, as it once was, the toe off came a frame early and double support read about 1 point less.)\n"
         "- **Late-stance plantarflexion falls with age about one and a half times as much as Judge et al. found** (section 5: " +
         format_number("%.1f", pf26) + " vs " + format_number("%.1f", pf79) + " deg against 17 vs 13). The young value is near Winter's own (24 deg "
         "at 64 % of his stride; Judge's marker set gives less). The drop comes mostly from the slower preferred speed "

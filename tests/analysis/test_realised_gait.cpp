@@ -30,9 +30,9 @@ void expect_between(const char* what, double value, double lo, double hi) {
 }  // namespace
 
 // The events a gait lab would detect from the feet (a point within 10 mm of the floor and still) are the
-// walker's own contacts, each within a frame of the walker's change of state (a heel that comes down slowly
-// is taken as landed a frame early; toes that have barely moved in the frame they leave, as still down) and
-// on neither side of it on average; each dated between its frame and the one before it.
+// walker's own contacts, each within a frame of the walker's change of state (toes that have barely moved in
+// the frame they leave count as still down) and on neither side of it on average; each dated between its
+// frame and the one before it.
 TEST(RealisedGait, EventsFromTheFeetAreTheWalkersOwnContacts) {
   for (double age : {25.0, 80.0, 95.0})
     for (double speed : {0.5, 1.3, 2.0}) {
@@ -64,13 +64,51 @@ TEST(RealisedGait, EventsFromTheFeetAreTheWalkersOwnContacts) {
     }
 }
 
+// Heel strikes are dated within the frame, not only framed: the walker lands its feet at the exact phase
+// (the right at 0, the left at 0.5), between the 100 Hz frames, and the dating from the feet finds that
+// instant to within a frame, on neither side of it on average. (Dated by the speed threshold alone,
+// a heel let down slowly was under it before it touched: up to 8 ms early, which added 0.5 points of
+// double support at 1.3 m/s.)
+TEST(RealisedGait, HeelStrikesAreDatedWithinTheirFrame) {
+  for (double age : {25.0, 80.0, 95.0})
+    for (double speed : {0.5, 1.3, 2.0}) {
+      const Trial tr = walk_at(age, speed).trial;
+      double sum = 0, worst = 0;
+      int n = 0;
+      for (const GaitEventRecord& e : tr.events) {
+        if (!e.heel_strike || e.frame < 3) continue;
+        const double at = e.side == Side::Right ? 0.0 : 0.5;
+        // The frame interval over which the phase passes `at`, and the instant it does (the phase runs
+        // linearly within a frame).
+        double exact = -1;
+        for (int f = e.frame - 2; f <= std::min<int>(e.frame + 2, static_cast<int>(tr.frames()) - 1); ++f) {
+          const auto u = static_cast<std::size_t>(f);
+          double p0 = tr.phase[u - 1], p1 = tr.phase[u];
+          if (p1 < p0) p1 += 1.0;
+          double b = at;
+          if (b < p0) b += 1.0;
+          if (b > p0 && b <= p1) exact = tr.time[u - 1] + (b - p0) / (p1 - p0) * (tr.time[u] - tr.time[u - 1]);
+        }
+        ASSERT_GE(exact, 0) << age << " y at " << speed << " m/s, frame " << e.frame;
+        sum += e.time - exact;
+        worst = std::max(worst, std::fabs(e.time - exact));
+        ++n;
+      }
+      ASSERT_GE(n, 15) << age << " y at " << speed << " m/s";
+      // At 2 m/s the heel reaches the floor about 3 ms before the foot's event and slides there by
+      // 4-5 mm: a contact between the two instants is as right as either.
+      EXPECT_LT(std::fabs(sum / n), speed < 1.5 ? 0.0015 : 0.004) << age << " y at " << speed << " m/s";
+      EXPECT_LT(worst, 0.007) << age << " y at " << speed << " m/s";
+    }
+}
+
 // Perry & Burnfield; Winter 1991: stance ~60-62 %, double support ~20-24 % at natural speed. (The bar set
-// for the model is 18-25 %; the support law gives this woman 24.8 % at 1.3 m/s and her events, dated
-// between the 100 Hz frames, 25.1 %: a known miss that docs/VALIDATION.md names; it must not grow.)
+// for the model is 18-25 %; the support law gives this woman 24.8 % at 1.3 m/s, and her events dated from
+// her feet give the same within 0.2 points.)
 TEST(RealisedGait, YoungWomanStanceAndDoubleSupportAtNaturalSpeed) {
   const GaitMetrics m = walk(25, 1.3);
   expect_between("stance %", m.stance_pct, 59.0, 63.0);
-  expect_between("double support %", m.double_support_pct, 18.0, 25.3);
+  expect_between("double support %", m.double_support_pct, 18.0, 25.0);
   // Double support measured from the events, not derived from stance: the two agree for a symmetric gait.
   EXPECT_NEAR(m.double_support_pct, 2 * (m.stance_pct - 50), 1.5);
 }
