@@ -321,17 +321,20 @@ std::string validation_report(const std::string& winter_path, const std::string&
   {
     // At one speed, so that what changes is the age alone.
     const SubjectResult y = walk(25, 1.70, 0.0, 1.2, "normative"), o = walk(80, 1.70, 0.0, 1.2, "normative");
-    md += "| peak hip extension, young vs older adults at the same speed (Kerrigan et al. 1998) | 3-5 deg less in old age | " +
+    md += "| peak hip extension, young vs older adults at the same speed (Kerrigan et al. 1998; Lee et al. 2005: 11 vs 7 deg) | 3-5 deg less in old age | " +
           format_number("%.1f", y.metrics.hip_extension_max) + " vs " + format_number("%.1f", o.metrics.hip_extension_max) +
-          " deg, 25 vs 80 y at 1.2 m/s (a known miss) |\n";
+          " deg, 25 vs 80 y at 1.2 m/s |\n";
     md += "| step width, young vs older adults (Hollman et al. 2011) | about the same, or wider in old age | " +
           format_number("%.1f", 100 * y.metrics.step_width_m) + " vs " + format_number("%.1f", 100 * o.metrics.step_width_m) +
           " cm, 25 vs 80 y at 1.2 m/s, 1.70 m (a known miss) |\n";
-    md += "\nKnown misses: the stage profiles give older adults less hip flexion but not less extension (their hip "
-          "excursion shrinks about its mean and the step-length correction lengthens it again at the same speed), and "
-          "a narrower step: their pelvis lists and sways more, and the legs, which hang from the hip joint centres, "
-          "land nearer the midline as the pelvis moves over each foot. Neither profile is fitted to a frontal-plane or "
-          "hip-extension source yet.\n";
+    md += "\nThe older hip extends less because the stage profiles tilt the pelvis further forward while walking (3, 4 "
+          "and 5 deg more than a young adult's at 66, 79 and 95 years; Lee et al. 2005 measured 15 against 11 deg, and "
+          "peak hip extension 7 against 11, at 71 against 26 years): the hip's angle is counted from the pelvis, and the "
+          "thigh swings as before. (Without it the stage profiles' smaller hip excursion shrinks about its mean, and "
+          "the step-length correction lengthens it again at the same speed: 16.2 against 16.5 deg.) Known miss: a "
+          "narrower step in old age: the older pelvis lists and sways more, and the legs, which hang from the hip joint "
+          "centres, land nearer the midline as the pelvis moves over each foot; no profile is fitted to a "
+          "frontal-plane source yet.\n";
   }
   // 6. The realised walker: what a gait lab would measure of it, against the literature.
   md += "\n## 6. The realised walker against the literature\n\n"
@@ -566,7 +569,7 @@ std::string validation_report(const std::string& winter_path, const std::string&
         "(1996), step length in advanced age; Gabell A, Nayak USL (1984) J Gerontol 39:662-666; Orendurff MS et al. "
         "(2004) J Rehabil Res Dev 41:829-834; Winter DA (1992) Phys Ther 72:45-53; Bell AL, Pedersen DR, Brand RA (1990) J Biomech 23:617-621; Perry J, Burnfield JM (2010) "
         "Gait Analysis, 2nd ed.; Ren L, Jones RK, Howard D (2008) J Biomech 41:2750-2759; Franz JR, Kram R (2014) Gait Posture 39:27-31; DeVita P, "
-        "Hortobagyi T (2000) J Appl Physiol 88:1804-1811; Kerrigan DC et al. (1998) Arch Phys Med Rehabil 79:317-322; "
+        "Hortobagyi T (2000) J Appl Physiol 88:1804-1811; Kerrigan DC et al. (1998) Arch Phys Med Rehabil 79:317-322; Lee LW, Zavarei K, Evans J, Lelas JJ, Riley PO, Kerrigan DC (2005) Arch Phys Med Rehabil 86:1851-1854; "
         "Hollman JH, McDade EM, Petersen RC (2011) Gait Posture 34:111-118; the ISB inverse-dynamics test data (van den Bogert; "
         "copied from the BMClab BMC repository).\n";
   return md;
