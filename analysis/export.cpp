@@ -46,7 +46,7 @@ std::string metrics_json(const StudyResult& r) {
 }
 
 std::string metrics_csv(const StudyResult& r) {
-  std::string out = "label,age,sex,height_m,leg_length_m,mass_kg,speed_law,pattern";
+  std::string out = "label,age,sex,height_m,leg_length_m,mass_kg,speed_law,pattern,speed";
   for (const MetricInfo& info : metric_table()) out += std::string(",") + info.csv;
   out += "\n";
   for (const SubjectResult& s : r.subjects) {
@@ -55,7 +55,7 @@ std::string metrics_csv(const StudyResult& r) {
                         body_mass(s.subject.subject)};
     out += csv_text(s.subject.subject.label) + "," + format_number("%g", v[0]) + "," + std::string(name(s.subject.subject.sex)) + "," +
            format_number("%.3f", v[1]) + "," + format_number("%.4f", v[2]) + "," + format_number("%.1f", v[3]) + "," +
-           r.speed_law + "," + s.pattern;
+           r.speed_law + "," + s.pattern + "," + csv_text(speed_description(s, r));
     for (const MetricInfo& info : metric_table()) {
       const double x = info.value(m);
       out += "," + csv_number("%.6g", x);

@@ -72,6 +72,9 @@ std::vector<ExportedFile> export_study(const StudyResult& study, const std::stri
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
     throw LoadError(path, "", "is a folder: name a file in it (one per subject is written beside that name)");
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw LoadError(path, "", "is a device, pipe or socket, not a file: name a file (one per subject is written "
+                              "beside that name)");
   const std::string ext = extension(path);
   const std::string own = format == "grf" ? "mot" : format;  // external loads are an OpenSim .mot file
   if (!ext.empty() && ext != own && std::find(formats.begin(), formats.end(), ext) != formats.end())

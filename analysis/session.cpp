@@ -216,8 +216,8 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
   if (r.has("video")) {
     const JsonReader v = r.at("video");
     v.allow_only({"width", "height", "fps", "layout", "playback_speed", "camera", "body", "forces"});
-    s.video.width = v.has("width") ? v.integer("width", 320, 7680) : s.video.width;
-    s.video.height = v.has("height") ? v.integer("height", 240, 4320) : s.video.height;
+    s.video.width = v.has("width") ? v.integer("width", 640, 7680) : s.video.width;
+    s.video.height = v.has("height") ? v.integer("height", 360, 4320) : s.video.height;
     // H.264 codes whole 2x2 blocks of colour: the video's sides must be even.
     for (const char* side : {"width", "height"})
       if (v.has(side) && v.integer(side, 0, 1 << 20) % 2 != 0)

@@ -37,6 +37,27 @@ void reuse_large_allocations() {
 #endif
 }
 
+std::string walking_problem(const ResolvedSubject& subject, const Pattern& pattern, double speed) {
+  char b[320];
+  // Faster than the pattern walks this body (RV above its range): people run there.
+  const double leg = subject.body.leg_length(), vmax = pattern.laws().rv_max * leg;
+  if (speed > vmax + 1e-9) {
+    std::snprintf(b, sizeof b, "%.2f m/s is faster than this body walks (legs of %.2f m walk up to %.2f m/s; above that people run)",
+                  speed, leg, vmax);
+    return b;
+  }
+  // The velocity control loop turns short steps into a high cadence: past what people walk at, refused.
+  const GaitSolution g = Walker(subject.body, pattern, subject.profile).solve(speed);
+  const double cadence = 120.0 * g.frequency;
+  if (cadence > SubjectLimits::kCadenceMax) {
+    std::snprintf(b, sizeof b, "at %.2f m/s this gait steps %.0f times a minute, and people walk at up to about %.0f (faster, "
+                  "they run): a slower speed, or a gait with longer steps (more hip flexion)",
+                  speed, cadence, SubjectLimits::kCadenceMax);
+    return b;
+  }
+  return "";
+}
+
 SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& pattern, const SpeedLaw& law,
                           const StudyOptions& options, const Profile* profile) {
   clear_upper_vector_state();
@@ -55,22 +76,16 @@ SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& 
   const std::optional<Pattern> own_pattern =
       s.pattern.empty() ? std::nullopt : std::optional<Pattern>(Pattern::named_or_file(s.pattern));
   const Pattern& own = own_pattern ? *own_pattern : pattern;
-  // Faster than the pattern walks this body (RV above its range): people run there.
-  {
-    const double vmax = own.laws().rv_max * r.subject.body.leg_length();
-    const double fastest = s.speed.kind == SpeedSpec::Kind::Ramp ? std::max(s.speed.from, s.speed.to)
-                           : s.speed.kind == SpeedSpec::Kind::Value ? s.speed.value
-                                                                    : r.subject.preferred_speed;
-    if (fastest > vmax + 1e-9) {
-      char b[256];
-      std::snprintf(b, sizeof b, "subject '%s': %.2f m/s is faster than this body walks (legs of %.2f m walk up to %.2f m/s; above that people run)",
-                    s.label.c_str(), fastest, r.subject.body.leg_length(), vmax);
-      throw std::invalid_argument(b);
-    }
-  }
   if (profile) {
     r.subject.profile = *profile;
     r.subject.profile_source = "edited (" + profile->name() + ")";
+  }
+  {
+    const double fastest = s.speed.kind == SpeedSpec::Kind::Ramp ? std::max(s.speed.from, s.speed.to)
+                           : s.speed.kind == SpeedSpec::Kind::Value ? s.speed.value
+                                                                    : r.subject.preferred_speed;
+    if (const std::string problem = walking_problem(r.subject, own, fastest); !problem.empty())
+      throw std::invalid_argument("subject '" + s.label + "': " + problem);
   }
   RecordOptions ro;
   ro.strides = options.strides;

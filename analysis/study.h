@@ -87,6 +87,10 @@ std::size_t frame_at(const Trial& trial, double t);
 // its own rate, exported at the rate asked. The cycle curves and metrics stay as they are.
 void resample(SubjectResult& s, double rate);
 
+// Why a resolved subject cannot walk at `speed` with `pattern` ("" when it can): faster than its body walks
+// (RV above the pattern's range), or at more steps a minute than people walk (SubjectLimits::kCadenceMax).
+std::string walking_problem(const ResolvedSubject& subject, const Pattern& pattern, double speed);
+
 // One subject of a session (index i), optionally with a profile that replaces the one its age or gait
 // file gives (an edited profile): what a desktop app re-runs when one subject changes.
 SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& pattern, const SpeedLaw& law,

@@ -26,6 +26,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -49,11 +50,34 @@ std::string program_dir() {
   return slash == std::string::npos ? "." : p.substr(0, slash);
 }
 
+// A number written in decimals ("1.3", "-2", "1e-3"), and nothing else: strtod alone also reads hexadecimal
+// ("0x20" is 32), "inf" and "nan", and leading blanks.
+bool decimal(const std::string& text, double& v) {
+  std::size_t i = 0;
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  std::size_t digits = 0;
+  while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i, ++digits;
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i, ++digits;
+  }
+  if (digits == 0) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    std::size_t exponent = 0;
+    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i, ++exponent;
+    if (exponent == 0) return false;
+  }
+  if (i != text.size()) return false;
+  v = std::strtod(text.c_str(), nullptr);
+  return std::isfinite(v);
+}
+
 double parse_number(const std::string& spec, const std::string& key, const std::string& text, double lo, double hi) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
+  double v = 0;
   const std::string where = "--subject " + spec;
-  if (text.empty() || *end != '\0' || !std::isfinite(v))
+  if (!decimal(text, v))
     throw LoadError(where, key, "must be a number in [" + format_number(lo) + ", " + format_number(hi) + "], got '" + text + "'");
   if (v < lo || v > hi)
     throw LoadError(where, key, "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " + format_number(v));
@@ -66,15 +90,30 @@ double parse_number(const std::string& spec, const std::string& key, const std::
 CLI::Validator in_range(double lo, double hi) {
   return CLI::Validator(
       [lo, hi](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || !std::isfinite(v))
+        double v = 0;
+        if (!decimal(text, v))
           return "must be a number in [" + format_number(lo) + ", " + format_number(hi) + "], got '" + text + "'";
         if (v < lo || v > hi)
           return "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " + format_number(v);
         return std::string();
       },
       "[" + format_number(lo) + ", " + format_number(hi) + "]");
+}
+
+// A whole number in range, written in digits (a seed).
+CLI::Validator whole_in_range(double lo, double hi) {
+  char range[96];
+  std::snprintf(range, sizeof range, "[%.0f, %.0f]", lo, hi);
+  const std::string r = range;
+  return CLI::Validator(
+      [lo, hi, r](std::string& text) -> std::string {
+        double v = 0;
+        if (text.find_first_not_of("+0123456789") != std::string::npos || !decimal(text, v))
+          return "must be a whole number in " + r + ", got '" + text + "'";
+        if (v < lo || v > hi) return "must be in " + r + ", got " + text;
+        return std::string();
+      },
+      r);
 }
 
 // An even whole number in range (a video's sides: H.264 codes 2x2 blocks of colour).
@@ -94,6 +133,9 @@ CLI::Validator even_in_range(int lo, int hi) {
 
 // The folder a file is to be written in must exist and be writable: said up front, with the real cause.
 void check_writable_folder(const std::string& path) {
+  if (path.empty()) throw WriteError("an empty file name: name the file to write");
+  if (path == "-") throw WriteError("-: writing to the standard output is not supported: name a file");
+  if (path.back() == '/') throw WriteError(path + ": names a folder: name a file in it");
   const auto slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
   struct stat st {};
@@ -281,6 +323,27 @@ Session build_session(const CommonArgs& o) {
     const std::string key = i >= first_given ? "gait" : "subjects[" + std::to_string(i) + "].gait";
     check_gait_angles(source, key, q.pattern.empty() ? s.pattern : q.pattern, q.gait);
   }
+  // A speed faster than a body walks with its pattern (its RV above the pattern's range: people run there), or
+  // a gait that would step faster than people walk, said with the option or key that asked for it.
+  const SpeedLaw law = SpeedLaw::named_or_file(s.speed_law);
+  for (std::size_t i = 0; i < s.subjects.size(); ++i) {
+    const Subject& q = s.subjects[i];
+    if (!q.trial.empty() || !q.match.empty()) continue;
+    const ResolvedSubject r = resolve(q, law);
+    double fastest = q.speed.kind == SpeedSpec::Kind::Value  ? q.speed.value
+                     : q.speed.kind == SpeedSpec::Kind::Ramp ? std::max(q.speed.from, q.speed.to)
+                                                             : r.preferred_speed;
+    std::string source = i >= first_given ? "--subject " + o.subjects[i - first_given] : o.session_file;
+    std::string key = i >= first_given ? (q.speed.kind == SpeedSpec::Kind::Preferred ? "gait" : "speed")
+                                       : "subjects[" + std::to_string(i) + "]." + (q.speed.kind == SpeedSpec::Kind::Preferred ? "gait" : "speed");
+    if (s.match_speed) {
+      fastest = *s.match_speed;
+      source = o.match_speed > 0 ? "--match-speed" : o.session_file;
+      key = o.match_speed > 0 ? "" : "match_speed";
+    }
+    const std::string problem = walking_problem(r, Pattern::named_or_file(q.pattern.empty() ? s.pattern : q.pattern), fastest);
+    if (!problem.empty()) throw LoadError(source, key, "subject '" + q.label + "': " + problem);
+  }
   return s;
 }
 
@@ -303,7 +366,8 @@ std::vector<std::string> split_list(const std::string& text) {
 void check_extension(const std::string& path, const std::vector<std::string>& allowed, const std::string& what,
                      const std::string& option) {
   const auto dot = path.find_last_of('.');
-  const std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));  // "x.PNG" too
   for (const std::string& a : allowed)
     if (ext == a) return;
   throw LoadError(option + " " + path, "", what);

@@ -31,6 +31,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <iostream>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -88,6 +89,9 @@ int check_command(const std::string& file, std::ostream& out) {
   } else if (format.rfind("agewalk-marker-set/", 0) == 0) {
     const MarkerSet m = MarkerSet::from_json_text(text, file);
     out << file << ": valid marker set '" << m.name() << "' of " << m.required().size() << " markers\n";
+  } else if (format.rfind("agewalk-population/", 0) == 0) {
+    const Population p = Population::from_json_text(text, file);
+    out << file << ": valid population '" << p.name() << "' of " << p.groups().size() << " groups\n";
   } else if (format.rfind("agewalk-session/", 0) == 0) {
     const Session s = Session::load(file);
     // Everything the session names must resolve too.
@@ -102,7 +106,7 @@ int check_command(const std::string& file, std::ostream& out) {
   } else {
     throw LoadError(file, "format",
                     "must name a known file kind: \"agewalk-session/1\", \"agewalk-gait/1\", \"agewalk-pattern/1\", "
-                    "\"agewalk-speed-law/1\" or \"agewalk-marker-set/1\"");
+                    "\"agewalk-speed-law/1\", \"agewalk-marker-set/1\" or \"agewalk-population/1\"");
   }
   return kOk;
 }
@@ -194,6 +198,15 @@ int population_command(const PopulationArgs& a, std::ostream& out) {
   o.population = a.population;
   o.pattern = a.pattern;
   o.speed_law = a.speed_law;
+  // The files named, before the cohort walks, each said with its option.
+  check_pattern_name("--pattern", "", a.pattern);
+  check_speed_law_name("--speed-law", "", a.speed_law);
+  try {
+    (void)Population::named_or_file(a.population);
+  } catch (const LoadError& e) {
+    if (e.file().empty() || e.file().rfind("built-in ", 0) == 0) throw LoadError("--population", "", e.detail());
+    throw;
+  }
   if (!a.plot.empty()) {  // what can be known before the cohort walks
     check_extension(a.plot, {".png"}, "the lifespan figure is a PNG file: name it *.png", "--plot");
     check_writable_folder(a.plot);
@@ -291,17 +304,20 @@ int render_command(const RenderArgs& a, std::ostream& out, std::ostream& err) {
   vo.playback_speed = a.speed > 0 ? a.speed : session.video.playback_speed;
   int shown = -1;
   const auto started = std::chrono::steady_clock::now();
+  // On a terminal the progress line is rewritten in place; into a log or a pipe, one line per tenth.
+  const bool terminal = &err == &std::cerr && ::isatty(STDERR_FILENO);
   const VideoReport rep = write_video(renderer, study, a.output, vo, [&](int k, int n) {
     const int pct = 100 * k / n;
-    if (pct / 10 != shown / 10 || k == n) {
+    if (pct / 10 != shown / 10 || (k == n && shown != pct)) {
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      print(err, "\rrendering: %3d %% (%d/%d frames, %.1f frames/s)", pct, k, n, k / std::max(s, 1e-6));
+      print(err, terminal ? "\rrendering: %3d %% (%d/%d frames, %.1f frames/s)" : "rendering: %3d %% (%d/%d frames, %.1f frames/s)\n",
+            pct, k, n, k / std::max(s, 1e-6));
       err.flush();
       shown = pct;
     }
     return true;
   });
-  err << "\n";
+  if (terminal) err << "\n";
   print(out, "wrote %s: %s, %dx%d, %d frames at %.0f fps (%.1f s of video), rendered at %.1f frames/s\n", rep.path.c_str(),
         rep.codec.c_str(), rep.width, rep.height, rep.frames, vo.fps, rep.frames / vo.fps, rep.render_fps);
   return kOk;
@@ -328,6 +344,7 @@ int snapshot_command(const SnapshotArgs& a, std::ostream& out) {
 }
 
 int fit_normative_command(const ReferenceArgs& a, std::ostream& out) {
+  check_extension(a.output, {".json"}, "a walking pattern is a JSON file: name it *.pattern.json");
   check_writable_folder(a.output);  // run outside the source tree, its default folder is not there: said first
   const NormativeFitReport rep = fit_normative_pattern(a.winter, a.fukuchi);
   print(out, "Winter's stride: RV %.3f, stance %.1f %%\n", rep.winter_rv, 100 * rep.winter_stance);
@@ -341,6 +358,7 @@ int fit_normative_command(const ReferenceArgs& a, std::ostream& out) {
 
 int validate_command(const ReferenceArgs& a, std::ostream& out) {
   // The report's folder must be there (only the figures' folder beside it is created).
+  check_extension(a.output, {".md"}, "the report is a Markdown file: name it *.md");
   check_writable_folder(a.output);
   const WinterComparison comparison = compare_with_winter(a.winter);
   const std::string report = validation_report(a.winter, a.fukuchi, comparison);
@@ -413,7 +431,9 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   population->add_option("--sex", pa.sex, "female, male or both")->check(CLI::IsMember({"female", "male", "both"}))->capture_default_str();
   population->add_option("--speed", pa.speed, "preferred (the speed law's, with its between-person spread) or a speed in m/s for all")
       ->capture_default_str();
-  population->add_option("--seed", pa.seed, "Seed of the draws (the same seed, the same cohort)")->capture_default_str();
+  population->add_option("--seed", pa.seed, "Seed of the draws (the same seed, the same cohort)")
+      ->check(whole_in_range(0, 4294967295.0))
+      ->capture_default_str();
   population->add_option("--strides", pa.strides, "Strides walked per subject")->check(in_range(2, 1000))->capture_default_str();
   population->add_option("--threads", pa.threads, "Threads (0: one per core)")->check(in_range(0, 256))->capture_default_str();
   population->add_option("--population", pa.population, "Body and speed distributions: " +
@@ -459,8 +479,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   CLI::App* render = app.add_subcommand("render", "Render the session as a side-by-side comparison video (needs an X server)");
   add_common(render, ra.common);
   render->add_option("--output", ra.output, "Video file (.mp4: H.264; MJPG .avi when H.264 is not available)")->required();
-  render->add_option("--width", ra.width, "Frame width")->check(even_in_range(320, 3840));
-  render->add_option("--height", ra.height, "Frame height")->check(even_in_range(240, 2160));
+  render->add_option("--width", ra.width, "Frame width")->check(even_in_range(640, 7680));
+  render->add_option("--height", ra.height, "Frame height")->check(even_in_range(360, 4320));
   render->add_option("--fps", ra.fps, "Frames per second")->check(in_range(1.0, 120.0));
   render->add_option("--duration", ra.duration, "Seconds of the session's clock")->check(in_range(0.1, 3600.0));
   render->add_option("--speed", ra.speed, "Playback speed: 0.5 writes slow motion")->check(in_range(0.05, 4.0));
@@ -470,7 +490,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   render->add_option("--scene", ra.scene, "Where the crowd walks: corridor (straight lanes) or plaza (lanes bent round a fountain)")
       ->check(CLI::IsMember({"corridor", "plaza"}))
       ->capture_default_str();
-  render->add_option("--seed", ra.seed, "The crowd's draws (the same seed, the same crowd)");
+  render->add_option("--seed", ra.seed, "The crowd's draws (the same seed, the same crowd)")->check(whole_in_range(0, 4294967295.0));
   add_views(render, ra.views);
 
   SnapshotArgs sa;
@@ -478,12 +498,12 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   add_common(snapshot, sa.common);
   snapshot->add_option("--time", sa.time, "Time on the session's clock (s)")->check(in_range(0.0, 3600.0))->required();
   snapshot->add_option("--output", sa.output, "PNG file")->required();
-  snapshot->add_option("--width", sa.width, "Image width (default: the session's video width)")->check(in_range(320, 3840));
-  snapshot->add_option("--height", sa.height, "Image height (default: the session's video height)")->check(in_range(240, 2160));
+  snapshot->add_option("--width", sa.width, "Image width (default: the session's video width)")->check(whole_in_range(640, 7680));
+  snapshot->add_option("--height", sa.height, "Image height (default: the session's video height)")->check(whole_in_range(360, 4320));
   add_views(snapshot, sa.views);
 
   std::string check_path;
-  CLI::App* check = app.add_subcommand("check", "Validate a session, gait, pattern or speed-law file");
+  CLI::App* check = app.add_subcommand("check", "Validate a session, gait, pattern, speed-law, marker-set or population file");
   check->add_option("FILE", check_path, "The file to validate")->required();
 
   // The calibration data ship with the source tree (data/reference).

@@ -91,11 +91,36 @@ std::string temporary_name(const std::string& path) { return path + ".tmp." + st
 
 }  // namespace
 
-void write_file_atomic(const std::string& path, std::string_view content) {
-  const std::string tmp = temporary_name(path);
+std::string write_target(const std::string& path) {
+  namespace fs = std::filesystem;
+  // What the name finally stands for, followed by the kernel (a device's name under /proc included).
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode))
+      throw WriteError(path + ": cannot write the file: a folder of that name is in the way (nothing was written)");
+    if (!S_ISREG(st.st_mode))
+      throw WriteError(path + ": cannot write the file: it is not a regular file but a device, pipe or socket "
+                       "(nothing was written)");
+  }
+  // A chain of links (at most 40, as the kernel follows) to the file they name, which may not exist yet.
+  fs::path p(path);
+  std::error_code ec;
+  for (int hops = 0; hops < 40; ++hops) {
+    if (!fs::is_symlink(fs::symlink_status(p, ec)) || ec) break;
+    const fs::path to = fs::read_symlink(p, ec);
+    if (ec) break;
+    p = to.is_absolute() ? to : p.parent_path() / to;
+  }
+  return p.string();
+}
+
+void write_file_atomic(const std::string& given, std::string_view content) {
+  const std::string& path = given;  // named in messages as the user gave it
+  const std::string target = write_target(given);
+  const std::string tmp = temporary_name(target);
   const TemporaryFileMark marker(tmp);
   write_temporary(tmp, path, content);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (::rename(tmp.c_str(), target.c_str()) != 0) {
     const int e = errno;
     ::unlink(tmp.c_str());
     throw WriteError(path + ": cannot rename the temporary file into place: " + std::strerror(e));
@@ -106,25 +131,24 @@ void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& 
   if (files.size() > static_cast<std::size_t>(kSlots)) throw WriteError("at most 8 files are written as one set");
   // Said before anything is written: a name given twice, and a folder where a file is to go (which only the
   // rename, after the others' renames, would find).
+  std::vector<std::string> targets;  // through links (write_target), which also refuses folders and devices
   for (std::size_t k = 0; k < files.size(); ++k) {
+    targets.push_back(write_target(files[k].first));
     for (std::size_t j = 0; j < k; ++j)
-      if (std::filesystem::path(files[k].first).lexically_normal() == std::filesystem::path(files[j].first).lexically_normal())
+      if (std::filesystem::path(targets[k]).lexically_normal() == std::filesystem::path(targets[j]).lexically_normal())
         throw WriteError(files[k].first + ": named twice in one set of files");
-    struct stat st {};
-    if (::lstat(files[k].first.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-      throw WriteError(files[k].first + ": cannot write the file: a folder of that name is in the way (nothing was written)");
   }
   std::vector<std::string> tmps;  // written and not yet renamed into place
   std::vector<std::unique_ptr<TemporaryFileMark>> marks;
   std::size_t renamed = 0;
   try {
-    for (const auto& [path, content] : files) {
-      tmps.push_back(temporary_name(path));
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      tmps.push_back(temporary_name(targets[k]));
       marks.push_back(std::make_unique<TemporaryFileMark>(tmps.back()));
-      write_temporary(tmps.back(), path, content);
+      write_temporary(tmps.back(), files[k].first, files[k].second);
     }
     for (; renamed < files.size(); ++renamed)
-      if (::rename(tmps[renamed].c_str(), files[renamed].first.c_str()) != 0) {
+      if (::rename(tmps[renamed].c_str(), targets[renamed].c_str()) != 0) {
         const int e = errno;
         throw WriteError(files[renamed].first + ": cannot rename the temporary file into place: " + std::strerror(e) +
                          (renamed > 0 ? " (the set's files before it were written)" : ""));

@@ -17,6 +17,11 @@ class WriteError : public std::runtime_error {
   ~WriteError() override;  // out of line: one type identity across libraries and sanitizer builds
 };
 
+// Where a write to `path` goes: through a symbolic link to the file it names (the link stays a link), and
+// refused (WriteError, nothing written) where the file is a device, a pipe, a socket or a folder, which a
+// temporary file renamed over it would replace.
+std::string write_target(const std::string& path);
+
 // Throws WriteError naming the file and the reason on failure.
 void write_file_atomic(const std::string& path, std::string_view content);
 // A set of files (path, content; at most 8) written together: a name given twice or a folder in a file's

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
+#include <utility>
 #include <vector>
 
 namespace agewalk {
@@ -173,9 +174,33 @@ JsonReader JsonReader::at(std::size_t i) const {
 
 std::size_t JsonReader::size() const { return j_->size(); }
 
+namespace {
+
+// "a session" for "agewalk-session/1": the project's file kinds, by their format.
+const char* kind_of_format(const std::string& format) {
+  static const std::pair<const char*, const char*> kinds[] = {
+      {"agewalk-session/", "a session"},          {"agewalk-gait/", "a gait file"},
+      {"agewalk-pattern/", "a walking pattern"},  {"agewalk-speed-law/", "a speed law"},
+      {"agewalk-marker-set/", "a marker set"},    {"agewalk-population/", "a population file"}};
+  for (const auto& [prefix, kind] : kinds)
+    if (format.rfind(prefix, 0) == 0) return kind;
+  return nullptr;
+}
+
+}  // namespace
+
 JsonReader JsonReader::top(const nlohmann::json& j, const std::string& file, const char* format,
                            std::initializer_list<std::string_view> keys) {
   JsonReader r(j, file);
+  r.expect_object();
+  // Another of the project's files where this one was wanted: said before its keys are (they are its own).
+  if (j.contains("format") && j["format"].is_string()) {
+    const char* found = kind_of_format(j["format"].get<std::string>());
+    const char* wanted = kind_of_format(format);
+    if (found && wanted && std::string(found) != wanted)
+      throw LoadError(file, "", std::string("this is ") + found + " (\"format\": \"" + j["format"].get<std::string>() +
+                                    "\"), not " + wanted);
+  }
   r.allow_only(keys);
   r.expect_format(format);
   return r;

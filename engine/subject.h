@@ -51,6 +51,9 @@ struct SubjectLimits {
   static constexpr double kLegMin = 0.55, kLegMax = 1.25;
   static constexpr double kLegRatioMin = 0.45, kLegRatioMax = 0.58;  // leg length / height
   static constexpr double kSpeedMin = 0.3, kSpeedMax = 2.5;
+  // Steps a minute above which people do not walk (race walkers reach about 200 at world-record speed;
+  // ordinary fast walking, about 140-150): a gait that needs more at its speed is refused.
+  static constexpr double kCadenceMax = 180;
   static constexpr double kMassMin = 30, kMassMax = 250;  // kg
   static constexpr double kDefaultBmi = 22;               // kg/m^2, the middle of the normal range (WHO: 18.5-25)
   // Subjects compared at once, in a session file, on the command line and in the app.

@@ -17,7 +17,9 @@
 #include <X11/Xlib.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <memory>
+#include <string>
 #include <cstdio>
 #include <vector>
 
@@ -83,9 +85,28 @@ class EditBenchmark {
 
 int main(int argc, char** argv) {
   agewalk::reuse_large_allocations();
-  XInitThreads();  // the video export renders on a thread of its own
-  agewalk::VtkPanel::prepare_surface_format();
-  QApplication app(argc, argv);
+  // The help needs no screen: it is printed without connecting to one. Without a screen, the window cannot
+  // open: said plainly (Qt's platform plugin would abort).
+  bool help = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    help = help || a == "-h" || a == "--help" || a == "-?" || a == "--help-all";
+  }
+  std::unique_ptr<QCoreApplication> application;
+  if (help) {
+    application = std::make_unique<QCoreApplication>(argc, argv);  // the parser prints the help and exits below
+  } else {
+    const char* platform = std::getenv("QT_QPA_PLATFORM");
+    if ((!platform || !*platform) && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
+      std::fprintf(stderr, "agewalk: no screen to open the window on (DISPLAY is not set): run it on a desktop, or "
+                           "under xvfb-run for --screenshot and the benchmarks; agewalk-cli works without one\n");
+      return 2;
+    }
+    XInitThreads();  // the video export renders on a thread of its own
+    agewalk::VtkPanel::prepare_surface_format();
+    application = std::make_unique<QApplication>(argc, argv);
+  }
+  QCoreApplication& app = *application;
   QApplication::setOrganizationName("AgeWalk");
   QApplication::setApplicationName("agewalk");
   QCommandLineParser cli;
@@ -108,7 +129,7 @@ int main(int argc, char** argv) {
   cli.addOption(edits);
   QCommandLineOption paced("paced", "With --benchmark-playback: one frame per refresh of the screen, as playback does");
   cli.addOption(paced);
-  QCommandLineOption size("size", "Window size, e.g. 1280x800 (640x400 to 7680x4320)", "WxH");
+  QCommandLineOption size("size", "Window size, e.g. 1280x800 (1024x600 to 7680x4320)", "WxH");
   cli.addOption(size);
   QCommandLineOption views("views",
                            "How the 3D view and the charts reach the screen: pictures (VTK renders offscreen, the "
@@ -181,8 +202,8 @@ int main(int argc, char** argv) {
     const QStringList wh = cli.value(size).split('x');
     bool ok_w = false, ok_h = false;
     const int ww = wh.size() == 2 ? wh[0].toInt(&ok_w) : 0, hh = wh.size() == 2 ? wh[1].toInt(&ok_h) : 0;
-    if (!ok_w || !ok_h || ww < 640 || hh < 400 || ww > 7680 || hh > 4320) {
-      std::fprintf(stderr, "agewalk: --size must be WIDTHxHEIGHT from 640x400 to 7680x4320, got '%s'\n",
+    if (!ok_w || !ok_h || ww < 1024 || hh < 600 || ww > 7680 || hh > 4320) {
+      std::fprintf(stderr, "agewalk: --size must be WIDTHxHEIGHT from 1024x600 to 7680x4320, got '%s'\n",
                    cli.value(size).toLocal8Bit().constData());
       return 2;
     }
@@ -192,6 +213,11 @@ int main(int argc, char** argv) {
   if (!trial.isEmpty()) QTimer::singleShot(0, &w, [&w, trial] { w.add_trial(trial); });
   if (cli.isSet(kinetics))
     if (auto* dock = w.findChild<QDockWidget*>("kinetics")) dock->raise();
+  if (cli.isSet(shot) && !cli.value(shot).endsWith(".png", Qt::CaseInsensitive)) {
+    std::fprintf(stderr, "agewalk: --screenshot %s: a screenshot is a PNG file: name it *.png\n",
+                 cli.value(shot).toLocal8Bit().constData());
+    return 2;
+  }
   if (cli.isSet(shot)) {
     const QString out = cli.value(shot);
     // Once the window is laid out (the event loop has run), the clock is set and every view redrawn; the

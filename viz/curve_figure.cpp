@@ -243,8 +243,9 @@ std::vector<CurveFigure> trial_figures(const TrialComparison& c) {
     char t[240];
     std::snprintf(t, sizeof t, "%s: this trial beside the model of the same person", titles[k]);
     f.title = t;
+    // At the trial's speed, the one the model was asked to walk (as the table says it).
     std::snprintf(t, sizeof t, "%.0f y %s, %.2f m, at %.2f m/s;  r %.3f, RMS %.1f deg;  toe off: trial %.1f %%, model %.1f %%",
-                  c.person.age, std::string(name(*c.person.sex)).c_str(), c.person.height, c.model.metrics.speed_mps, c.r[k],
+                  c.person.age, std::string(name(*c.person.sex)).c_str(), c.person.height, c.model.subject.subject.speed.value, c.r[k],
                   c.rms[k], c.lab_toe_off_pct, c.model_toe_off_pct);
     f.subtitle = t;
     f.y_label = k == 2 ? "dorsiflexion + (deg)" : "flexion + (deg)";

@@ -6,6 +6,7 @@
 #include <opencv2/videoio.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -103,16 +104,26 @@ VideoReport write_video(FrameSource& r, double clock_s, const std::string& path,
   const double clock = o.duration > 0 ? o.duration : clock_s;
   const double speed = o.playback_speed > 0 ? o.playback_speed : 1.0;
   const int frames = std::max(1, static_cast<int>(std::lround(clock / speed * o.fps)));
-  std::string tmp = temporary_for(path);
+  // Through a link to the file it names; a device or a folder under the name is refused.
+  std::string target = write_target(path);
+  std::string tmp = temporary_for(target);
   cv::VideoWriter writer;
   rep.codec = "h264";
   const cv::Size size(rep.width, rep.height);
   // H.264 through GStreamer's x264 at its "ultrafast" preset when OpenCV has that backend and the
   // plugins are there (FFmpeg through OpenCV always encodes at x264's slower "medium" preset), else
   // through FFmpeg (fourcc avc1).
-  if (!std::getenv("AGEWALK_NO_GSTREAMER") && ends_with(path, ".mp4")) {
+  std::string lower = path;  // "X.MP4" is an MP4 too
+  for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (!std::getenv("AGEWALK_NO_GSTREAMER") && ends_with(lower, ".mp4")) {
     writer.open(gstreamer_pipeline(tmp), cv::CAP_GSTREAMER, 0, o.fps, size, true);
     if (writer.isOpened()) rep.codec = "h264 (x264 ultrafast, GStreamer)";
+  }
+  if (ends_with(lower, ".avi")) {
+    // *.avi is Motion-JPEG, as the options say: every frame a picture, for editors that cut anywhere.
+    rep.codec = "mjpeg";
+    writer.open(tmp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), o.fps, size, true);
+    if (!writer.isOpened()) throw WriteError(path + ": cannot open a Motion-JPEG video writer");
   }
   if (!writer.isOpened()) writer.open(tmp, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), o.fps, size, true);
   if (!writer.isOpened()) {
@@ -120,7 +131,8 @@ VideoReport write_video(FrameSource& r, double clock_s, const std::string& path,
     std::fprintf(stderr, "agewalk: H.264 is not available here; writing Motion-JPEG (AVI) instead\n");
     rep.codec = "mjpeg";
     rep.path = path.substr(0, path.find_last_of('.')) + ".avi";
-    tmp = temporary_for(rep.path);
+    target = write_target(rep.path);
+    tmp = temporary_for(target);
     writer.open(tmp, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), o.fps, size, true);
     if (!writer.isOpened()) throw WriteError(path + ": cannot open a video writer (neither H.264 nor MJPG)");
   }
@@ -186,7 +198,7 @@ VideoReport write_video(FrameSource& r, double clock_s, const std::string& path,
     throw WriteError(path + ": the encoder wrote " + std::to_string(probe.frames) + " of " + std::to_string(frames) +
                      " frames; nothing was kept");
   }
-  if (std::rename(tmp.c_str(), rep.path.c_str()) != 0) {
+  if (std::rename(tmp.c_str(), target.c_str()) != 0) {
     ::unlink(tmp.c_str());
     throw WriteError(rep.path + ": cannot rename the finished video into place");
   }

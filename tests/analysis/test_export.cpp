@@ -9,6 +9,7 @@
 #include "engine/error.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
@@ -114,6 +115,10 @@ TEST(Export, EveryOutputReadsTheOneMetricTable) {
     values.push_back(c);
   }
   ASSERT_EQ(values.size(), columns.size());
+  // What the subject was asked to walk, as the JSON and the table say it ("preferred (1.34 m/s)").
+  const auto speed_column = std::find(columns.begin(), columns.end(), "speed");
+  ASSERT_NE(speed_column, columns.end());
+  EXPECT_EQ(values[static_cast<std::size_t>(speed_column - columns.begin())], j["subjects"][0]["speed"].get<std::string>());
   std::set<std::string> labels, keys;
   std::size_t compared = 0;
   const GaitMetrics& m = r.subjects[0].metrics;
@@ -136,7 +141,7 @@ TEST(Export, EveryOutputReadsTheOneMetricTable) {
     EXPECT_EQ(find_metric(info.label), &info);
     EXPECT_EQ(find_metric(info.csv), &info);
   }
-  EXPECT_EQ(columns.size(), 8 + metric_table().size());  // label .. pattern, then one per metric
+  EXPECT_EQ(columns.size(), 9 + metric_table().size());  // label .. pattern, speed, then one per metric
   const std::vector<MetricDifference> rows = compare(r.subjects[0].metrics, r.subjects[1].metrics);
   ASSERT_EQ(rows.size(), compared);
   for (const MetricDifference& d : rows) {
@@ -422,6 +427,50 @@ TEST(Export, ASetOfFilesLeavesEveryTargetAsItWasWhenOneCannotBeWritten) {
   EXPECT_EQ(line, "new");
   EXPECT_TRUE(std::filesystem::exists(dir + "/b.csv"));
   std::filesystem::remove_all(dir);
+}
+
+// A write goes through a symbolic link to the file it names, and the link stays one (a temporary file renamed
+// over the link would replace it); a dangling link is written through as well. A device, a pipe or a folder
+// under the name is refused before anything is written, a set's files included.
+TEST(Export, WritesGoThroughLinksAndNeverReplaceADevice) {
+  namespace fs = std::filesystem;
+  const std::string dir = ::testing::TempDir() + "/agewalk-file-links";
+  fs::remove_all(dir);
+  fs::create_directories(dir + "/real");
+  const std::string target = dir + "/real/target.json", link = dir + "/link.json";
+  write_file_atomic(target, "old\n");
+  fs::create_symlink("real/target.json", link);
+  write_file_atomic(link, "new\n");
+  EXPECT_TRUE(fs::is_symlink(link));
+  std::string line;
+  std::ifstream in(target);
+  std::getline(in, line);
+  EXPECT_EQ(line, "new");
+  // Dangling: the file the link names is created, in its own folder.
+  const std::string dangling = dir + "/dangling.csv";
+  fs::create_symlink("real/later.csv", dangling);
+  write_files_atomic({{dangling, "a\n"}, {dir + "/b.csv", "b\n"}});
+  EXPECT_TRUE(fs::is_symlink(dangling));
+  EXPECT_TRUE(fs::is_regular_file(dir + "/real/later.csv"));
+  // Two names for one file in a set.
+  EXPECT_THROW(write_files_atomic({{link, "x\n"}, {target, "y\n"}}), WriteError);
+  // A device and a pipe.
+  for (const std::string& device : {std::string("/dev/null"), dir + "/fifo"}) {
+    if (device != "/dev/null") {
+      ASSERT_EQ(::mkfifo(device.c_str(), 0644), 0);
+    }
+    try {
+      write_file_atomic(device, "x\n");
+      ADD_FAILURE() << device << " was written";
+    } catch (const WriteError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(write_files_atomic({{dir + "/c.csv", "c\n"}, {device, "x\n"}}), WriteError);
+    EXPECT_FALSE(fs::exists(dir + "/c.csv"));
+  }
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  EXPECT_EQ(write_target(link), dir + "/real/target.json");
+  fs::remove_all(dir);
 }
 
 TEST(Session, RoundTripsAndRefusesBadFiles) {

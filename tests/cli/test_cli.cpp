@@ -140,6 +140,13 @@ TEST(Cli, ExportWritesEachFormat) {
   }
 }
 
+// Every kind of file the project reads is checked, the population file included.
+TEST(Cli, CheckValidatesPopulationFiles) {
+  const CliRun r = run("check " + kSrc + "/data/populations/fukuchi-2018.population.json");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("valid population 'fukuchi-2018' of 4 groups"), std::string::npos) << r.out;
+}
+
 TEST(Cli, CheckValidatesSessionsAndRefusesBadOnes) {
   for (const char* s : {"young-vs-elderly", "young-vs-elderly-speed-matched", "four-ages", "speed-ramp",
                         "classic-vs-normative", "identity-vs-reduced-hip", "lab-trial-vs-model"}) {

@@ -66,7 +66,7 @@ TEST(RenderCli, ShortExportDecodesWithTheRequestedSizeFramesRateAndCodec) {
 TEST(RenderCli, SlowMotionWritesTwiceTheFramesForTheSameClock) {
   SKIP_WITHOUT_X;
   const std::string out = temp("slow.mp4");
-  const Result r = cli("render " + kSession + " --output " + out + " --width 480 --height 270 --fps 20 --duration 1 --speed 0.5 --charts none");
+  const Result r = cli("render " + kSession + " --output " + out + " --width 640 --height 360 --fps 20 --duration 1 --speed 0.5 --charts none");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(ffprobe(out)["nb_read_frames"], "40");
   std::filesystem::remove(out);
@@ -76,7 +76,7 @@ TEST(RenderCli, FfmpegPathAlsoWritesH264) {
   SKIP_WITHOUT_X;
   const std::string out = temp("ffmpeg.mp4");
   const Result r = sh("AGEWALK_NO_GSTREAMER=1 " + std::string(AGEWALK_CLI) + " render " + kSession + " --output " + out +
-                   " --width 480 --height 270 --fps 10 --duration 1 --layout lanes --camera three-quarter --charts metrics,com-top");
+                   " --width 640 --height 360 --fps 10 --duration 1 --layout lanes --camera three-quarter --charts metrics,com-top");
   ASSERT_EQ(r.code, 0) << r.out;
   auto p = ffprobe(out);
   EXPECT_EQ(p["codec_name"], "h264");
@@ -87,7 +87,7 @@ TEST(RenderCli, FfmpegPathAlsoWritesH264) {
 TEST(RenderCli, StridesSetTheLengthOfTheVideo) {
   SKIP_WITHOUT_X;
   const std::string out = temp("strides.mp4");
-  const Result r = cli("render " + kSession + " --output " + out + " --width 320 --height 240 --fps 10 --strides 3 --charts none");
+  const Result r = cli("render " + kSession + " --output " + out + " --width 640 --height 360 --fps 10 --strides 3 --charts none");
   ASSERT_EQ(r.code, 0) << r.out;
   // Three strides after two warm-up strides, about a second each: 3 to 6 s of clock.
   const int frames = std::atoi(ffprobe(out)["nb_read_frames"].c_str());

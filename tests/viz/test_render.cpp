@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <unistd.h>
 
 using namespace agewalk;
@@ -99,6 +100,30 @@ TEST(Video, DecodesWithTheRequestedSizeFramesAndRateAndHoldsTheRenderedFrames) {
   for (std::size_t i = 0; i < later.size(); ++i) moved += std::abs(static_cast<int>(frame.data[i]) - static_cast<int>(later[i]));
   EXPECT_GT(moved / static_cast<double>(later.size()), diff);
   std::remove(rep.path.c_str());
+}
+
+// *.avi is Motion-JPEG, as the options say, and a video named by a symbolic link is written through it.
+TEST(Video, AnAviIsMotionJpegAndALinkIsWrittenThrough) {
+  if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X server (run under xvfb-run)";
+  namespace fs = std::filesystem;
+  const std::string dir = ::testing::TempDir() + "/agewalk-video-link-" + std::to_string(::getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::create_symlink("take.avi", dir + "/latest.avi");
+  Renderer r = small_renderer(320, 240);
+  VideoOptions v;
+  v.fps = 10;
+  v.duration = 0.5;
+  const VideoReport rep = write_video(r, study(), dir + "/latest.avi", v);
+  EXPECT_EQ(rep.codec, "mjpeg");
+  EXPECT_TRUE(fs::is_symlink(dir + "/latest.avi"));
+  ASSERT_TRUE(fs::is_regular_file(dir + "/take.avi"));
+  cv::VideoCapture cap(dir + "/take.avi");
+  ASSERT_TRUE(cap.isOpened());
+  const int fourcc = static_cast<int>(cap.get(cv::CAP_PROP_FOURCC));
+  EXPECT_EQ(fourcc, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'));
+  EXPECT_EQ(probe_video(dir + "/take.avi").frames, 5);
+  fs::remove_all(dir);
 }
 
 // At 1920x1080, the size of the default video, the encoded frame keeps the rendered one's detail: a gross
