@@ -114,8 +114,10 @@ Trial record_trial(const ResolvedSubject& subject, const Pattern& pattern, const
       if (f > 0 && (p.events & ev[k]))
         tr.engine_events.push_back({k < 2 ? Side::Right : Side::Left, k % 2 == 0, frame, tr.time.back()});
     if (f > 0 && (p.events & kRightHeelStrike)) ++strikes;
-    // After the last heel strike, 0.1 s more so that the event detector can confirm it.
-    if (o.duration > 0 ? tr.time.back() >= o.duration - 1e-9 : strikes > o.strides) {
+    // A walk of a set duration ends there (the clock a session shows); a walk of strides goes on 0.1 s after
+    // its last heel strike, so that the event detector can confirm it.
+    if (o.duration > 0 && tr.time.back() >= o.duration - 1e-9) break;
+    if (o.duration <= 0 && strikes > o.strides) {
       if (tail_end < 0) tail_end = tr.time.back() + 0.1;
       if (tr.time.back() >= tail_end - 1e-9) break;
     }

@@ -138,6 +138,9 @@ namespace {
 
 std::string marker_set_words(const MarkerSetMatch& m) {
   if (m.recognised) return m.set + " (all " + std::to_string(m.needed) + " markers it needs)";
+  // No set's marker at all: no nearest to name (the labels are someone else's, e.g. an object's).
+  if (m.found == 0) return "none recognised: no marker of a known set is here (see the labels; a marker-set file of your own "
+                           "can name them)";
   std::string missing;
   for (std::size_t i = 0; i < m.missing.size() && i < 8; ++i) missing += (i ? ", " : "") + m.missing[i];
   if (m.missing.size() > 8) missing += ", ...";

@@ -249,6 +249,10 @@ TEST(C3dImport, ViconPrefixesAndAnUnlabelledOptotrakFileNameNoMarkerSet) {
   const std::string table = trial_info_table(o);
   EXPECT_NE(table.find("none recognised"), std::string::npos) << table;
   EXPECT_NE(table.find("ends early"), std::string::npos) << table;
+  // With none of a set's markers there is no nearest set to name.
+  EXPECT_EQ(table.find("the nearest"), std::string::npos) << table;
+  EXPECT_EQ(v.marker_set.found, 0u);
+  EXPECT_NE(trial_info_table(v).find("no marker of a known set"), std::string::npos) << trial_info_table(v);
 }
 
 TEST(C3dImport, AFileThatIsNotACompleteC3dGetsOneErrorNamingIt) {
