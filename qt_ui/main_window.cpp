@@ -26,6 +26,9 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -178,7 +181,36 @@ void MainWindow::build_views() {
   auto* k = add_dock("Kinetics (estimated from the motion)", kinetics_, Qt::BottomDockWidgetArea, "kinetics");
   tabifyDockWidget(a, k);
   a->raise();
-  add_dock("A versus B", metrics_, Qt::RightDockWidgetArea, "metrics");
+  // With more than two subjects, the two compared are chosen above the table.
+  auto* metrics_box = new QWidget(this);
+  auto* metrics_layout = new QVBoxLayout(metrics_box);
+  metrics_layout->setContentsMargins(0, 0, 0, 0);
+  metrics_layout->setSpacing(2);
+  compare_bar_ = new QWidget(metrics_box);
+  auto* bar = new QHBoxLayout(compare_bar_);
+  bar->setContentsMargins(4, 2, 4, 0);
+  pick_a_ = new QComboBox(compare_bar_);
+  pick_b_ = new QComboBox(compare_bar_);
+  for (QComboBox* box : {pick_a_, pick_b_}) {
+    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    box->setMinimumContentsLength(8);
+  }
+  pick_a_->setToolTip("Subject A: the table's first column");
+  pick_b_->setToolTip("Subject B: the table's second column (B - A is B's value minus A's)");
+  bar->addWidget(new QLabel("A", compare_bar_));
+  bar->addWidget(pick_a_, 1);
+  bar->addWidget(new QLabel("B", compare_bar_));
+  bar->addWidget(pick_b_, 1);
+  compare_bar_->hide();
+  metrics_layout->addWidget(compare_bar_);
+  metrics_layout->addWidget(metrics_, 1);
+  auto picked = [this] {
+    if (pick_a_->signalsBlocked()) return;
+    choose_compared(pick_a_->currentIndex(), pick_b_->currentIndex());
+  };
+  connect(pick_a_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, picked);
+  connect(pick_b_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, picked);
+  add_dock("A versus B", metrics_box, Qt::RightDockWidgetArea, "metrics");
   for (VtkPanel* p : panels()) connect(p, &VtkPanel::frameShown, this, [this, p] { panel_shown(p); });
   for (VtkPanel* p : {angles_, kinetics_, diagram_, com_})
     connect(p, &VtkPanel::scrubbed, this, [this](double t) {
@@ -405,6 +437,8 @@ bool MainWindow::open_session(const QString& path) {
   }
   setWindowTitle("AgeWalk - " + QString::fromStdString(doc_.session().title) + "[*]");
   setWindowModified(false);
+  chosen_a_ = chosen_b_ = -1;  // a new session compares its own pair first
+  refresh_metrics();
   transport_->show_views(doc_.session().video.layout, doc_.session().video.camera);
   add_recent(path);
   return true;
@@ -439,8 +473,19 @@ void MainWindow::refresh_metrics() {
     metrics_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
     return;
   }
-  const ComparedPair pair = compared_pair(doc_.study());
-  const SubjectResult &A = s[pair.a], &B = s[pair.b];
+  const std::pair<int, int> pair = compared();
+  const SubjectResult &A = s[static_cast<std::size_t>(pair.first)], &B = s[static_cast<std::size_t>(pair.second)];
+  // The choosers, with three or four subjects: the labels as the legends give them.
+  compare_bar_->setVisible(s.size() > 2);
+  if (s.size() > 2) {
+    const QSignalBlocker block_a(pick_a_), block_b(pick_b_);
+    for (QComboBox* box : {pick_a_, pick_b_}) {
+      box->clear();
+      for (const SubjectResult& r : s) box->addItem(QString::fromStdString(short_label(r.subject.subject.label, kLegendLabel)));
+    }
+    pick_a_->setCurrentIndex(pair.first);
+    pick_b_->setCurrentIndex(pair.second);
+  }
   const std::vector<MetricDifference> rows = compare(A.metrics, B.metrics);
   metrics_->clear();
   metrics_->setColumnCount(5);
@@ -471,6 +516,25 @@ void MainWindow::refresh_metrics() {
   header->setMinimumSectionSize(40);
   header->setSectionResizeMode(0, QHeaderView::Stretch);
   for (int c = 1; c < 5; ++c) header->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+}
+
+std::pair<int, int> MainWindow::compared() const {
+  const int n = static_cast<int>(doc_.study().subjects.size());
+  if (chosen_a_ >= 0 && chosen_b_ >= 0 && chosen_a_ < n && chosen_b_ < n && chosen_a_ != chosen_b_) return {chosen_a_, chosen_b_};
+  const ComparedPair pair = compared_pair(doc_.study());
+  return {static_cast<int>(pair.a), static_cast<int>(pair.b)};
+}
+
+void MainWindow::choose_compared(int a, int b) {
+  const int n = static_cast<int>(doc_.study().subjects.size());
+  if (a < 0 || b < 0 || a >= n || b >= n) return;
+  if (a == b) {
+    // The same subject twice: B moves to another one, the next after A.
+    b = (a + 1) % n;
+  }
+  chosen_a_ = a;
+  chosen_b_ = b;
+  refresh_metrics();
 }
 
 std::vector<VtkPanel*> MainWindow::panels() const {

@@ -2,6 +2,8 @@
 // metrics; subjects and the profile editor; transport on the one clock; file menu and settings.
 #pragma once
 
+#include <utility>
+
 #include <optional>
 
 #include "qt_ui/document.h"
@@ -68,6 +70,9 @@ class MainWindow : public QMainWindow {
   // The views, for tests and screenshots.
   std::vector<VtkPanel*> panels() const;
   QTableWidget* metrics_table() const { return metrics_; }
+  // With three or four subjects, which two the A-versus-B table compares (indices into the study).
+  void choose_compared(int a, int b);
+  std::pair<int, int> compared() const;
   // The docked panels.
   SubjectsPanel* subjects() const { return subjects_; }
   // Skeleton, solid body or both (View > Body): remembered, and the scene rebuilt.
@@ -123,6 +128,10 @@ class MainWindow : public QMainWindow {
   VtkPanel* diagram_ = nullptr;
   VtkPanel* com_ = nullptr;
   QTableWidget* metrics_ = nullptr;
+  QWidget* compare_bar_ = nullptr;  // A and B choosers over the table, shown with three or four subjects
+  QComboBox* pick_a_ = nullptr;
+  QComboBox* pick_b_ = nullptr;
+  int chosen_a_ = -1, chosen_b_ = -1;  // the user's choice; -1: the study's own pair
   QMenu* recent_menu_ = nullptr;
   QMenu* body_menu_ = nullptr;
   QAction* forces_action_ = nullptr;

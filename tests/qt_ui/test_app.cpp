@@ -1,6 +1,7 @@
 // Widget tests of the desktop app under Xvfb (the xcb platform: QVTKOpenGLNativeWidget renders black on
 // the offscreen one). Each test case runs in its own process (DISCOVERY_MODE PRE_TEST).
 #include "qt_ui/main_window.h"
+#include "viz/chart_kind.h"
 #include "qt_ui/subjects_panel.h"
 #include "qt_ui/vtk_panel.h"
 #include "tests/support/image_difference.h"
@@ -751,6 +752,34 @@ TEST(App, TheComparisonTableSaysItNeedsTwoSubjects) {
   ASSERT_TRUE(app.w.open_session(AGEWALK_SOURCE_DIR "/sample_sessions/young-vs-elderly.agewalk.json"));
   EXPECT_GT(app.w.metrics_table()->rowCount(), 10);
   EXPECT_EQ(app.w.metrics_table()->columnCount(), 5);
+}
+
+// With four subjects the table compares the two the user picks above it (the first two at first); a new
+// session starts again from its own pair, and with two subjects there is nothing to pick.
+TEST(App, WithFourSubjectsTheTableComparesTheChosenTwo) {
+  App app;
+  ASSERT_TRUE(app.w.open_session(AGEWALK_SOURCE_DIR "/sample_sessions/four-ages.agewalk.json"));
+  const auto& s = app.w.document().study().subjects;
+  ASSERT_EQ(s.size(), 4u);
+  QTableWidget* table = app.w.metrics_table();
+  auto header = [&](int c) { return table->horizontalHeaderItem(c)->text().toStdString(); };
+  EXPECT_EQ(app.w.compared(), std::make_pair(0, 1));
+  EXPECT_EQ(header(1), short_label(s[0].subject.subject.label, kLegendLabel));
+  QComboBox* pick_b = nullptr;
+  for (QComboBox* box : app.w.findChildren<QComboBox*>())
+    if (box->toolTip().startsWith("Subject B")) pick_b = box;
+  ASSERT_NE(pick_b, nullptr);
+  EXPECT_TRUE(pick_b->isVisibleTo(&app.w));
+  EXPECT_EQ(pick_b->count(), 4);
+  pick_b->setCurrentIndex(3);  // as the user picks the oldest
+  EXPECT_EQ(app.w.compared(), std::make_pair(0, 3));
+  EXPECT_EQ(header(2), short_label(s[3].subject.subject.label, kLegendLabel));
+  EXPECT_EQ(table->item(0, 2)->text(), QString::number(s[3].metrics.speed_mps, 'f', 3));
+  app.w.choose_compared(2, 2);  // the same one twice: B moves on
+  EXPECT_EQ(app.w.compared(), std::make_pair(2, 3));
+  ASSERT_TRUE(app.w.open_session(AGEWALK_SOURCE_DIR "/sample_sessions/young-vs-elderly.agewalk.json"));
+  EXPECT_EQ(app.w.compared(), std::make_pair(0, 1));
+  EXPECT_FALSE(pick_b->isVisibleTo(&app.w));
 }
 
 // A subject called "Oma 👵" keeps its emoji in the A-versus-B table's header: every character of the label
