@@ -111,8 +111,12 @@ bool draw_person(const Population& pop, const SpeedLaw& law, const Pattern& patt
   const double z = normal(rng);
   sub.speed.kind = SpeedSpec::Kind::Value;
   sub.speed.value = o.preferred_speed ? law.speed(sub.age, sex) * (1.0 + g.speed_cv * z) : o.speed;
-  return sub.height >= L::kHeightMin && sub.height <= L::kHeightMax && ratio >= L::kLegRatioMin && ratio <= L::kLegRatioMax &&
-         sub.speed.value >= L::kSpeedMin && sub.speed.value <= L::kSpeedMax && sub.speed.value <= pattern.laws().rv_max * sub.leg_length;
+  if (!(sub.height >= L::kHeightMin && sub.height <= L::kHeightMax && ratio >= L::kLegRatioMin && ratio <= L::kLegRatioMax &&
+        sub.speed.value >= L::kSpeedMin && sub.speed.value <= L::kSpeedMax))
+    return false;
+  // A body that cannot walk at that speed (faster than its legs walk, or stepping faster than people walk) is
+  // drawn again, as one out of the model's range is.
+  return walking_problem(resolve(sub, law), pattern, sub.speed.value).empty();
 }
 
 PopulationResult simulate_population(const PopulationOptions& o) {
@@ -167,7 +171,11 @@ PopulationResult simulate_population(const PopulationOptions& o) {
       Walked& w = walked[i];
       for (int attempt = 0;; ++attempt) {
         if (attempt == 100) {
-          errors[i] = "no subject of " + decade_name(cell.decade) + " could be drawn within the model's range";
+          errors[i] = "no subject of " + decade_name(cell.decade) + " could be drawn within the model's range" +
+                      (o.preferred_speed ? std::string()
+                                         : " at --speed " + format_number("%.2f", o.speed) +
+                                               " m/s (in 100 draws, each too fast for its legs, or stepping faster than people "
+                                               "walk): a slower speed");
           break;
         }
         Session s;
@@ -180,8 +188,13 @@ PopulationResult simulate_population(const PopulationOptions& o) {
           continue;
         }
         s.subjects = {sub};
-        const SubjectResult r = run_subject(s, 0, pattern, law, so);
-        w.age = sub.age, w.height = sub.height, w.metrics = r.metrics;
+        try {
+          const SubjectResult r = run_subject(s, 0, pattern, law, so);
+          w.age = sub.age, w.height = sub.height, w.metrics = r.metrics;
+        } catch (const std::exception& e) {
+          // Said once all have walked (an exception must not leave a worker thread).
+          errors[i] = decade_name(cell.decade) + ": " + e.what();
+        }
         break;
       }
     }

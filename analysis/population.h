@@ -62,7 +62,7 @@ struct MetricSummary {
 struct CohortRow {
   int decade = 20;  // 20 for 20-29
   Sex sex = Sex::Female;
-  int subjects = 0, refused = 0;  // walked, and drawn but faster than the body walks (drawn again)
+  int subjects = 0, refused = 0;  // walked, and drawn but unable to walk at the speed, or out of range (drawn again)
   double age_mean = 0, height_mean = 0, height_sd = 0;
   std::vector<MetricSummary> metrics;  // one per metric_table() entry
 };
@@ -76,7 +76,7 @@ struct PopulationResult {
 
 // One person drawn from the population: an age in [age_lo, age_hi), the height, leg length and (for a
 // preferred speed) speed of that age and sex, as simulate_population draws them. False when the draw falls
-// outside the model's range (SubjectLimits, or faster than the pattern walks the body): draw again.
+// outside the model's range (SubjectLimits), or when the body cannot walk at the speed (walking_problem): draw again.
 bool draw_person(const Population& population, const SpeedLaw& law, const Pattern& pattern, double age_lo, double age_hi,
                  Sex sex, std::mt19937& rng, Subject& subject, const PopulationOptions& options = {});
 

@@ -39,9 +39,8 @@ using L = SubjectLimits;
 std::string range(double lo, double hi) { return "[" + format_number(lo) + ", " + format_number(hi) + "]"; }
 
 double parse_speed_number(const std::string& t, const std::string& file, const std::string& key) {
-  char* end = nullptr;
-  const double v = std::strtod(t.c_str(), &end);
-  if (t.empty() || *end != '\0' || !std::isfinite(v))
+  double v = 0;
+  if (!parse_decimal(t, v))
     throw LoadError(file, key, "must be \"preferred\", a speed in m/s in " + range(L::kSpeedMin, L::kSpeedMax) +
                                    " or \"ramp:FROM:TO:SECONDS\"; got '" + t + "'");
   if (v < L::kSpeedMin || v > L::kSpeedMax)
@@ -81,9 +80,7 @@ SpeedSpec parse_speed_spec(const std::string& text, const std::string& file, con
     s.kind = SpeedSpec::Kind::Ramp;
     s.from = parse_speed_number(a, file, key);
     s.to = parse_speed_number(b, file, key);
-    char* end = nullptr;
-    s.duration = std::strtod(c.c_str(), &end);
-    if (c.empty() || *end != '\0' || !(s.duration > 0 && s.duration <= 3600))
+    if (!parse_decimal(c, s.duration) || !(s.duration > 0 && s.duration <= 3600))
       throw LoadError(file, key, "a ramp's duration must be in (0, 3600] s, got '" + c + "'");
   } else {
     s.kind = SpeedSpec::Kind::Value;
@@ -108,6 +105,8 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
     if (f.rfind("agewalk-speed-law/", 0) == 0)
       throw LoadError(file, "", "this is a speed law, not a session: use it with --speed-law FILE or "
                                 "\"speed_law\": \"FILE\" in a session");
+    if (const char* kind = kind_of_format(f); kind && f.rfind("agewalk-session/", 0) != 0)
+      throw LoadError(file, "", std::string("this is ") + kind + " (\"format\": \"" + f + "\"), not a session");
   }
   r.allow_only({"format", "title", "pattern", "speed_law", "duration_s", "match_speed_mps", "seed", "subjects",
                 "video", "charts"});
@@ -435,10 +434,8 @@ std::vector<std::pair<double, double>> parse_pairs(const std::string& text, cons
     const auto colon = item.find(':');
     const std::string a = colon == std::string::npos ? item : item.substr(0, colon);
     const std::string b = colon == std::string::npos ? "" : item.substr(colon + 1);
-    char* e1 = nullptr;
-    char* e2 = nullptr;
-    const double x = std::strtod(a.c_str(), &e1), y = std::strtod(b.c_str(), &e2);
-    if (a.empty() || b.empty() || *e1 != '\0' || *e2 != '\0' || !std::isfinite(x) || !std::isfinite(y))
+    double x = 0, y = 0;
+    if (!parse_decimal(a, x) || !parse_decimal(b, y))
       throw std::invalid_argument(std::string("must be written ") + form + ", got '" + text + "'");
     out.emplace_back(x, y);
   }

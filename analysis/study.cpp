@@ -37,6 +37,12 @@ void reuse_large_allocations() {
 #endif
 }
 
+double fastest_speed(const Subject& s, double preferred_speed) {
+  return s.speed.kind == SpeedSpec::Kind::Ramp    ? std::max(s.speed.from, s.speed.to)
+         : s.speed.kind == SpeedSpec::Kind::Value ? s.speed.value
+                                                  : preferred_speed;
+}
+
 std::string walking_problem(const ResolvedSubject& subject, const Pattern& pattern, double speed) {
   char b[320];
   // Faster than the pattern walks this body (RV above its range): people run there.
@@ -80,13 +86,8 @@ SubjectResult run_subject(const Session& session, std::size_t i, const Pattern& 
     r.subject.profile = *profile;
     r.subject.profile_source = "edited (" + profile->name() + ")";
   }
-  {
-    const double fastest = s.speed.kind == SpeedSpec::Kind::Ramp ? std::max(s.speed.from, s.speed.to)
-                           : s.speed.kind == SpeedSpec::Kind::Value ? s.speed.value
-                                                                    : r.subject.preferred_speed;
-    if (const std::string problem = walking_problem(r.subject, own, fastest); !problem.empty())
-      throw std::invalid_argument("subject '" + s.label + "': " + problem);
-  }
+  if (const std::string problem = walking_problem(r.subject, own, fastest_speed(s, r.subject.preferred_speed)); !problem.empty())
+    throw std::invalid_argument("subject '" + s.label + "': " + problem);
   RecordOptions ro;
   ro.strides = options.strides;
   ro.rate = options.rate;

@@ -90,6 +90,8 @@ void resample(SubjectResult& s, double rate);
 // Why a resolved subject cannot walk at `speed` with `pattern` ("" when it can): faster than its body walks
 // (RV above the pattern's range), or at more steps a minute than people walk (SubjectLimits::kCadenceMax).
 std::string walking_problem(const ResolvedSubject& subject, const Pattern& pattern, double speed);
+// The fastest a subject is asked to walk: a set speed, a ramp's faster end, or its preferred speed.
+double fastest_speed(const Subject& s, double preferred_speed);
 
 // One subject of a session (index i), optionally with a profile that replaces the one its age or gait
 // file gives (an edited profile): what a desktop app re-runs when one subject changes.

@@ -364,7 +364,8 @@ std::string validation_report(const std::string& winter_path, const std::string&
     }
   md += "\nThe events are dated within their frames, as a force plate would date them: a toe off where the foot's "
         "slowest point passes 0.2 m/s, a heel strike where the landing point comes to rest (from its speed over the "
-        "frames before), within 1.5 ms of the walker's own contacts on average and 7 ms at most (tests in "
+        "frames before), within 1.5 ms of the walker's own contacts on average up to 1.3 m/s and 7 ms at most (at 2 m/s "
+        "within 4 ms on average: the heel reaches the floor about 3 ms before the foot's event and slides 4-5 mm; tests in "
         "tests/analysis/test_realised_gait.cpp). So the 25-year-old's double support at 1.3 m/s, " +
         format_number("%.1f", ds_natural) + " %, is the support law's " + format_number("%.1f", ds_law) +
         " %. (Dated by the speed threshold alone, a heel let down slowly was under it before it touched, up to "

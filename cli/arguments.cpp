@@ -50,29 +50,7 @@ std::string program_dir() {
   return slash == std::string::npos ? "." : p.substr(0, slash);
 }
 
-// A number written in decimals ("1.3", "-2", "1e-3"), and nothing else: strtod alone also reads hexadecimal
-// ("0x20" is 32), "inf" and "nan", and leading blanks.
-bool decimal(const std::string& text, double& v) {
-  std::size_t i = 0;
-  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
-  std::size_t digits = 0;
-  while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i, ++digits;
-  if (i < text.size() && text[i] == '.') {
-    ++i;
-    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i, ++digits;
-  }
-  if (digits == 0) return false;
-  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
-    ++i;
-    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
-    std::size_t exponent = 0;
-    while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i, ++exponent;
-    if (exponent == 0) return false;
-  }
-  if (i != text.size()) return false;
-  v = std::strtod(text.c_str(), nullptr);
-  return std::isfinite(v);
-}
+bool decimal(const std::string& text, double& v) { return parse_decimal(text, v); }
 
 double parse_number(const std::string& spec, const std::string& key, const std::string& text, double lo, double hi) {
   double v = 0;
@@ -135,9 +113,11 @@ CLI::Validator even_in_range(int lo, int hi) {
 void check_writable_folder(const std::string& path) {
   if (path.empty()) throw WriteError("an empty file name: name the file to write");
   if (path == "-") throw WriteError("-: writing to the standard output is not supported: name a file");
-  if (path.back() == '/') throw WriteError(path + ": names a folder: name a file in it");
-  const auto slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  if (path.back() == '/' || std::filesystem::is_directory(path)) throw WriteError(path + ": is a folder: name a file in it");
+  // Where the file goes: through a link, to the folder of the file it names (a device is refused here).
+  const std::string target = write_target(path);
+  const auto slash = target.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : target.substr(0, slash);
   struct stat st {};
   if (::stat(dir.c_str(), &st) != 0)
     throw WriteError(path + ": cannot create the file: the folder '" + dir + "' does not exist");
@@ -330,9 +310,7 @@ Session build_session(const CommonArgs& o) {
     const Subject& q = s.subjects[i];
     if (!q.trial.empty() || !q.match.empty()) continue;
     const ResolvedSubject r = resolve(q, law);
-    double fastest = q.speed.kind == SpeedSpec::Kind::Value  ? q.speed.value
-                     : q.speed.kind == SpeedSpec::Kind::Ramp ? std::max(q.speed.from, q.speed.to)
-                                                             : r.preferred_speed;
+    double fastest = fastest_speed(q, r.preferred_speed);
     std::string source = i >= first_given ? "--subject " + o.subjects[i - first_given] : o.session_file;
     std::string key = i >= first_given ? (q.speed.kind == SpeedSpec::Kind::Preferred ? "gait" : "speed")
                                        : "subjects[" + std::to_string(i) + "]." + (q.speed.kind == SpeedSpec::Kind::Preferred ? "gait" : "speed");

@@ -186,9 +186,7 @@ int population_command(const PopulationArgs& a, std::ostream& out) {
   o.male = a.sex != "female";
   if (a.speed != "preferred") {
     o.preferred_speed = false;
-    char* end = nullptr;
-    o.speed = std::strtod(a.speed.c_str(), &end);
-    if (a.speed.empty() || *end != '\0' || !(o.speed >= SubjectLimits::kSpeedMin && o.speed <= SubjectLimits::kSpeedMax))
+    if (!parse_decimal(a.speed, o.speed) || !(o.speed >= SubjectLimits::kSpeedMin && o.speed <= SubjectLimits::kSpeedMax))
       throw std::invalid_argument("--speed must be preferred or a speed in [" + format_number(SubjectLimits::kSpeedMin) + ", " +
                                   format_number(SubjectLimits::kSpeedMax) + "] m/s, got '" + a.speed + "'");
   }
@@ -205,7 +203,7 @@ int population_command(const PopulationArgs& a, std::ostream& out) {
     (void)Population::named_or_file(a.population);
   } catch (const LoadError& e) {
     if (e.file().empty() || e.file().rfind("built-in ", 0) == 0) throw LoadError("--population", "", e.detail());
-    throw;
+    throw LoadError("--population", "", "names " + e.file() + (e.key().empty() ? "" : ", whose key '" + e.key() + "'") + ": " + e.detail());
   }
   if (!a.plot.empty()) {  // what can be known before the cohort walks
     check_extension(a.plot, {".png"}, "the lifespan figure is a PNG file: name it *.png", "--plot");
@@ -478,7 +476,7 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   RenderArgs ra;
   CLI::App* render = app.add_subcommand("render", "Render the session as a side-by-side comparison video (needs an X server)");
   add_common(render, ra.common);
-  render->add_option("--output", ra.output, "Video file (.mp4: H.264; MJPG .avi when H.264 is not available)")->required();
+  render->add_option("--output", ra.output, "Video file: .mp4 (H.264; Motion-JPEG .avi beside it when H.264 is not available) or .avi (Motion-JPEG)")->required();
   render->add_option("--width", ra.width, "Frame width")->check(even_in_range(640, 7680));
   render->add_option("--height", ra.height, "Frame height")->check(even_in_range(360, 4320));
   render->add_option("--fps", ra.fps, "Frames per second")->check(in_range(1.0, 120.0));

@@ -95,6 +95,8 @@ std::string write_target(const std::string& path) {
   namespace fs = std::filesystem;
   // What the name finally stands for, followed by the kernel (a device's name under /proc included).
   struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 && errno == ELOOP)
+    throw WriteError(path + ": cannot write the file: its symbolic links go round in a loop (nothing was written)");
   if (::stat(path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode))
       throw WriteError(path + ": cannot write the file: a folder of that name is in the way (nothing was written)");
@@ -105,8 +107,10 @@ std::string write_target(const std::string& path) {
   // A chain of links (at most 40, as the kernel follows) to the file they name, which may not exist yet.
   fs::path p(path);
   std::error_code ec;
-  for (int hops = 0; hops < 40; ++hops) {
+  for (int hops = 0;; ++hops) {
     if (!fs::is_symlink(fs::symlink_status(p, ec)) || ec) break;
+    if (hops == 40)
+      throw WriteError(path + ": cannot write the file: its symbolic links go round in a loop (nothing was written)");
     const fs::path to = fs::read_symlink(p, ec);
     if (ec) break;
     p = to.is_absolute() ? to : p.parent_path() / to;

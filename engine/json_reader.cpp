@@ -174,9 +174,6 @@ JsonReader JsonReader::at(std::size_t i) const {
 
 std::size_t JsonReader::size() const { return j_->size(); }
 
-namespace {
-
-// "a session" for "agewalk-session/1": the project's file kinds, by their format.
 const char* kind_of_format(const std::string& format) {
   static const std::pair<const char*, const char*> kinds[] = {
       {"agewalk-session/", "a session"},          {"agewalk-gait/", "a gait file"},
@@ -187,7 +184,29 @@ const char* kind_of_format(const std::string& format) {
   return nullptr;
 }
 
-}  // namespace
+bool parse_decimal(const std::string& text, double& v) {
+  std::size_t i = 0;
+  auto digits = [&] {
+    std::size_t n = 0;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i, ++n;
+    return n;
+  };
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  std::size_t n = digits();
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    n += digits();
+  }
+  if (n == 0) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  if (i != text.size()) return false;
+  v = std::strtod(text.c_str(), nullptr);
+  return std::isfinite(v);
+}
 
 JsonReader JsonReader::top(const nlohmann::json& j, const std::string& file, const char* format,
                            std::initializer_list<std::string_view> keys) {

@@ -59,4 +59,12 @@ class JsonReader {
 
 std::string format_number(double v);
 
+// A number written in decimals ("1.3", "-2", "1e-3") and nothing else, finite, into v: strtod alone also reads
+// hexadecimal ("0x20" is 32), "inf", "nan" and leading blanks. For numbers typed on a command line or in a
+// field of text.
+bool parse_decimal(const std::string& text, double& v);
+
+// "a session" for "agewalk-session/1": the project's file kinds by their format, or nullptr.
+const char* kind_of_format(const std::string& format);
+
 }  // namespace agewalk

@@ -123,7 +123,7 @@ void ExportController::video_dialog(Layout current, BodyLook current_body, bool 
   if (dlg.exec() != QDialog::Accepted) return;
   QString path = ask_path_(true, "Export video", "MP4 video (*.mp4)", nullptr);
   if (path.isEmpty()) return;
-  if (!path.endsWith(".mp4")) path += ".mp4";
+  if (!path.endsWith(".mp4", Qt::CaseInsensitive) && !path.endsWith(".avi", Qt::CaseInsensitive)) path += ".mp4";
   VideoExportSettings s;
   s.path = path;
   const QStringList wh = size->currentText().split('x');

@@ -96,8 +96,9 @@ int main(int argc, char** argv) {
   if (help) {
     application = std::make_unique<QCoreApplication>(argc, argv);  // the parser prints the help and exits below
   } else {
-    const char* platform = std::getenv("QT_QPA_PLATFORM");
-    if ((!platform || !*platform) && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
+    // The views render through VTK's X11 OpenGL window, whatever Qt's platform: an X server is needed.
+    const char* display = std::getenv("DISPLAY");
+    if (!display || !*display) {
       std::fprintf(stderr, "agewalk: no screen to open the window on (DISPLAY is not set): run it on a desktop, or "
                            "under xvfb-run for --screenshot and the benchmarks; agewalk-cli works without one\n");
       return 2;
@@ -145,6 +146,11 @@ int main(int argc, char** argv) {
   QCommandLineOption kinetics("kinetics", "Show the Kinetics tab (forces, moments and powers) in front of the joint angles");
   cli.addOption(kinetics);
   cli.process(app);
+  if (cli.isSet(shot) && !cli.value(shot).endsWith(".png", Qt::CaseInsensitive)) {
+    std::fprintf(stderr, "agewalk: --screenshot %s: a screenshot is a PNG file: name it *.png\n",
+                 cli.value(shot).toLocal8Bit().constData());
+    return 2;
+  }
   const QString mode = cli.value(views);
   if (mode != "auto" && mode != "pictures" && mode != "opengl") {
     std::fprintf(stderr, "agewalk: --views is %s; allowed: auto, pictures, opengl\n", mode.toLocal8Bit().constData());
@@ -213,11 +219,6 @@ int main(int argc, char** argv) {
   if (!trial.isEmpty()) QTimer::singleShot(0, &w, [&w, trial] { w.add_trial(trial); });
   if (cli.isSet(kinetics))
     if (auto* dock = w.findChild<QDockWidget*>("kinetics")) dock->raise();
-  if (cli.isSet(shot) && !cli.value(shot).endsWith(".png", Qt::CaseInsensitive)) {
-    std::fprintf(stderr, "agewalk: --screenshot %s: a screenshot is a PNG file: name it *.png\n",
-                 cli.value(shot).toLocal8Bit().constData());
-    return 2;
-  }
   if (cli.isSet(shot)) {
     const QString out = cli.value(shot);
     // Once the window is laid out (the event loop has run), the clock is set and every view redrawn; the

@@ -68,20 +68,27 @@ SubjectsPanel::SubjectsPanel(Document& doc, const Style& style, PanelHooks hooks
     if (updating_) return;
     Session& s = doc_.edit_session();
     const std::string old_pattern = s.pattern, old_law = s.speed_law;
+    const std::optional<double> old_match = s.match_speed;
     s.pattern = pattern_box_->currentText().toStdString();
     s.speed_law = law_box_->currentText().toStdString();
     s.match_speed = matched_->isChecked() ? std::optional<double>(matched_speed_->value()) : std::nullopt;
     try {
       doc_.session_changed();
     } catch (const std::exception& e) {
-      // (A subject's gait that the new pattern would bend beyond a body's range, say.) The session keeps what
-      // it had, and the boxes show it.
-      s.pattern = old_pattern, s.speed_law = old_law;
-      doc_.session_changed();
-      const QSignalBlocker b1(pattern_box_), b2(law_box_);
+      // (A subject's gait that the new pattern would bend beyond a body's range, or a matched speed a subject
+      // cannot walk at, say.) The session keeps what it had, and the boxes show it.
+      s.pattern = old_pattern, s.speed_law = old_law, s.match_speed = old_match;
+      try {
+        doc_.session_changed();
+      } catch (const std::exception&) {
+        // What it had walked before; nothing else to go back to.
+      }
+      const QSignalBlocker b1(pattern_box_), b2(law_box_), b3(matched_), b4(matched_speed_);
       pattern_box_->setCurrentText(QString::fromStdString(old_pattern));
       law_box_->setCurrentText(QString::fromStdString(old_law));
-      hooks_.show_error("Session", e.what());
+      matched_->setChecked(old_match.has_value());
+      if (old_match) matched_speed_->setValue(*old_match);
+      if (hooks_.show_error) hooks_.show_error("Session", e.what());
     }
   };
   connect(pattern_box_, &QComboBox::currentTextChanged, this, session_edit);
@@ -243,31 +250,43 @@ void SubjectsPanel::add_row(std::size_t i) {
   rows_->addWidget(box);
   age_boxes_.push_back(age);
   speed_boxes_.push_back(speed);
-  auto edited = [this, i] {
-    if (!updating_) {
-      QElapsedTimer edit;
-      edit.start();
-      hooks_.edit_started(edit);
+  // Re-walks the subject after an edit. One it cannot walk as edited (a speed its body or gait cannot walk at,
+  // say) goes back to `before`, the reason is shown, and the card shows the subject again: whether it stood.
+  auto edited = [this, i](const Subject& before, const char* what) {
+    if (updating_) return true;
+    QElapsedTimer edit;
+    edit.start();
+    hooks_.edit_started(edit);
+    try {
       doc_.subject_changed(i);
+      return true;
+    } catch (const std::exception& e) {
+      doc_.subject(i) = before;
+      if (hooks_.show_error) hooks_.show_error(what, e.what());
+      QTimer::singleShot(0, this, [this] { rebuild(); });  // not from within the edited widget's own signal
+      return false;
     }
   };
   connect(slider, &QSlider::valueChanged, age, &QSpinBox::setValue);
   connect(age, qOverload<int>(&QSpinBox::valueChanged), slider, &QSlider::setValue);
   connect(age, qOverload<int>(&QSpinBox::valueChanged), this, [this, i, edited](int v) {
+    const Subject before = doc_.subject(i);
     doc_.subject(i).age = v;
-    edited();  // the gait morphs while the slider moves
+    edited(before, "Age");  // the gait morphs while the slider moves
   });
   connect(label, &QLineEdit::editingFinished, this, [this, i, label] {
     if (updating_ || label->text().toStdString() == doc_.session().subjects[i].label) return;
     doc_.rename_subject(i, label->text().toStdString());  // the models matched to it follow the new name
   });
   connect(sex, qOverload<int>(&QComboBox::currentIndexChanged), this, [this, i, edited](int k) {
+    const Subject before = doc_.subject(i);
     doc_.subject(i).sex = k == 1 ? Sex::Male : Sex::Female;
-    edited();
+    edited(before, "Sex");
   });
   connect(height, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, i, edited](double h) {
+    const Subject before = doc_.subject(i);
     doc_.subject(i).height = h;
-    edited();
+    edited(before, "Height");
   });
   auto speed_edit = [this, i, preferred, speed, edited] {
     if (speed->minimum() < L::kSpeedMin) {  // leaving a ramp: the box takes a speed again
@@ -278,19 +297,21 @@ void SubjectsPanel::add_row(std::size_t i) {
       speed->setToolTip(QString());
     }
     speed->setEnabled(!preferred->isChecked());
+    const Subject before = doc_.subject(i);
     SpeedSpec& sp = doc_.subject(i).speed;
     sp.kind = preferred->isChecked() ? SpeedSpec::Kind::Preferred : SpeedSpec::Kind::Value;
     sp.value = speed->value();
-    edited();
+    edited(before, "Speed");
   };
   connect(preferred, &QCheckBox::toggled, this, speed_edit);
   connect(speed, qOverload<double>(&QDoubleSpinBox::valueChanged), this, speed_edit);
   auto gait_edit = [this, i, gait, edited] {
-    const std::string old = doc_.subject(i).gait;
+    const Subject before = doc_.subject(i);
+    const std::string old = before.gait;
     doc_.subject(i).gait = gait->text().toStdString();
     try {
       doc_.check_gait(i);  // a gait that would bend a joint beyond a body's range is refused
-      edited();
+      edited(before, "Gait file");
     } catch (const std::exception& e) {
       doc_.subject(i).gait = old;
       gait->setText(QString::fromStdString(old));
@@ -302,18 +323,15 @@ void SubjectsPanel::add_row(std::size_t i) {
   // walk, the reason is shown, and the field shows the subject's value again.
   auto walk_edit = [this, i, edited](const char* what, auto&& change) {
     Subject& walker = doc_.subject(i);
-    const WalkPath old_path = walker.path;
-    const std::vector<StepOverride> old_steps = walker.steps;
+    const Subject before = walker;
     try {
       change(walker);
-      edited();
-      return true;
     } catch (const std::exception& e) {
-      walker.path = old_path;
-      walker.steps = old_steps;
+      walker = before;
       hooks_.show_error(what, e.what());
       return false;
     }
+    return edited(before, what);
   };
   connect(path, &QLineEdit::editingFinished, this, [this, i, path, radius, walk_edit] {
     const std::string text = path->text().toStdString();

@@ -22,12 +22,18 @@ namespace agewalk {
 
 namespace {
 
-// The temporary name keeps the extension, which tells OpenCV the container.
-std::string temporary_for(const std::string& path) {
+// The extension of a path's last component, with its dot ("" if none).
+std::string extension_of(const std::string& path) {
   const auto slash = path.find_last_of('/');
   const auto dot = path.find_last_of('.');
-  const std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
-  return path.substr(0, path.size() - ext.size()) + ".tmp." + std::to_string(::getpid()) + ext;
+  return dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
+}
+
+// Beside the file written (a link's target), with the extension of the name given, which chose the codec and
+// tells OpenCV the container.
+std::string temporary_for(const std::string& target, const std::string& given) {
+  const std::string ext = extension_of(target);
+  return target.substr(0, target.size() - ext.size()) + ".tmp." + std::to_string(::getpid()) + extension_of(given);
 }
 
 bool ends_with(const std::string& s, const char* tail) {
@@ -106,7 +112,7 @@ VideoReport write_video(FrameSource& r, double clock_s, const std::string& path,
   const int frames = std::max(1, static_cast<int>(std::lround(clock / speed * o.fps)));
   // Through a link to the file it names; a device or a folder under the name is refused.
   std::string target = write_target(path);
-  std::string tmp = temporary_for(target);
+  std::string tmp = temporary_for(target, path);
   cv::VideoWriter writer;
   rep.codec = "h264";
   const cv::Size size(rep.width, rep.height);
@@ -132,7 +138,7 @@ VideoReport write_video(FrameSource& r, double clock_s, const std::string& path,
     rep.codec = "mjpeg";
     rep.path = path.substr(0, path.find_last_of('.')) + ".avi";
     target = write_target(rep.path);
-    tmp = temporary_for(target);
+    tmp = temporary_for(target, rep.path);
     writer.open(tmp, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), o.fps, size, true);
     if (!writer.isOpened()) throw WriteError(path + ": cannot open a video writer (neither H.264 nor MJPG)");
   }

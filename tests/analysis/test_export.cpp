@@ -470,6 +470,11 @@ TEST(Export, WritesGoThroughLinksAndNeverReplaceADevice) {
   }
   EXPECT_TRUE(fs::is_character_file("/dev/null"));
   EXPECT_EQ(write_target(link), dir + "/real/target.json");
+  // Links that go round in a loop: refused, and they stay links.
+  fs::create_symlink("loop-b.csv", dir + "/loop-a.csv");
+  fs::create_symlink("loop-a.csv", dir + "/loop-b.csv");
+  EXPECT_THROW(write_file_atomic(dir + "/loop-a.csv", "x\n"), WriteError);
+  EXPECT_TRUE(fs::is_symlink(dir + "/loop-a.csv"));
   fs::remove_all(dir);
 }
 

@@ -116,6 +116,33 @@ TEST(Population, ACohortSlowsWithAgeWithTheSpreadItWasDrawnWith) {
 }
 
 // One person per decade, both sexes: the decade holds a woman; no empty row for the men.
+// At a set speed faster than some of a decade can walk (stepping faster than people walk), those are drawn
+// again, counted as refused, and every one who walked walks under the cadence people walk at; a decade none
+// of whom can walk it is refused, saying so (it once ended the program from a worker thread).
+TEST(Population, AtASpeedSomeCannotWalkTheyAreDrawnAgain) {
+  PopulationOptions o;
+  o.age_from = 60, o.age_to = 70, o.per_decade = 20, o.strides = 2, o.preferred_speed = false, o.speed = 2.2;
+  const PopulationResult r = simulate_population(o);
+  ASSERT_EQ(r.rows.size(), 2u);
+  int refused = 0;
+  const MetricInfo* cadence = find_metric("cadence");
+  ASSERT_NE(cadence, nullptr);
+  const auto at = static_cast<std::size_t>(cadence - metric_table().data());
+  for (const CohortRow& row : r.rows) {
+    refused += row.refused;
+    EXPECT_EQ(row.subjects, 10);
+    EXPECT_LE(row.metrics[at].p95, SubjectLimits::kCadenceMax + 1.0);
+  }
+  EXPECT_GT(refused, 0);
+  o.age_from = 90, o.age_to = 100, o.speed = 2.5, o.per_decade = 2;
+  try {
+    simulate_population(o);
+    ADD_FAILURE() << "a decade that cannot walk 2.5 m/s walked";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("a slower speed"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Population, ADecadeOfOnePersonHoldsNoEmptyRow) {
   PopulationOptions o;
   o.age_from = 80, o.age_to = 90, o.per_decade = 1, o.strides = 3;

@@ -754,6 +754,30 @@ TEST(App, TheComparisonTableSaysItNeedsTwoSubjects) {
   EXPECT_EQ(app.w.metrics_table()->columnCount(), 5);
 }
 
+// An edit the subject cannot walk (an 80-year-old set to 2.5 m/s would step 192 times a minute) is refused
+// with the reason: the subject keeps the speed it had, and the app goes on (it used to be able to abort).
+TEST(App, AnEditTheSubjectCannotWalkIsUndoneWithTheReason) {
+  App app;
+  ASSERT_TRUE(app.w.open_session(AGEWALK_SOURCE_DIR "/sample_sessions/young-vs-elderly.agewalk.json"));
+  std::vector<QCheckBox*> preferred;
+  for (QCheckBox* c : app.w.subjects()->findChildren<QCheckBox*>())
+    if (c->text() == "preferred") preferred.push_back(c);
+  ASSERT_EQ(preferred.size(), 2u);
+  preferred[1]->setChecked(false);  // the elderly subject's own speed: the box takes over
+  QDoubleSpinBox* speed = app.w.subjects()->speed_box(1);
+  ASSERT_NE(speed, nullptr);
+  speed->setValue(1.2);
+  EXPECT_EQ(app.w.document().session().subjects[1].speed.kind, SpeedSpec::Kind::Value);
+  EXPECT_NEAR(app.w.document().study().subjects[1].metrics.speed_mps, 1.2, 0.01);
+  speed->setValue(2.5);
+  EXPECT_NE(app.w.last_error().indexOf("times a minute"), -1) << app.w.last_error().toStdString();
+  EXPECT_DOUBLE_EQ(app.w.document().session().subjects[1].speed.value, 1.2);
+  EXPECT_NEAR(app.w.document().study().subjects[1].metrics.speed_mps, 1.2, 0.01);
+  QApplication::processEvents();  // the card shows the subject again
+  ASSERT_NE(app.w.subjects()->speed_box(1), nullptr);
+  EXPECT_DOUBLE_EQ(app.w.subjects()->speed_box(1)->value(), 1.2);
+}
+
 // With four subjects the table compares the two the user picks above it (the first two at first); a new
 // session starts again from its own pair, and with two subjects there is nothing to pick.
 TEST(App, WithFourSubjectsTheTableComparesTheChosenTwo) {
