@@ -334,7 +334,11 @@ std::string validation_report(const std::string& winter_path, const std::string&
           "the step-length correction lengthens it again at the same speed: 16.2 against 16.5 deg.) Known miss: a "
           "narrower step in old age: the older pelvis lists and sways more, and the legs, which hang from the hip joint "
           "centres, land nearer the midline as the pelvis moves over each foot; no profile is fitted to a "
-          "frontal-plane source yet.\n";
+          "frontal-plane source yet. Tried and left out: landing the foot where the pattern's own sway would put it "
+          "(the profile's extra sway moving the body over the feet, not the feet with it) gives the 80-year-old the "
+          "young step of 10.5 cm, but moved over late in swing a 95-year-old's heel then slides 1.6 mm past the drag "
+          "tolerance at 0.5 m/s, and moved over in mid-swing, by reaching with the swing leg, it bends the knee and the "
+          "feet drag at 80 years.\n";
   }
   // 6. The realised walker: what a gait lab would measure of it, against the literature.
   md += "\n## 6. The realised walker against the literature\n\n"
