@@ -37,7 +37,8 @@ MetricSummary summarise(std::vector<double> v) {
     const std::size_t hi = std::min(lo + 1, v.size() - 1);
     return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
   };
-  return {mean, v.size() > 1 ? std::sqrt(sq / static_cast<double>(v.size() - 1)) : 0.0, percentile(0.05), percentile(0.95)};
+  // One person has no spread to speak of: not 0, but none (n/a in the table, null in JSON, empty in CSV).
+  return {mean, v.size() > 1 ? std::sqrt(sq / static_cast<double>(v.size() - 1)) : kNan, percentile(0.05), percentile(0.95)};
 }
 
 std::string decade_name(int d) { return std::to_string(d) + "-" + std::to_string(d + 9); }
@@ -264,8 +265,8 @@ std::string population_table(const PopulationResult& r) {
   }
   out += head + "\n";
   for (const CohortRow& row : r.rows) {
-    std::snprintf(line, sizeof line, "%-7s %-6s %6d %6.3f (%.3f)", decade_name(row.decade).c_str(), std::string(name(row.sex)).c_str(),
-                  row.subjects, row.height_mean, row.height_sd);
+    std::snprintf(line, sizeof line, "%-7s %-6s %6d %6.3f (%s)", decade_name(row.decade).c_str(), std::string(name(row.sex)).c_str(),
+                  row.subjects, row.height_mean, std::isfinite(row.height_sd) ? format_number("%.3f", row.height_sd).c_str() : "n/a");
     out += line;
     for (std::size_t m : shown) {
       const MetricSummary& s = row.metrics[m];
@@ -301,7 +302,7 @@ std::string population_json(const PopulationResult& r) {
     c["subjects"] = row.subjects;
     c["redrawn_outside_the_model"] = row.refused;
     c["age_mean"] = row.age_mean;
-    c["height_m"] = {{"mean", row.height_mean}, {"sd", row.height_sd}};
+    c["height_m"] = {{"mean", row.height_mean}, {"sd", number(row.height_sd)}};
     for (std::size_t m = 0; m < table.size(); ++m) {
       const MetricSummary& s = row.metrics[m];
       c["metrics"][table[m].csv] = {{"mean", number(s.mean)}, {"sd", number(s.sd)}, {"p5", number(s.p5)}, {"p95", number(s.p95)}};

@@ -221,7 +221,7 @@ Session Session::from_json_text(std::string_view text, const std::string& file) 
     for (const char* side : {"width", "height"})
       if (v.has(side) && v.integer(side, 0, 1 << 20) % 2 != 0)
         v.at(side).fail("must be even (H.264 video), got " + std::to_string(v.integer(side, 0, 1 << 20)));
-    s.video.fps = v.number_or("fps", s.video.fps, 1, 240);
+    s.video.fps = v.number_or("fps", s.video.fps, 1, 120);  // as render --fps takes it
     s.video.layout = v.string_or("layout", s.video.layout);
     if (!one_of(kLayoutNames, s.video.layout))
       v.at("layout").fail("must be one of " + list(kLayoutNames) + ", got \"" + s.video.layout + "\"");

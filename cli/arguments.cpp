@@ -78,6 +78,15 @@ CLI::Validator in_range(double lo, double hi) {
       "[" + format_number(lo) + ", " + format_number(hi) + "]");
 }
 
+// A name given, not an empty one (which would leave the default in place without a word).
+CLI::Validator names_something(const std::string& what) {
+  return CLI::Validator(
+      [what](std::string& text) -> std::string {
+        return text.empty() ? "is empty: name " + what + " (a built-in name or a file)" : std::string();
+      },
+      "NAME|FILE");
+}
+
 // A whole number in range, written in digits (a seed).
 CLI::Validator whole_in_range(double lo, double hi) {
   char range[96];
@@ -247,8 +256,10 @@ void add_common(CLI::App* c, CommonArgs& o) {
       if (n != first) out += ", " + n;
     return out + ", or a file";
   };
-  c->add_option("--pattern", o.pattern, "Walking pattern: " + choices(Pattern::builtin_names(), Session{}.pattern));
-  c->add_option("--speed-law", o.speed_law, "Speed law: " + choices(SpeedLaw::builtin_names(), Session{}.speed_law));
+  c->add_option("--pattern", o.pattern, "Walking pattern: " + choices(Pattern::builtin_names(), Session{}.pattern))
+      ->check(names_something("a pattern"));
+  c->add_option("--speed-law", o.speed_law, "Speed law: " + choices(SpeedLaw::builtin_names(), Session{}.speed_law))
+      ->check(names_something("a speed law"));
   c->add_option("--match-speed", o.match_speed, "Speed-matched mode: walk every subject at this speed (m/s)")
       ->check(in_range(SubjectLimits::kSpeedMin, SubjectLimits::kSpeedMax));
   c->add_option("--strides", o.strides, "Strides recorded per subject")->check(in_range(2, 1000))->capture_default_str();

@@ -17,6 +17,7 @@ namespace agewalk::cli {
 // A numeric range check whose message names the range as the loaders do ("must be in [0.3, 2.5], got 0.1").
 CLI::Validator in_range(double lo, double hi);
 CLI::Validator whole_in_range(double lo, double hi);
+CLI::Validator names_something(const std::string& what);
 CLI::Validator even_in_range(int lo, int hi);
 // The folder a file is to be written in must exist and be writable: said up front, with the real cause.
 void check_writable_folder(const std::string& path);

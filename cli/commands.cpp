@@ -175,7 +175,7 @@ int population_command(const PopulationArgs& a, std::ostream& out) {
   auto whole = [&](const std::string& t) {
     char* end = nullptr;
     const long v = std::strtol(t.c_str(), &end, 10);
-    if (t.empty() || *end != '\0') throw std::invalid_argument("--ages must be FROM:TO in whole decades (e.g. 20:90), got '" + a.ages + "'");
+    if (t.empty() || *end != '\0' || t.find_first_not_of("0123456789") != std::string::npos) throw std::invalid_argument("--ages must be FROM:TO in whole decades (e.g. 20:90), got '" + a.ages + "'");
     return static_cast<int>(v);
   };
   if (colon == std::string::npos) throw std::invalid_argument("--ages must be FROM:TO in whole decades (e.g. 20:90), got '" + a.ages + "'");
@@ -440,8 +440,10 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                                                               for (const std::string& n : Population::builtin_names()) s += (s.empty() ? "" : ", ") + n;
                                                               return s + " (default), or a file";
                                                             }());
-  population->add_option("--pattern", pa.pattern, "Walking pattern: normative (default), classic, or a file");
-  population->add_option("--speed-law", pa.speed_law, "Speed law: bohannon-andrews-2011 (default), imms-edholm-1981, or a file");
+  population->add_option("--pattern", pa.pattern, "Walking pattern: normative (default), classic, or a file")
+      ->check(names_something("a pattern"));
+  population->add_option("--speed-law", pa.speed_law, "Speed law: bohannon-andrews-2011 (default), imms-edholm-1981, or a file")
+      ->check(names_something("a speed law"));
   population->add_option("--format", pa.format, "Output format")->check(CLI::IsMember({"table", "json", "csv"}))->capture_default_str();
   population->add_option("--plot", pa.plot, "Draw the lifespan curves with their 5-95 % bands as PNG (needs an X server)");
 

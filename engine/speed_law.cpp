@@ -1,5 +1,7 @@
 #include "engine/speed_law.h"
 
+#include "engine/subject.h"
+
 #include "engine/builtin_data.h"
 #include "engine/error.h"
 #include "engine/json_reader.h"
@@ -56,7 +58,7 @@ SpeedLaw SpeedLaw::from_json_text(std::string_view text, const std::string& file
   for (int s = 0; s < 2; ++s) {
     const JsonReader v = r.at(sexes[s]);
     v.expect_array(ages.size(), ages.size());
-    for (std::size_t i = 0; i < v.size(); ++i) law.speeds_[s].push_back(v.at(i).number(0.1, 3.0));
+    for (std::size_t i = 0; i < v.size(); ++i) law.speeds_[s].push_back(v.at(i).number(SubjectLimits::kSpeedMin, SubjectLimits::kSpeedMax));
     law.slopes_[s] = pchip_slopes(law.ages_, law.speeds_[s]);
   }
   return law;

@@ -26,7 +26,7 @@ std::string leg_length_problem(double leg_length, double height) {
   const double ratio = leg_length / height;
   if (ratio >= SubjectLimits::kLegRatioMin && ratio <= SubjectLimits::kLegRatioMax) return "";
   char b[192];
-  std::snprintf(b, sizeof b, "a leg length of %.2f m is %.0f %% of the height %.2f m; adults' legs are %.0f-%.0f %% of their height",
+  std::snprintf(b, sizeof b, "a leg length of %.2f m is %.1f %% of the height %.2f m; adults' legs are %.0f-%.0f %% of their height",
                 leg_length, 100 * ratio, height, 100 * SubjectLimits::kLegRatioMin, 100 * SubjectLimits::kLegRatioMax);
   return b;
 }

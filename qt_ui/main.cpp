@@ -151,6 +151,18 @@ int main(int argc, char** argv) {
                  cli.value(shot).toLocal8Bit().constData());
     return 2;
   }
+  if (cli.isSet(shot)) {  // where it goes, said before anything is drawn
+    const QFileInfo file(cli.value(shot));
+    const QFileInfo folder(file.absolutePath());
+    const char* problem = file.isDir()          ? "is a folder: name a file in it"
+                          : !folder.isDir()     ? "cannot create the file: its folder does not exist"
+                          : !folder.isWritable() ? "cannot create the file: its folder is not writable"
+                                                 : nullptr;
+    if (problem) {
+      std::fprintf(stderr, "agewalk: --screenshot %s: %s\n", cli.value(shot).toLocal8Bit().constData(), problem);
+      return 2;
+    }
+  }
   const QString mode = cli.value(views);
   if (mode != "auto" && mode != "pictures" && mode != "opengl") {
     std::fprintf(stderr, "agewalk: --views is %s; allowed: auto, pictures, opengl\n", mode.toLocal8Bit().constData());

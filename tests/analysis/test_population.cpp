@@ -150,6 +150,10 @@ TEST(Population, ADecadeOfOnePersonHoldsNoEmptyRow) {
   ASSERT_EQ(r.rows.size(), 1u);
   EXPECT_EQ(r.rows[0].sex, Sex::Female);
   EXPECT_EQ(population_csv(r).find("nan"), std::string::npos);
+  // One person has no spread: said as none, not as 0.
+  EXPECT_TRUE(std::isnan(r.rows[0].height_sd));
+  EXPECT_NE(population_table(r).find("(n/a)"), std::string::npos);
+  EXPECT_EQ(population_table(r).find("(0.000)"), std::string::npos);
   // Every format says it is model output; in CSV, every row.
   const std::string csv = population_csv(r);
   EXPECT_EQ(csv.rfind("decade,sex,subjects,metric,mean,sd,p5,p95,source\n", 0), 0u);

@@ -111,6 +111,11 @@ TEST(BadInput, EachIsRefusedWithOneClearMessage) {
     out << R"({"format": "agewalk-gait/1", "name": "backwards", "description": "the knee bent back",
                "keys": [{"rv": 1.0, "dofs": {"knee_flexion": {"scale": 1, "offset": -30}}}]})";
   }
+  {
+    std::ofstream out(dir() + "/slow.speed-law.json");
+    out << R"({"format": "agewalk-speed-law/1", "name": "slow", "description": "d", "source": "s",
+               "ages": [20, 80], "female": [0.15, 0.12], "male": [1.3, 1.1]})";
+  }
   const std::vector<Case> cases = {
       {"wrong type", session(R"({"age": "old"})"), "", {"subjects[0].age", "must be a number"}},
       {"missing key", R"({"format": "agewalk-session/1"})", "", {"subjects", "missing"}},
@@ -150,6 +155,12 @@ TEST(BadInput, EachIsRefusedWithOneClearMessage) {
       {"a population file as a session", "", "metrics " + std::string(AGEWALK_SOURCE_DIR) + "/data/populations/fukuchi-2018.population.json",
        {"this is a population file", "not a session"}},
       {"hexadecimal in a ramp", session(R"({"age": 30, "speed": "ramp:0x1:1.2:10"})"), "", {"subjects[0].speed", "0x1"}},
+      {"an empty pattern", "", "metrics --pattern '' --subject age=30", {"--pattern", "is empty"}},
+      {"a blank in --ages", "", "population --ages ' 20:90'", {"--ages", "' 20:90'"}},
+      {"a speed law slower than walking", "", "metrics --subject age=30 --speed-law " + dir() + "/slow.speed-law.json",
+       {"slow.speed-law.json", "female[0]", "[0.3, 2.5]"}},
+      {"a video frame rate above the renderer's", R"({"format": "agewalk-session/1", "subjects": [{"age": 30}], "video": {"fps": 200}})",
+       "", {"video.fps", "[1, 120]"}},
       {"empty output name", "", "export --subject age=30 --strides 2 --to csv --output ''", {"empty file name"}},
       {"output to a dash", "", "export --subject age=30 --strides 2 --to csv --output -", {"standard output"}},
       {"output to a device", "", "export --subject age=30 --strides 2 --to json --output /dev/null",
@@ -182,7 +193,7 @@ TEST(BadInput, EachIsRefusedWithOneClearMessage) {
       {"pattern as session", R"({"format": "agewalk-pattern/1", "name": "x"})", "", {"walking pattern, not a session"}},
       {"text after the object", R"({"format": "agewalk-session/1", "subjects": [{"age": 30}]}})", "", {"text after the end"}},
       {"label with a line break", session("{\"label\": \"a\\nb\", \"age\": 30}"), "", {"subjects[0].label", "control characters"}},
-      {"leg longer than the body allows", session(R"({"age": 30, "height": 1.2, "leg_length": 1.25})"), "", {"104 %", "45-58 %"}},
+      {"leg longer than the body allows", session(R"({"age": 30, "height": 1.2, "leg_length": 1.25})"), "", {"104.2 %", "45-58 %"}},
       {"faster than a short body walks", "", "metrics --subject height=1.2,speed=2.5", {"faster than this body walks", "1.91 m/s"}},
       {"export into a missing folder", "", "export --subject age=30 --strides 2 --to csv --output " + dir() + "/nope/x.csv",
        {"nope", "does not exist"}},
