@@ -50,12 +50,10 @@ std::string program_dir() {
   return slash == std::string::npos ? "." : p.substr(0, slash);
 }
 
-bool decimal(const std::string& text, double& v) { return parse_decimal(text, v); }
-
 double parse_number(const std::string& spec, const std::string& key, const std::string& text, double lo, double hi) {
   double v = 0;
   const std::string where = "--subject " + spec;
-  if (!decimal(text, v))
+  if (!parse_decimal(text, v))
     throw LoadError(where, key, "must be a number in [" + format_number(lo) + ", " + format_number(hi) + "], got '" + text + "'");
   if (v < lo || v > hi)
     throw LoadError(where, key, "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " + format_number(v));
@@ -69,7 +67,7 @@ CLI::Validator in_range(double lo, double hi) {
   return CLI::Validator(
       [lo, hi](std::string& text) -> std::string {
         double v = 0;
-        if (!decimal(text, v))
+        if (!parse_decimal(text, v))
           return "must be a number in [" + format_number(lo) + ", " + format_number(hi) + "], got '" + text + "'";
         if (v < lo || v > hi)
           return "must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " + format_number(v);
@@ -95,7 +93,7 @@ CLI::Validator whole_in_range(double lo, double hi) {
   return CLI::Validator(
       [lo, hi, r](std::string& text) -> std::string {
         double v = 0;
-        if (text.find_first_not_of("+0123456789") != std::string::npos || !decimal(text, v))
+        if (text.find_first_not_of("+0123456789") != std::string::npos || !parse_decimal(text, v))
           return "must be a whole number in " + r + ", got '" + text + "'";
         if (v < lo || v > hi) return "must be in " + r + ", got " + text;
         return std::string();
@@ -322,9 +320,10 @@ Session build_session(const CommonArgs& o) {
     if (!q.trial.empty() || !q.match.empty()) continue;
     const ResolvedSubject r = resolve(q, law);
     double fastest = fastest_speed(q, r.preferred_speed);
+    // At the preferred speed it is the gait that steps too fast; else the speed asked for.
+    const std::string field = q.speed.kind == SpeedSpec::Kind::Preferred ? "gait" : "speed";
     std::string source = i >= first_given ? "--subject " + o.subjects[i - first_given] : o.session_file;
-    std::string key = i >= first_given ? (q.speed.kind == SpeedSpec::Kind::Preferred ? "gait" : "speed")
-                                       : "subjects[" + std::to_string(i) + "]." + (q.speed.kind == SpeedSpec::Kind::Preferred ? "gait" : "speed");
+    std::string key = i >= first_given ? field : "subjects[" + std::to_string(i) + "]." + field;
     if (s.match_speed) {
       fastest = *s.match_speed;
       source = o.match_speed > 0 ? "--match-speed" : o.session_file;
